@@ -1,0 +1,5 @@
+navfeat_module(NAME navfeat_infer DEPS navfeat_train)
+
+# The user's entry point: one executable, each module registers its own subcommands.
+add_executable(navfeat navfeat_main.cc)
+target_link_libraries(navfeat PRIVATE navfeat_infer)

@@ -1,0 +1,7 @@
+#include "infer/commands.h"
+
+namespace navfeat::infer {
+
+void RegisterCommands(CLI::App& /*app*/) {}
+
+}  // namespace navfeat::infer

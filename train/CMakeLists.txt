@@ -1,0 +1,1 @@
+navfeat_module(NAME navfeat_train DEPS navfeat_dataset)

@@ -1,0 +1,7 @@
+#include "train/commands.h"
+
+namespace navfeat::train {
+
+void RegisterCommands(CLI::App& /*app*/) {}
+
+}  // namespace navfeat::train
