@@ -1,0 +1,97 @@
+// Exact 2D ray casting through an occupancy grid and against thin rectangles (door
+// panels).
+//
+// Grid: an Amanatides–Woo DDA visits every cell the ray passes through, in order; the
+// hit distance is where the ray enters the first hit cell (sub-cell exact, not the cell
+// centre). Far from walls the ray first skips ahead by a precomputed clearance: the
+// Euclidean distance from the cell (as a square) to the nearest hit cell, which no
+// point of the cell can undershoot, so skipping never jumps over a wall and the result
+// equals the plain DDA's. Rectangles are intersected analytically (slab test in their
+// own frame). The closest hit wins; nothing hit within max range -> max range.
+//
+// What a hit is: an occupied cell (OccupancyGrid::IsOccupied); an unknown cell (-1) and
+// everything outside the grid is a hit under UnknownPolicy::kHit (the default: a beam
+// never sees into space the map does not know) and free under kFree. A ray starting
+// inside a hit cell or a rectangle has range 0. Cells on a ray that only touches a
+// cell's corner exactly are not entered (the ray passes between diagonal neighbours
+// only when it crosses no cell interior — measure zero).
+//
+// Coordinates: origins and rectangles in world metres and yaw in radians in the map
+// frame (sim/map/grid.h, the grid's origin may be rotated); ranges in metres.
+#ifndef NAVFEAT_SIM_WORLD_RAYCAST_H_
+#define NAVFEAT_SIM_WORLD_RAYCAST_H_
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/map/grid.h"
+
+namespace navfeat::sim::world {
+
+enum class UnknownPolicy { kFree, kHit };
+
+// A thin rigid rectangle (a door panel), in world metres.
+struct Panel {
+  Eigen::Vector2d hinge_m{0, 0};  // midpoint of the short edge at the hinge
+  double yaw_rad = 0.0;           // direction of the long axis, from the hinge
+  double length_m = 0.0;
+  double thickness_m = 0.04;
+
+  Eigen::Vector2d axis() const;  // unit vector along yaw_rad
+  Eigen::Vector2d center_m() const;
+  // Corners counter-clockwise: hinge-right, far-right, far-left, hinge-left.
+  std::array<Eigen::Vector2d, 4> Corners() const;
+  // Inside or on the boundary.
+  bool Contains(const Eigen::Vector2d& p_m) const;
+};
+
+// Distance along the ray (origin, unit direction) to the rectangle, 0 if the origin is
+// inside, +infinity if missed.
+double IntersectPanel(const Panel& panel, const Eigen::Vector2d& origin_m,
+                      const Eigen::Vector2d& dir);
+
+class RayCaster {
+ public:
+  RayCaster() = default;
+  explicit RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown = UnknownPolicy::kHit);
+
+  void SetPanels(std::vector<Panel> panels) { panels_ = std::move(panels); }
+  const std::vector<Panel>& panels() const { return panels_; }
+
+  // Range in metres from origin_m along yaw_rad to the first hit, max_range_m if none.
+  double Cast(const Eigen::Vector2d& origin_m, double yaw_rad, double max_range_m) const;
+
+  // A fan of n rays from one origin: ray i at yaw0_rad + i * increment_rad. Writes n
+  // ranges to out. Same values as n calls of Cast, faster (panels culled once).
+  void CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double increment_rad, int n,
+               double max_range_m, double* out) const;
+
+  // Grid-only casts in grid units (cells) from a grid point, no panels: the benchmark's
+  // and the tests' entry points. dir need not be normalised... but is expected unit.
+  double CastGrid(double gx, double gy, double dx, double dy, double max_range_cells) const;
+  // The plain DDA without clearance skipping (the reference the fast path must equal).
+  double CastGridPlain(double gx, double gy, double dx, double dy, double max_range_cells) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool IsHitCell(int ix, int iy) const;
+  // Clearance of a cell in cells (0 next to a hit cell), see the top comment.
+  float Clearance(int ix, int iy) const;
+
+ private:
+  int width_ = 0, height_ = 0;
+  double resolution_m_ = 1.0;
+  Eigen::Vector3d origin_{0, 0, 0};
+  bool outside_hit_ = true;
+  // Padded by one cell on every side so the DDA needs no bounds test inside the loop.
+  int stride_ = 0;
+  std::vector<uint8_t> hit_;      // 1 = hit, (width+2) x (height+2), padding = outside
+  std::vector<float> clearance_;  // same layout
+  std::vector<Panel> panels_;
+};
+
+}  // namespace navfeat::sim::world
+
+#endif  // NAVFEAT_SIM_WORLD_RAYCAST_H_
