@@ -20,7 +20,10 @@ inline constexpr int kMaxImageSidePx = 20000;
 OccupancyGrid LoadMap(const std::string& yaml_path);
 
 // Writes `<stem>.yaml` and `<stem>.pgm` (trinary: 0 occupied, 254 free, 205 unknown, as
-// map_saver does; scale maps keep their probabilities), both atomically.
+// map_saver does; scale maps keep their probabilities), both atomically, image first.
+// A scale map with unknown cells becomes `<stem>.png` (RGBA) instead, because map_server
+// reads unknown in scale mode only from transparent pixels. Throws if a cell value cannot
+// be expressed with the grid's mode and thresholds (e.g. 50 in a trinary map).
 void SaveMap(const OccupancyGrid& grid, const std::string& yaml_path);
 
 }  // namespace navfeat::sim::map
