@@ -173,7 +173,9 @@ TEST_F(MapIoTest, RoundTripOddSizesAllModes) {
       fs::remove(dir_ / "rt.png");
       SaveMap(g, path);
       // Scale maps with unknown cells need transparency, hence PNG.
-      EXPECT_TRUE(fs::exists(dir_ / (mode == MapMode::kScale ? "rt.png" : "rt.pgm")));
+      const bool has_unknown = std::count(g.cells().begin(), g.cells().end(), kUnknown) > 0;
+      EXPECT_TRUE(
+          fs::exists(dir_ / (mode == MapMode::kScale && has_unknown ? "rt.png" : "rt.pgm")));
       const OccupancyGrid back = LoadMap(path);
       EXPECT_EQ(back.width(), w);
       EXPECT_EQ(back.height(), h);
