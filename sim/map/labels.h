@@ -38,6 +38,7 @@ struct Doorway {
   bool panel_in_map = false;     // a door panel is drawn in the map image
   double panel_angle_deg = 0.0;  // its opening angle if drawn (0 = closed)
   double width_m() const { return (jamb_b_m - jamb_a_m).norm(); }
+  bool operator==(const Doorway&) const = default;
 };
 
 struct Feature {
@@ -46,6 +47,7 @@ struct Feature {
   Eigen::Vector2d position_m{0, 0};
   std::optional<Doorway> door;  // closed_room / open_room
   std::string intersection;     // corridor: id of its intersection
+  bool operator==(const Feature&) const = default;
 };
 
 enum class Split { kTrain, kVal, kTest };
@@ -55,18 +57,27 @@ std::optional<Split> SplitFromString(const std::string& s);
 struct SplitRegion {
   Split split = Split::kTrain;
   std::vector<Eigen::Vector2d> polygon_m;  // simple polygon, any orientation
+  bool operator==(const SplitRegion&) const = default;
 };
 
 struct MapLabels {
-  std::string map;                  // the map's YAML, relative to the labels file's folder
-  std::optional<Split> whole_map;   // a map used wholly for one split
+  std::string map;                 // the map's YAML, relative to the labels file's folder
+  std::optional<Split> whole_map;  // a map used wholly for one split
   std::vector<Feature> features;
   std::vector<SplitRegion> regions;
   // The split of a point: the first region containing it, else whole_map, else none.
   std::optional<Split> SplitAt(const Eigen::Vector2d& p_m) const;
+  bool operator==(const MapLabels&) const = default;
 };
 
+// Crossing-number test with the half-open rule: of two polygons sharing an edge, a point
+// on it lies in exactly one. Any orientation; the polygon need not be closed explicitly.
+bool PointInPolygon(const std::vector<Eigen::Vector2d>& polygon_m, const Eigen::Vector2d& p_m);
+
+// Strict reader: every error names the file, the line, the feature (index and id) and the
+// key. A door feature without `position` gets the jambs' midpoint.
 MapLabels LoadLabels(const std::string& path);
+// Writes the format LoadLabels reads (atomically); LoadLabels(SaveLabels(l)) == l.
 void SaveLabels(const MapLabels& labels, const std::string& path);
 
 }  // namespace navfeat::sim::map
