@@ -1,11 +1,62 @@
 #include "sim/world/raycast.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "sim/common/error.h"
 
 namespace navfeat::sim::world {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr uint8_t kHitCode = 255;   // a hit cell
+constexpr uint8_t kExitCode = 254;  // padding under UnknownPolicy::kFree: leave -> max range
+constexpr uint8_t kMaxSkip = 253;
+// Jump by the clearance only when it is at least this many cells: a jump (floor, two
+// boundary distances) costs about as much as four DDA steps.
+constexpr uint8_t kMinJump = 4;
+
+// Felzenszwalb–Huttenlocher 1D squared distance transform of f (n values) into d.
+void Edt1d(const double* f, int n, double* d, int* v, double* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s;
+    for (;;) {
+      const int p = v[k];
+      s = ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
+      if (s > z[k] || k == 0) break;
+      --k;
+    }
+    if (s <= z[k]) {  // only when k == 0 and f[v[0]] is infinite: replace it
+      v[k] = q;
+      z[k + 1] = kInf;
+      continue;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = q - v[k];
+    d[q] = dq * dq + f[v[k]];
+  }
+}
+
+// Entry distance of the cell reached by the last step: the crossed boundary's distance
+// from the origin, computed from integers so every caller gets the same bits.
+inline double EntryT(bool x_step, int ix, int iy, int sx, int sy, double ox, double oy,
+                     double inv_dx, double inv_dy) {
+  return x_step ? ((sx > 0 ? ix : ix + 1) - ox) * inv_dx : ((sy > 0 ? iy : iy + 1) - oy) * inv_dy;
+}
+
+}  // namespace
 
 Eigen::Vector2d Panel::axis() const { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
 Eigen::Vector2d Panel::center_m() const { return hinge_m + 0.5 * length_m * axis(); }
@@ -15,24 +66,297 @@ std::array<Eigen::Vector2d, 4> Panel::Corners() const {
   return {hinge_m - h * n, hinge_m + length_m * u - h * n, hinge_m + length_m * u + h * n,
           hinge_m + h * n};
 }
-bool Panel::Contains(const Eigen::Vector2d&) const { throw common::Error("not implemented"); }
-double IntersectPanel(const Panel&, const Eigen::Vector2d&, const Eigen::Vector2d&) {
-  throw common::Error("not implemented");
+
+bool Panel::Contains(const Eigen::Vector2d& p_m) const {
+  const Eigen::Vector2d u = axis(), d = p_m - hinge_m;
+  const double a = u.dot(d), b = u.x() * d.y() - u.y() * d.x();
+  return a >= 0 && a <= length_m && std::abs(b) <= 0.5 * thickness_m;
 }
-RayCaster::RayCaster(const map::OccupancyGrid&, UnknownPolicy) {}
-double RayCaster::Cast(const Eigen::Vector2d&, double, double) const {
-  throw common::Error("not implemented");
+
+double IntersectPanel(const Panel& panel, const Eigen::Vector2d& origin_m,
+                      const Eigen::Vector2d& dir) {
+  // Slab test in the panel's frame (a along the axis, b across it).
+  const Eigen::Vector2d u = panel.axis(), d = origin_m - panel.hinge_m;
+  const double oa = u.dot(d), ob = u.x() * d.y() - u.y() * d.x();
+  const double da = u.dot(dir), db = u.x() * dir.y() - u.y() * dir.x();
+  const double h = 0.5 * panel.thickness_m;
+  double t0 = 0.0, t1 = kInf;
+  auto slab = [&](double o, double dv, double lo, double hi) {
+    if (dv == 0.0) {
+      if (o < lo || o > hi) t1 = -1.0;  // parallel and outside: no hit
+      return;
+    }
+    double ta = (lo - o) / dv, tb = (hi - o) / dv;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  };
+  slab(oa, da, 0.0, panel.length_m);
+  slab(ob, db, -h, h);
+  return t0 <= t1 ? t0 : kInf;
 }
-void RayCaster::CastFan(const Eigen::Vector2d&, double, double, int, double, double*) const {
-  throw common::Error("not implemented");
+
+RayCaster::RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown)
+    : width_(grid.width()),
+      height_(grid.height()),
+      resolution_m_(grid.resolution_m()),
+      origin_(grid.info().origin),
+      outside_hit_(unknown == UnknownPolicy::kHit),
+      stride_(grid.width() + 2) {
+  if (width_ <= 0 || height_ <= 0) throw common::Error("RayCaster: empty grid");
+  cos_o_ = std::cos(origin_.z());
+  sin_o_ = std::sin(origin_.z());
+  const int pw = width_ + 2, ph = height_ + 2;
+  const size_t n = size_t(pw) * ph;
+  code_.assign(n, outside_hit_ ? kHitCode : kExitCode);
+  // Stop set for the clearance: hit cells and the padding ring (also under kFree, so a
+  // jump never leaves the padded grid).
+  std::vector<uint8_t> stop(n, 1);
+  for (int iy = 0; iy < height_; ++iy) {
+    for (int ix = 0; ix < width_; ++ix) {
+      const int8_t v = grid.at(ix, iy);
+      const bool hit = grid.IsOccupied(ix, iy) || (v == map::kUnknown && outside_hit_);
+      const size_t i = size_t(iy + 1) * pw + ix + 1;
+      code_[i] = hit ? kHitCode : 0;
+      stop[i] = hit;
+    }
+  }
+  // Clearance = centre distance to the stop set dilated by one cell (3x3), which equals
+  // the distance between the cell's square and the nearest stop square.
+  std::vector<double> f(n);
+  for (int y = 0; y < ph; ++y) {
+    for (int x = 0; x < pw; ++x) {
+      bool near = false;
+      for (int ey = -1; ey <= 1 && !near; ++ey) {
+        for (int ex = -1; ex <= 1 && !near; ++ex) {
+          const int xx = x + ex, yy = y + ey;
+          near = xx < 0 || yy < 0 || xx >= pw || yy >= ph || stop[size_t(yy) * pw + xx];
+        }
+      }
+      f[size_t(y) * pw + x] = near ? 0.0 : kInf;
+    }
+  }
+  const int m = std::max(pw, ph);
+  std::vector<double> line(m), out(m), z(m + 1);
+  std::vector<int> v(m);
+  for (int x = 0; x < pw; ++x) {
+    for (int y = 0; y < ph; ++y) line[y] = f[size_t(y) * pw + x];
+    Edt1d(line.data(), ph, out.data(), v.data(), z.data());
+    for (int y = 0; y < ph; ++y) f[size_t(y) * pw + x] = out[y];
+  }
+  clearance_.assign(n, 0.0f);
+  for (int y = 0; y < ph; ++y) {
+    Edt1d(&f[size_t(y) * pw], pw, out.data(), v.data(), z.data());
+    for (int x = 0; x < pw; ++x) {
+      const size_t i = size_t(y) * pw + x;
+      const double c = std::sqrt(out[x]);
+      clearance_[i] = static_cast<float>(c);
+      if (code_[i] == 0 && c >= 1.0) {
+        // Strictly below the clearance, so a jump never lands on a stop square.
+        code_[i] = static_cast<uint8_t>(std::min<double>(std::ceil(c) - 1.0, kMaxSkip));
+      }
+    }
+  }
 }
-double RayCaster::CastGrid(double, double, double, double, double) const {
-  throw common::Error("not implemented");
+
+bool RayCaster::IsHitCell(int ix, int iy) const {
+  if (ix < -1 || iy < -1 || ix > width_ || iy > height_) return outside_hit_;
+  return code_[Index(ix, iy)] == kHitCode;
 }
-double RayCaster::CastGridPlain(double, double, double, double, double) const {
-  throw common::Error("not implemented");
+
+float RayCaster::Clearance(int ix, int iy) const {
+  if (ix < -1 || iy < -1 || ix > width_ || iy > height_) return 0.0f;
+  return clearance_[Index(ix, iy)];
 }
-bool RayCaster::IsHitCell(int, int) const { return false; }
-float RayCaster::Clearance(int, int) const { return 0; }
+
+// Does the closed square of any hit cell contain grid point (x, y)? (Up to four cells.)
+bool RayCaster::PointTouchesHit(double x, double y) const {
+  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+  const int ix0 = (x == ix) ? ix - 1 : ix, iy0 = (y == iy) ? iy - 1 : iy;
+  for (int cy = iy0; cy <= iy; ++cy) {
+    for (int cx = ix0; cx <= ix; ++cx) {
+      if (IsHitCell(cx, cy)) return true;
+    }
+  }
+  return false;
+}
+
+// Moves an origin outside the grid onto the grid's boundary (kFree only). Returns the
+// distance travelled, or +inf if the ray misses the grid.
+double RayCaster::ClipToGrid(double& gx, double& gy, double dx, double dy) const {
+  double t0 = 0.0, t1 = kInf;
+  const double lo[2] = {0.0, 0.0}, hi[2] = {double(width_), double(height_)};
+  const double o[2] = {gx, gy}, d[2] = {dx, dy};
+  for (int a = 0; a < 2; ++a) {
+    if (d[a] == 0.0) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return kInf;
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 > t1) return kInf;
+  gx += t0 * dx;
+  gy += t0 * dy;
+  // Land strictly inside for the floor() below (the boundary is free under kFree anyway).
+  gx = std::clamp(gx, 0.0, std::nextafter(double(width_), 0.0));
+  gy = std::clamp(gy, 0.0, std::nextafter(double(height_), 0.0));
+  return t0;
+}
+
+// A ray lying exactly on a grid line touches the cells on both sides of it.
+double RayCaster::CastOnGridLine(double gx, double gy, double dx, double dy,
+                                 double max_range_cells) const {
+  const bool vertical = dx == 0.0;
+  const double along0 = vertical ? gy : gx;
+  const double dir = vertical ? dy : dx;
+  const int line = static_cast<int>(vertical ? gx : gy);
+  const int s = dir > 0 ? 1 : -1;
+  int k = static_cast<int>(std::floor(along0));
+  if (s < 0 && k == along0) --k;  // moving down from an integer: the next cell is below
+  auto touches = [&](int kk) {
+    return vertical ? (IsHitCell(line - 1, kk) || IsHitCell(line, kk))
+                    : (IsHitCell(kk, line - 1) || IsHitCell(kk, line));
+  };
+  auto outside = [&](int kk) {
+    return vertical ? (kk < 0 || kk >= height_) : (kk < 0 || kk >= width_);
+  };
+  for (;;) {
+    const double enter = s > 0 ? double(k) : double(k + 1);
+    const double t = std::max(0.0, (enter - along0) * s);
+    if (t >= max_range_cells) return max_range_cells;
+    if (touches(k)) return t;
+    if (!outside_hit_ && outside(k)) return max_range_cells;
+    k += s;
+  }
+}
+
+double RayCaster::CastGridPlain(double gx, double gy, double dx, double dy,
+                                double max_range_cells) const {
+  return CastGridImpl(gx, gy, dx, dy, max_range_cells, /*skip=*/false);
+}
+
+double RayCaster::CastGrid(double gx, double gy, double dx, double dy,
+                           double max_range_cells) const {
+  return CastGridImpl(gx, gy, dx, dy, max_range_cells, /*skip=*/true);
+}
+
+double RayCaster::CastGridImpl(double gx, double gy, double dx, double dy, double max_range,
+                               bool skip) const {
+  if (max_range <= 0.0) return max_range;
+  double t_offset = 0.0;
+  if (gx < 0 || gy < 0 || gx >= width_ || gy >= height_) {
+    if (outside_hit_) return 0.0;
+    t_offset = ClipToGrid(gx, gy, dx, dy);
+    if (t_offset >= max_range) return max_range;
+    max_range -= t_offset;
+  }
+  if (PointTouchesHit(gx, gy)) return t_offset;
+  if ((dx == 0.0 && gx == std::floor(gx)) || (dy == 0.0 && gy == std::floor(gy))) {
+    return t_offset + CastOnGridLine(gx, gy, dx, dy, max_range);
+  }
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double inv_dx = dx != 0.0 ? 1.0 / dx : kInf, inv_dy = dy != 0.0 ? 1.0 / dy : kInf;
+  const double tdx = std::abs(inv_dx), tdy = std::abs(inv_dy);
+  const int64_t step_x = sx, step_y = sy * int64_t(stride_);
+  const uint8_t* code = code_.data();
+  double t = 0.0;
+  for (;;) {
+    // (Re)start the DDA at distance t: the cell containing the ray point and the
+    // distances to its next x and y boundaries.
+    const double px = gx + t * dx, py = gy + t * dy;
+    int ix = static_cast<int>(std::floor(px)), iy = static_cast<int>(std::floor(py));
+    ix = std::clamp(ix, -1, width_);
+    iy = std::clamp(iy, -1, height_);
+    double tmx = dx != 0.0 ? ((sx > 0 ? ix + 1 : ix) - gx) * inv_dx : kInf;
+    double tmy = dy != 0.0 ? ((sy > 0 ? iy + 1 : iy) - gy) * inv_dy : kInf;
+    int64_t cell = Index(ix, iy);
+    uint8_t c = code[cell];
+    if (skip && c >= kMinJump && c != kExitCode && c != kHitCode) {
+      t += c;
+      if (t >= max_range) return t_offset + max_range;
+      continue;
+    }
+    for (;;) {
+      bool x_step;
+      if (tmx < tmy) {
+        x_step = true;
+        t = tmx;
+        tmx += tdx;
+        ix += sx;
+        cell += step_x;
+      } else if (tmy < tmx) {
+        x_step = false;
+        t = tmy;
+        tmy += tdy;
+        iy += sy;
+        cell += step_y;
+      } else {
+        // Through a lattice point: the two side cells are touched too.
+        t = tmx;
+        if (t >= max_range) return t_offset + max_range;
+        const double te = EntryT(true, ix + sx, iy, sx, sy, gx, gy, inv_dx, inv_dy);
+        if (code[cell + step_x] == kHitCode || code[cell + step_y] == kHitCode)
+          return t_offset + te;
+        tmx += tdx;
+        tmy += tdy;
+        ix += sx;
+        iy += sy;
+        cell += step_x + step_y;
+        c = code[cell];
+        if (c == kHitCode) return t_offset + te;
+        if (c == kExitCode) return t_offset + max_range;
+        continue;
+      }
+      if (t >= max_range) return t_offset + max_range;
+      c = code[cell];
+      if (c == kHitCode) {
+        return t_offset + EntryT(x_step, ix, iy, sx, sy, gx, gy, inv_dx, inv_dy);
+      }
+      if (c == kExitCode) return t_offset + max_range;
+      if (skip && c >= kMinJump) break;  // far from walls again: jump
+    }
+    t += c;  // t is where the ray entered this cell
+    if (t >= max_range) return t_offset + max_range;
+  }
+}
+
+Eigen::Vector2d RayCaster::ToGrid(const Eigen::Vector2d& p_m) const {
+  const double x = p_m.x() - origin_.x(), y = p_m.y() - origin_.y();
+  return Eigen::Vector2d(cos_o_ * x + sin_o_ * y, -sin_o_ * x + cos_o_ * y) / resolution_m_;
+}
+
+double RayCaster::CastCulled(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& g,
+                             double yaw_rad, double max_range_m,
+                             const std::vector<const Panel*>& panels) const {
+  const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));
+  double best = max_range_m;
+  for (const Panel* p : panels) best = std::min(best, IntersectPanel(*p, origin_m, dir));
+  const double a = yaw_rad - origin_.z();
+  const double cells = CastGrid(g.x(), g.y(), std::cos(a), std::sin(a), best / resolution_m_);
+  return std::min(best, cells * resolution_m_);
+}
+
+double RayCaster::Cast(const Eigen::Vector2d& origin_m, double yaw_rad, double max_range_m) const {
+  std::vector<const Panel*> all;
+  for (const Panel& p : panels_) all.push_back(&p);
+  return CastCulled(origin_m, ToGrid(origin_m), yaw_rad, max_range_m, all);
+}
+
+void RayCaster::CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double increment_rad,
+                        int n, double max_range_m, double* out) const {
+  // Only panels that can be within reach matter for this origin.
+  std::vector<const Panel*> near;
+  for (const Panel& p : panels_) {
+    const double reach = 0.5 * p.length_m + p.thickness_m;
+    if ((p.center_m() - origin_m).norm() - reach <= max_range_m) near.push_back(&p);
+  }
+  const Eigen::Vector2d g = ToGrid(origin_m);
+  for (int i = 0; i < n; ++i) {
+    out[i] = CastCulled(origin_m, g, yaw0_rad + i * increment_rad, max_range_m, near);
+  }
+}
 
 }  // namespace navfeat::sim::world

@@ -69,7 +69,7 @@ class RayCaster {
                double max_range_m, double* out) const;
 
   // Grid-only casts in grid units (cells) from a grid point, no panels: the benchmark's
-  // and the tests' entry points. dir need not be normalised... but is expected unit.
+  // and the tests' entry points. (dx, dy) must be a unit vector.
   double CastGrid(double gx, double gy, double dx, double dy, double max_range_cells) const;
   // The plain DDA without clearance skipping (the reference the fast path must equal).
   double CastGridPlain(double gx, double gy, double dx, double dy, double max_range_cells) const;
@@ -81,13 +81,27 @@ class RayCaster {
   float Clearance(int ix, int iy) const;
 
  private:
+  int64_t Index(int ix, int iy) const { return int64_t(iy + 1) * stride_ + ix + 1; }
+  bool PointTouchesHit(double x, double y) const;
+  double ClipToGrid(double& gx, double& gy, double dx, double dy) const;
+  double CastOnGridLine(double gx, double gy, double dx, double dy, double max_range_cells) const;
+  double CastGridImpl(double gx, double gy, double dx, double dy, double max_range_cells,
+                      bool skip) const;
+  Eigen::Vector2d ToGrid(const Eigen::Vector2d& p_m) const;
+  double CastCulled(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& grid_origin,
+                    double yaw_rad, double max_range_m,
+                    const std::vector<const Panel*>& panels) const;
+
   int width_ = 0, height_ = 0;
   double resolution_m_ = 1.0;
   Eigen::Vector3d origin_{0, 0, 0};
+  double cos_o_ = 1.0, sin_o_ = 0.0;
   bool outside_hit_ = true;
-  // Padded by one cell on every side so the DDA needs no bounds test inside the loop.
+  // Padded by one cell on every side so the DDA needs no bounds test in its loop. One
+  // byte per cell: 255 hit, 254 leave the grid (padding under kFree), else how many
+  // cells the ray may jump from anywhere in the cell (below the clearance).
   int stride_ = 0;
-  std::vector<uint8_t> hit_;      // 1 = hit, (width+2) x (height+2), padding = outside
+  std::vector<uint8_t> code_;
   std::vector<float> clearance_;  // same layout
   std::vector<Panel> panels_;
 };
