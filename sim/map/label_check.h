@@ -1,0 +1,43 @@
+// Consistency checks of a label file against its map (`navfeat labels check`), and the
+// per-class / per-split counts of `navfeat labels stats`.
+//
+// Positions are world metres in the map frame (grid.h). A failure is one line naming the
+// feature id (or the region index) and what is wrong; an empty list means all is well.
+#ifndef NAVFEAT_SIM_MAP_LABEL_CHECK_H_
+#define NAVFEAT_SIM_MAP_LABEL_CHECK_H_
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "sim/map/grid.h"
+#include "sim/map/labels.h"
+
+namespace navfeat::sim::map {
+
+struct CheckOptions {
+  double min_door_width_m = 0.6;       // narrower is not a doorway a person walks through
+  double max_door_width_m = 2.0;       // wider is a double door at most; beyond, an opening
+  double jamb_wall_radius_m = 0.2;     // a jamb has a wall (occupied) cell this near
+  double position_tolerance_m = 0.05;  // door position vs the jambs' midpoint
+};
+
+// All failures, in feature order, then regions.
+std::vector<std::string> CheckLabels(const OccupancyGrid& grid, const MapLabels& labels,
+                                     const CheckOptions& options = {});
+
+// True when the closed segments ab and cd share a point.
+bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                       const Eigen::Vector2d& d);
+// A polygon is simple when no two non-adjacent edges meet (and adjacent ones only at
+// their shared vertex).
+bool IsSimplePolygon(const std::vector<Eigen::Vector2d>& polygon);
+
+// Label counts: [split][class]; split index 0..2 = train/val/test, 3 = none.
+inline constexpr int kNoSplit = 3;
+using LabelCounts = std::array<std::array<int, kNumClasses>, 4>;
+LabelCounts CountLabels(const MapLabels& labels);
+
+}  // namespace navfeat::sim::map
+
+#endif  // NAVFEAT_SIM_MAP_LABEL_CHECK_H_
