@@ -1,0 +1,146 @@
+#include "sim/plan/planner.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/common/error.h"
+#include "sim/plan/astar.h"
+#include "sim/plan/corridor_graph.h"
+#include "sim/plan/free_space.h"
+#include "sim/plan/route.h"
+
+namespace navfeat::sim::plan {
+namespace {
+
+void Finish(PlannedPath* path, std::optional<double> yaw) {
+  std::vector<Eigen::Vector2d> clean;
+  for (const Eigen::Vector2d& p : path->points_m) {
+    if (clean.empty() || (p - clean.back()).norm() > 1e-9) clean.push_back(p);
+  }
+  path->points_m = clean;
+  path->length_m = 0.0;
+  for (size_t i = 1; i < clean.size(); ++i) path->length_m += (clean[i] - clean[i - 1]).norm();
+  path->start_yaw_rad = 0.0;
+  if (yaw) {
+    path->start_yaw_rad = *yaw;
+  } else if (clean.size() >= 2) {
+    const Eigen::Vector2d d = clean[1] - clean[0];
+    path->start_yaw_rad = std::atan2(d.y(), d.x());
+  }
+}
+
+std::string Describe(size_t i, const Eigen::Vector2d& p) {
+  std::ostringstream s;
+  s << "waypoints[" << i << "] (" << p.x() << ", " << p.y() << ")";
+  return s.str();
+}
+
+}  // namespace
+
+PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const PlanOptions& options,
+                      const std::string& source) {
+  CorridorGraph graph;
+  try {
+    graph = BuildCorridorGraph(grid, {options.footprint_radius_m, options.min_spur_m});
+    if (graph.edges.empty()) throw common::Error("the free space has no corridor to drive along");
+  } catch (const common::Error& e) {
+    throw common::FileError(source, "", e.what());
+  }
+  const int start = DefaultStartNode(graph);
+  const Route route = kind == RouteKind::kEveryEdgeTwice ? EveryEdgeTwiceRoute(graph, start)
+                                                         : CoverageRoute(graph, start);
+  PlannedPath path;
+  path.points_m = route.path_m;
+  path.graph_nodes = static_cast<int>(graph.nodes.size());
+  path.graph_edges = static_cast<int>(graph.edges.size());
+  const std::vector<int> counts = EdgeTraversalCounts(graph, route);
+  for (int c : counts) path.route_edges += c > 0;
+  path.route_steps = static_cast<int>(route.edges.size());
+  Finish(&path, std::nullopt);
+  return path;
+}
+
+PlannedPath PlanThroughWaypoints(const map::OccupancyGrid& grid, const Waypoints& waypoints,
+                                 const PlanOptions& options, const std::string& source) {
+  if (waypoints.points_m.empty()) throw common::FileError(source, "waypoints", "no waypoint");
+  const std::vector<float> clearance = ClearanceM(grid);
+  CellMask free;
+  try {
+    free = Traversable(grid, clearance, options.footprint_radius_m);
+  } catch (const common::Error& e) {
+    throw common::FileError(source, "", e.what());
+  }
+  std::vector<Eigen::Vector2i> cells;
+  for (size_t i = 0; i < waypoints.points_m.size(); ++i) {
+    const Eigen::Vector2d& p = waypoints.points_m[i];
+    const Eigen::Vector2i c = grid.WorldToCell(p);
+    std::ostringstream what;
+    if (!grid.Contains(c.x(), c.y())) {
+      what << "outside the map (cell (" << c.x() << ", " << c.y() << ") of a " << grid.width()
+           << " x " << grid.height() << " grid)";
+    } else if (grid.IsOccupied(c.x(), c.y())) {
+      what << "inside a wall (cell (" << c.x() << ", " << c.y() << ") is occupied)";
+    } else if (!grid.IsFree(c.x(), c.y())) {
+      what << "in unknown space (cell (" << c.x() << ", " << c.y() << ") is not free)";
+    } else if (!free.at(c.x(), c.y())) {
+      what << "too close to a wall: "
+           << clearance[static_cast<size_t>(c.y()) * grid.width() + c.x()]
+           << " m of clearance, the footprint needs " << options.footprint_radius_m << " m";
+    }
+    if (!what.str().empty()) throw common::FileError(source, Describe(i, p), what.str());
+    cells.push_back(c);
+  }
+  AStarOptions astar;
+  astar.wall_penalty = options.wall_penalty;
+  astar.comfort_clearance_m = options.comfort_clearance_m;
+  astar.clearance_m = &clearance;
+  PlannedPath path;
+  path.points_m.push_back(waypoints.points_m[0]);
+  for (size_t i = 1; i < cells.size(); ++i) {
+    const auto found = AStar(free, cells[i - 1], cells[i], astar);
+    if (!found) {
+      std::ostringstream what;
+      what << "unreachable from " << Describe(i - 1, waypoints.points_m[i - 1])
+           << ": no collision-free path for a footprint radius of " << options.footprint_radius_m
+           << " m";
+      throw common::FileError(source, Describe(i, waypoints.points_m[i]), what.str());
+    }
+    // Interior cells as centres; the waypoints themselves exactly.
+    for (size_t k = 1; k + 1 < found->cells.size(); ++k) {
+      path.points_m.push_back(grid.CellCenterWorld(found->cells[k].x(), found->cells[k].y()));
+    }
+    path.points_m.push_back(waypoints.points_m[i]);
+  }
+  Finish(&path, waypoints.start_yaw_rad);
+  return path;
+}
+
+std::vector<Eigen::Vector2d> Resample(const std::vector<Eigen::Vector2d>& points, double step_m) {
+  if (points.size() < 2 || step_m <= 0.0) return points;
+  std::vector<Eigen::Vector2d> out{points.front()};
+  double carried = 0.0;  // distance along the path since the last output point
+  for (size_t i = 1; i < points.size(); ++i) {
+    const Eigen::Vector2d a = points[i - 1], d = points[i] - a;
+    const double len = d.norm();
+    double s = step_m - carried;
+    while (s <= len) {
+      out.push_back(a + d * (s / len));
+      s += step_m;
+    }
+    carried = len - (s - step_m);
+  }
+  if ((out.back() - points.back()).norm() > 1e-9) {
+    if ((out.back() - points.back()).norm() < 0.5 * step_m && out.size() > 1) out.pop_back();
+    out.push_back(points.back());
+  }
+  return out;
+}
+
+Waypoints ToWaypoints(const PlannedPath& path, double spacing_m) {
+  Waypoints w;
+  w.points_m = Resample(path.points_m, spacing_m);
+  w.start_yaw_rad = path.start_yaw_rad;
+  return w;
+}
+
+}  // namespace navfeat::sim::plan

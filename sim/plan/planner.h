@@ -1,0 +1,58 @@
+// Trajectories for recorded runs: the automatic routes over the corridor graph
+// (route.h) and paths through hand-given waypoints (waypoints.h, joined by A* with a
+// wall-distance penalty, astar.h), all checked against the free space of a robot with
+// the given footprint radius (free_space.h).
+//
+// Paths are dense polylines in world metres in the map frame (sim/map/grid.h).
+#ifndef NAVFEAT_SIM_PLAN_PLANNER_H_
+#define NAVFEAT_SIM_PLAN_PLANNER_H_
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sim/map/grid.h"
+#include "sim/plan/waypoints.h"
+
+namespace navfeat::sim::plan {
+
+struct PlanOptions {
+  double footprint_radius_m = 0.45;  // clearance the robot's centre keeps from walls
+  double min_spur_m = 0.5;           // see GraphOptions
+  double wall_penalty = 4.0;         // see AStarOptions
+  double comfort_clearance_m = 1.0;
+};
+
+enum class RouteKind { kEveryEdgeTwice, kCoverage };
+
+struct PlannedPath {
+  std::vector<Eigen::Vector2d> points_m;  // start first; consecutive points distinct
+  double start_yaw_rad = 0.0;
+  double length_m = 0.0;
+  // Automatic routes: the graph and how much of it the route drives.
+  int graph_nodes = 0;
+  int graph_edges = 0;
+  int route_edges = 0;  // edges in the route's component
+  int route_steps = 0;  // edge traversals
+};
+
+// A route over the corridor graph of `grid`, from DefaultStartNode(). Throws
+// common::Error (naming `source`) for a map without free space or corridors.
+PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const PlanOptions& options,
+                      const std::string& source);
+
+// A* paths between consecutive waypoints. Throws common::FileError naming `source` and
+// the waypoint (index and coordinates) that lies outside the map, in a wall or unknown
+// space, too close to a wall for the footprint, or cannot be reached from the previous one.
+PlannedPath PlanThroughWaypoints(const map::OccupancyGrid& grid, const Waypoints& waypoints,
+                                 const PlanOptions& options, const std::string& source);
+
+// Points every `step_m` along the polyline (its first and last points kept).
+std::vector<Eigen::Vector2d> Resample(const std::vector<Eigen::Vector2d>& points, double step_m);
+
+// A waypoint file that reproduces `path` (points every `spacing_m`).
+Waypoints ToWaypoints(const PlannedPath& path, double spacing_m);
+
+}  // namespace navfeat::sim::plan
+
+#endif  // NAVFEAT_SIM_PLAN_PLANNER_H_

@@ -1,0 +1,103 @@
+#include "sim/plan/planner.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/common/error.h"
+#include "sim/plan/free_space.h"
+#include "sim/plan/test_util.h"
+
+namespace navfeat::sim::plan {
+namespace {
+
+// Two rooms side by side, 1 m cells; only the left one (x in 1..4) reachable from (1.5, 1.5).
+map::OccupancyGrid TwoRooms() {
+  return AsciiGrid({"##########", "#....#...#", "#....#...#", "#....#...#", "##########"});
+}
+
+std::string ErrorOf(const map::OccupancyGrid& grid, const Waypoints& w, double radius_m = 0.5) {
+  PlanOptions options;
+  options.footprint_radius_m = radius_m;
+  try {
+    PlanThroughWaypoints(grid, w, options, "w.yaml");
+  } catch (const common::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlannerTest, PathThroughWaypointsStaysInFreeSpace) {
+  const auto grid = TwoRooms();
+  Waypoints w;
+  w.points_m = {{1.5, 1.5}, {4.5, 3.5}, {1.5, 3.5}};
+  PlanOptions options;
+  options.footprint_radius_m = 0.5;
+  const PlannedPath p = PlanThroughWaypoints(grid, w, options, "w.yaml");
+  EXPECT_EQ(p.points_m.front(), w.points_m[0]);
+  EXPECT_EQ(p.points_m.back(), w.points_m[2]);
+  for (const auto& q : p.points_m) {
+    const auto c = grid.WorldToCell(q);
+    EXPECT_TRUE(grid.IsFree(c.x(), c.y())) << q.transpose();
+  }
+  EXPECT_GE(p.length_m, (w.points_m[1] - w.points_m[0]).norm() + 3.0);
+  EXPECT_NEAR(p.start_yaw_rad, std::atan2(1.0, 1.0), 1e-12);  // first A* step is diagonal
+}
+
+TEST(PlannerTest, BadWaypointsNameTheWaypoint) {
+  const auto grid = TwoRooms();
+  Waypoints w;
+  w.points_m = {{1.5, 1.5}, {5.5, 2.5}};
+  EXPECT_EQ(ErrorOf(grid, w),
+            "w.yaml: waypoints[1] (5.5, 2.5): inside a wall (cell (5, 2) is occupied)");
+  w.points_m = {{1.5, 1.5}, {12.0, 2.5}};
+  EXPECT_EQ(ErrorOf(grid, w),
+            "w.yaml: waypoints[1] (12, 2.5): outside the map (cell (12, 2) of a 10 x 5 grid)");
+  w.points_m = {{1.5, 1.5}, {7.5, 2.5}};
+  EXPECT_EQ(ErrorOf(grid, w),
+            "w.yaml: waypoints[1] (7.5, 2.5): unreachable from waypoints[0] (1.5, 1.5): no "
+            "collision-free path for a footprint radius of 0.5 m");
+  w.points_m = {{1.5, 1.5}};
+  EXPECT_EQ(ErrorOf(grid, w, 0.6),
+            "w.yaml: waypoints[0] (1.5, 1.5): too close to a wall: 0.5 m of clearance, the "
+            "footprint needs 0.6 m");
+}
+
+TEST(PlannerTest, MapWithoutFreeSpaceIsAnError) {
+  Waypoints w;
+  w.points_m = {{1.5, 1.5}};
+  EXPECT_EQ(ErrorOf(AsciiGrid({"###", "#?#", "###"}), w),
+            "w.yaml: map has no free space: no cell is free (0..free_thresh)");
+  EXPECT_THROW(PlanRoute(AsciiGrid({"###", "###"}), RouteKind::kCoverage, {}, "m.yaml"),
+               common::Error);
+}
+
+TEST(PlannerTest, EveryEdgeRouteOnAPlusDrivesEachArmTwice) {
+  const auto grid = PlusGrid(61, 11, 0.1);
+  PlanOptions options;
+  options.footprint_radius_m = 0.2;
+  const PlannedPath every = PlanRoute(grid, RouteKind::kEveryEdgeTwice, options, "plus");
+  const PlannedPath cover = PlanRoute(grid, RouteKind::kCoverage, options, "plus");
+  EXPECT_EQ(every.graph_edges, 4);
+  EXPECT_EQ(every.route_edges, 4);
+  EXPECT_EQ(every.route_steps, 8);
+  EXPECT_EQ(cover.route_steps, 6);  // two arms repeated to pair up four dead ends
+  EXPECT_EQ(every.points_m.front(), every.points_m.back());  // a closed tour
+  const CellMask free = Traversable(grid, 0.2);
+  for (const auto& q : every.points_m) {
+    const auto c = grid.WorldToCell(q);
+    EXPECT_TRUE(free.at(c.x(), c.y())) << q.transpose();
+  }
+}
+
+TEST(PlannerTest, ResampleSpacesPointsEvenly) {
+  const auto r = Resample({{0, 0}, {1, 0}, {1, 1.2}}, 0.5);
+  // Samples at 0, 0.5, 1, 1.5 m; the one at 2 m is 0.2 m (< half a step) from the end,
+  // which replaces it.
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_TRUE(r[1].isApprox(Eigen::Vector2d(0.5, 0)));
+  EXPECT_TRUE(r[2].isApprox(Eigen::Vector2d(1.0, 0)));
+  EXPECT_TRUE(r[3].isApprox(Eigen::Vector2d(1.0, 0.5)));
+  EXPECT_EQ(r[4], Eigen::Vector2d(1.0, 1.2));
+}
+
+}  // namespace
+}  // namespace navfeat::sim::plan
