@@ -1,0 +1,390 @@
+#include "train/conv.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "train/conv_kernels.h"
+
+namespace navfeat::train::conv {
+namespace {
+
+namespace ck = conv_kernels;
+
+// Where the padded, phase-split input Q lives and how it is strided.
+struct Layout {
+  int s, np, qh, qw;
+  int64_t plane, cstride, sstride;
+  bool direct;  // stride 1 and no padding: Q is the input itself
+};
+
+Layout MakeLayout(const ConvGeom& g) {
+  Layout l;
+  l.s = g.stride;
+  l.np = std::min(g.stride, g.k);
+  l.direct = g.stride == 1 && g.pad == 0;
+  if (l.direct) {
+    l.qh = g.h;
+    l.qw = g.w;
+  } else {
+    l.qh = (g.h + 2 * g.pad + l.s - 1) / l.s;
+    l.qw = (g.w + 2 * g.pad + l.s - 1) / l.s;
+  }
+  l.plane = int64_t{l.qh} * l.qw;
+  l.cstride = l.np * l.np * l.plane;
+  l.sstride = g.cin * l.cstride;
+  return l;
+}
+
+int TapOffset(const Layout& l, int ky, int kx) {
+  return static_cast<int>(((ky % l.s) * l.np + kx % l.s) * l.plane + (ky / l.s) * l.qw + kx / l.s);
+}
+
+// Q[n][ci][py][px][u][v] = Xpad[n][ci][u*s+py][v*s+px]; every element written (reused
+// buffers hold another layer's data).
+const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const float* x,
+                          Scratch& s) {
+  if (l.direct) return x;
+  s.q.Resize({batch, g.cin, 1, static_cast<int>(l.cstride)});
+  float* q = s.q.data();
+  const int h = g.h, w = g.w, p = g.pad, st = l.s;
+#pragma omp parallel for schedule(static)
+  for (int64_t idx = 0; idx < int64_t{batch} * g.cin; ++idx) {
+    const float* src = x + idx * h * w;
+    for (int py = 0; py < l.np; ++py) {
+      for (int px = 0; px < l.np; ++px) {
+        float* dst = q + idx * l.cstride + (py * l.np + px) * l.plane;
+        for (int u = 0; u < l.qh; ++u) {
+          float* row = dst + int64_t{u} * l.qw;
+          const int y = u * st + py - p;
+          if (y < 0 || y >= h) {
+            std::memset(row, 0, sizeof(float) * l.qw);
+            continue;
+          }
+          const float* srow = src + int64_t{y} * w;
+          if (st == 1) {
+            const int lo = std::min(p, l.qw), hi = std::min(l.qw, p + w);
+            std::fill(row, row + lo, 0.0f);
+            std::copy(srow + (lo - p), srow + (lo - p) + std::max(0, hi - lo), row + lo);
+            std::fill(row + std::max(lo, hi), row + l.qw, 0.0f);
+          } else {
+            for (int v = 0; v < l.qw; ++v) {
+              const int xi = v * st + px - p;
+              row[v] = (xi >= 0 && xi < w) ? srow[xi] : 0.0f;
+            }
+          }
+        }
+      }
+    }
+  }
+  return q;
+}
+
+// Splits a rows x cols output plane into kernel blocks: up to three 16-pixel vectors
+// along a row when rows are wide, else up to three whole rows, one per vector.
+void BuildBlocks(int rows, int cols, int64_t out_rstride, int64_t src_rstride,
+                 std::vector<Block>& blocks) {
+  blocks.clear();
+  if (cols > 16) {
+    const int nvec = (cols + 15) / 16;
+    const int nchunks = (nvec + 2) / 3;
+    for (int r = 0; r < rows; ++r) {
+      int start = 0;
+      for (int c = 0; c < nchunks; ++c) {
+        Block b;
+        b.nv = nvec / nchunks + (c < nvec % nchunks ? 1 : 0);
+        const int x0 = start * 16;
+        for (int j = 0; j < 3; ++j) b.lanes[j] = std::clamp(cols - (x0 + 16 * j), 0, 16);
+        b.out_off = r * out_rstride + x0;
+        b.src_off = r * src_rstride + x0;
+        b.out_vstride = 16;
+        b.src_vstride = 16;
+        blocks.push_back(b);
+        start += b.nv;
+      }
+    }
+  } else {
+    for (int r0 = 0; r0 < rows; r0 += 3) {
+      Block b;
+      b.nv = std::min(3, rows - r0);
+      for (int j = 0; j < 3; ++j) b.lanes[j] = cols;
+      b.out_off = r0 * out_rstride;
+      b.src_off = r0 * src_rstride;
+      b.out_vstride = out_rstride;
+      b.src_vstride = src_rstride;
+      blocks.push_back(b);
+    }
+  }
+}
+
+int Ranges(int batch, int nblocks) {
+  const int threads = omp_get_max_threads();
+  return std::clamp((8 * threads + batch - 1) / batch, 1, std::max(1, nblocks));
+}
+
+void SetBlock(const Block& b, ck::BlockArgs& a) {
+  a.src_vstride = b.src_vstride;
+  a.out_vstride = b.out_vstride;
+  a.nv = b.nv;
+  for (int j = 0; j < 3; ++j) a.lanes[j] = b.lanes[j];
+}
+
+}  // namespace
+
+void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& /*s*/) {
+  const int taps = g.k * g.k, ncob = (g.cout + 7) / 8;
+  packed->Resize({ncob, g.cin, taps, 8});
+  float* p = packed->data();
+  for (int cob = 0; cob < ncob; ++cob)
+    for (int ci = 0; ci < g.cin; ++ci)
+      for (int t = 0; t < taps; ++t)
+        for (int m = 0; m < 8; ++m) {
+          const int co = cob * 8 + m;
+          *p++ = co < g.cout ? w[(int64_t{co} * g.cin + ci) * taps + t] : 0.0f;
+        }
+}
+
+void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
+             float* y, Scratch& s) {
+  PackForward(g, w, &s.packed, s);
+  ForwardPacked(g, batch, x, s.packed.data(), e, y, s);
+}
+
+void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,
+                   const Epilogue& e, float* y, Scratch& s) {
+  const Layout l = MakeLayout(g);
+  const float* q = PrepareInput(g, l, batch, x, s);
+  const int taps = g.k * g.k, ncob = (g.cout + 7) / 8, ho = g.ho(), wo = g.wo();
+  s.taps.resize(taps);
+  for (int ky = 0; ky < g.k; ++ky)
+    for (int kx = 0; kx < g.k; ++kx) s.taps[ky * g.k + kx] = TapOffset(l, ky, kx);
+  BuildBlocks(ho, wo, wo, l.qw, s.blocks);
+  const int nblocks = static_cast<int>(s.blocks.size());
+  const int nranges = Ranges(batch, nblocks);
+  const int64_t oplane = int64_t{ho} * wo;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int item = 0; item < batch * nranges; ++item) {
+    const int n = item / nranges, r = item % nranges;
+    const int b0 = nblocks * r / nranges, b1 = nblocks * (r + 1) / nranges;
+    ck::BlockArgs a;
+    a.src_cstride = l.cstride;
+    a.tap_off = s.taps.data();
+    a.cin = g.cin;
+    a.ntaps = taps;
+    a.out_cstride = oplane;
+    a.relu = e.relu;
+    for (int bi = b0; bi < b1; ++bi) {
+      const Block& b = s.blocks[bi];
+      SetBlock(b, a);
+      a.src = q + n * l.sstride + b.src_off;
+      for (int cob = 0; cob < ncob; ++cob) {
+        const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
+        a.w = packed + int64_t{cob} * g.cin * taps * 8;
+        a.out = y + off;
+        a.mr = std::min(8, g.cout - cob * 8);
+        a.bias = e.bias ? e.bias + cob * 8 : nullptr;
+        a.resid = e.residual ? e.residual + off : nullptr;
+        ck::ForwardBlock(a);
+      }
+    }
+  }
+}
+
+void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w, float* dx,
+                  bool accumulate, Scratch& s) {
+  Layout l = MakeLayout(g);
+  if (l.direct) {  // the gradient is computed in the padded-phase layout all the same
+    l.qh = g.h;
+    l.qw = g.w;
+  }
+  const int ho = g.ho(), wo = g.wo(), st = l.s, np = l.np, k = g.k;
+  const int A = (k - 1) / st;
+  const int dh = l.qh + A, dwid = l.qw + A;
+  const int64_t dplane = int64_t{dh} * dwid;
+  // D = dy padded by A rows / columns on the top / left, zero up to dh x dwid.
+  s.d.Resize({batch, g.cout, dh, dwid});
+  float* d = s.d.data();
+#pragma omp parallel for schedule(static)
+  for (int64_t idx = 0; idx < int64_t{batch} * g.cout; ++idx) {
+    const float* src = dy + idx * ho * wo;
+    float* dst = d + idx * dplane;
+    for (int r = 0; r < dh; ++r) {
+      float* row = dst + int64_t{r} * dwid;
+      const int yr = r - A;
+      if (yr < 0 || yr >= ho) {
+        std::memset(row, 0, sizeof(float) * dwid);
+        continue;
+      }
+      const int lo = std::min(A, dwid), hi = std::min(dwid, A + wo);
+      const float* srow = src + int64_t{yr} * wo + (lo - A);
+      std::fill(row, row + lo, 0.0f);
+      std::copy(srow, srow + std::max(0, hi - lo), row + lo);
+      std::fill(row + std::max(lo, hi), row + dwid, 0.0f);
+    }
+  }
+  // Per phase: its taps (offsets into D) and the transposed weights of those taps.
+  const int nph = np * np, ncib = (g.cin + 7) / 8;
+  int toff[4 * 4 + 1], tcount[16];
+  int64_t woff[16];
+  s.taps.clear();
+  int64_t wtotal = 0;
+  for (int ph = 0; ph < nph; ++ph) {
+    const int py = ph / np, px = ph % np;
+    toff[ph] = static_cast<int>(s.taps.size());
+    for (int ky = py; ky < k; ky += st)
+      for (int kx = px; kx < k; kx += st)
+        s.taps.push_back((A - (ky - py) / st) * dwid + (A - (kx - px) / st));
+    tcount[ph] = static_cast<int>(s.taps.size()) - toff[ph];
+    woff[ph] = wtotal;
+    wtotal += int64_t{ncib} * g.cout * tcount[ph] * 8;
+  }
+  s.packed.Resize({1, 1, 1, static_cast<int>(wtotal)});
+  for (int ph = 0; ph < nph; ++ph) {
+    const int py = ph / np, px = ph % np;
+    float* p = s.packed.data() + woff[ph];
+    for (int cib = 0; cib < ncib; ++cib)
+      for (int co = 0; co < g.cout; ++co)
+        for (int ky = py; ky < k; ky += st)
+          for (int kx = px; kx < k; kx += st)
+            for (int m = 0; m < 8; ++m) {
+              const int ci = cib * 8 + m;
+              *p++ = ci < g.cin ? w[((int64_t{co} * g.cin + ci) * k + ky) * k + kx] : 0.0f;
+            }
+  }
+  // dP[n][ci][phase][u][v], laid out like Q.
+  const int64_t cstride = nph * l.plane, sstride = g.cin * cstride;
+  s.dp.Resize({batch, g.cin, 1, static_cast<int>(cstride)});
+  float* dp = s.dp.data();
+  BuildBlocks(l.qh, l.qw, l.qw, dwid, s.blocks);
+  const int nblocks = static_cast<int>(s.blocks.size());
+  const int nranges = Ranges(batch * nph, nblocks);
+  const float* packed = s.packed.data();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int item = 0; item < batch * nph * nranges; ++item) {
+    const int n = item / (nph * nranges), ph = item / nranges % nph, r = item % nranges;
+    const int b0 = nblocks * r / nranges, b1 = nblocks * (r + 1) / nranges;
+    ck::BlockArgs a;
+    a.src_cstride = dplane;
+    a.tap_off = s.taps.data() + toff[ph];
+    a.cin = g.cout;
+    a.ntaps = tcount[ph];
+    a.out_cstride = cstride;
+    for (int bi = b0; bi < b1; ++bi) {
+      const Block& b = s.blocks[bi];
+      SetBlock(b, a);
+      a.src = d + n * g.cout * dplane + b.src_off;
+      for (int cib = 0; cib < ncib; ++cib) {
+        a.w = packed + woff[ph] + int64_t{cib} * g.cout * tcount[ph] * 8;
+        a.out = dp + n * sstride + cib * 8 * cstride + ph * l.plane + b.out_off;
+        a.mr = std::min(8, g.cin - cib * 8);
+        ck::ForwardBlock(a);
+      }
+    }
+  }
+  // Scatter the phases back to the unpadded input gradient.
+  const int h = g.h, wi = g.w, p = g.pad;
+#pragma omp parallel for schedule(static)
+  for (int64_t idx = 0; idx < int64_t{batch} * g.cin; ++idx) {
+    const float* src = dp + idx * cstride;
+    float* dst = dx + idx * h * wi;
+    for (int y = 0; y < h; ++y) {
+      const int yy = y + p, py = yy % st;
+      for (int x = 0; x < wi; ++x) {
+        const int xx = x + p, px = xx % st;
+        const float v = (py < np && px < np)
+                            ? src[(py * np + px) * l.plane + int64_t{yy / st} * l.qw + xx / st]
+                            : 0.0f;
+        float& o = dst[int64_t{y} * wi + x];
+        o = accumulate ? o + v : v;
+      }
+    }
+  }
+}
+
+void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* dy, float* dw,
+                     float* db, Scratch& s) {
+  const Layout l = MakeLayout(g);
+  const float* q = PrepareInput(g, l, batch, x, s);
+  const int taps = g.k * g.k, ho = g.ho(), wo = g.wo();
+  s.taps.resize(taps);
+  for (int ky = 0; ky < g.k; ++ky)
+    for (int kx = 0; kx < g.k; ++kx) s.taps[ky * g.k + kx] = TapOffset(l, ky, kx);
+  const int K = g.cin * taps;
+  // A fixed split of the batch (not of the threads) keeps the sums' order fixed.
+  const int groups = std::min(batch, 8);
+  s.partial.Resize({groups, g.cout, 1, K});
+  s.partial.SetZero();
+  float* part = s.partial.data();
+  const int ncob = (g.cout + 7) / 8, npb = (K + 2) / 3;
+  constexpr int kBand = 32;
+  const int64_t oplane = int64_t{ho} * wo;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int item = 0; item < groups * ncob; ++item) {
+    const int gi = item / ncob, cob = item % ncob, co0 = cob * 8;
+    const int mr = std::min(8, g.cout - co0);
+    const int n0 = batch * gi / groups, n1 = batch * (gi + 1) / groups;
+    ck::WeightsArgs a;
+    a.mr = mr;
+    a.wo = wo;
+    a.dy_rstride = wo;
+    a.src_rstride = l.qw;
+    a.out_ld = K;
+    for (int n = n0; n < n1; ++n) {
+      for (int y0 = 0; y0 < ho; y0 += kBand) {
+        a.rows = std::min(kBand, ho - y0);
+        for (int m = 0; m < mr; ++m)
+          a.dy[m] = dy + (int64_t{n} * g.cout + co0 + m) * oplane + int64_t{y0} * wo;
+        for (int pb = 0; pb < npb; ++pb) {
+          const int p0 = pb * 3;
+          a.nt = std::min(3, K - p0);
+          for (int t = 0; t < a.nt; ++t) {
+            const int pair = p0 + t, ci = pair / taps, tap = pair % taps;
+            a.src[t] = q + n * l.sstride + ci * l.cstride + s.taps[tap] + int64_t{y0} * l.qw;
+          }
+          a.out = part + (int64_t{gi} * g.cout + co0) * K + p0;
+          ck::WeightsBlock(a);
+        }
+      }
+    }
+  }
+  const int64_t total = int64_t{g.cout} * K;
+#pragma omp parallel for schedule(static)
+  for (int64_t i = 0; i < total; ++i) {
+    float sum = 0.0f;
+    for (int gi = 0; gi < groups; ++gi) sum += part[gi * total + i];
+    dw[i] += sum;
+  }
+  if (db != nullptr) {
+    for (int co = 0; co < g.cout; ++co) {
+      double sum = 0.0;
+      for (int n = 0; n < batch; ++n) {
+        const float* p = dy + (int64_t{n} * g.cout + co) * oplane;
+        for (int64_t i = 0; i < oplane; ++i) sum += p[i];
+      }
+      db[co] += static_cast<float>(sum);
+    }
+  }
+}
+
+void ForwardReference(const ConvGeom& g, int batch, const float* x, const float* w,
+                      const float* bias, float* y) {
+  const int ho = g.ho(), wo = g.wo();
+  for (int n = 0; n < batch; ++n)
+    for (int co = 0; co < g.cout; ++co)
+      for (int oy = 0; oy < ho; ++oy)
+        for (int ox = 0; ox < wo; ++ox) {
+          double acc = bias ? bias[co] : 0.0;
+          for (int ci = 0; ci < g.cin; ++ci)
+            for (int ky = 0; ky < g.k; ++ky)
+              for (int kx = 0; kx < g.k; ++kx) {
+                const int iy = oy * g.stride + ky - g.pad, ix = ox * g.stride + kx - g.pad;
+                if (iy < 0 || iy >= g.h || ix < 0 || ix >= g.w) continue;
+                acc += double{w[((int64_t{co} * g.cin + ci) * g.k + ky) * g.k + kx]} *
+                       x[((int64_t{n} * g.cin + ci) * g.h + iy) * g.w + ix];
+              }
+          y[((int64_t{n} * g.cout + co) * ho + oy) * wo + ox] = static_cast<float>(acc);
+        }
+}
+
+}  // namespace navfeat::train::conv

@@ -1,0 +1,76 @@
+// 2D convolution (cross-correlation, as torch.nn.functional.conv2d) on NCHW float32
+// tensors: forward, gradient with respect to the input, gradient with respect to the
+// weights — all three through the direct "tap" kernels of train/conv_kernels.h.
+//
+// Method. The input is zero padded and split into its stride phases once per call
+// (Q[ci][py][px][u][v] = Xpad[ci][u*s+py][v*s+px]), so every kernel tap (ky, kx) of
+// every output row is a contiguous run of Q and the kernel needs no im2col matrix.
+// The input gradient of a strided convolution is computed phase by phase (each phase
+// of the padded input gradient is a stride-1 correlation of the padded output gradient
+// with the taps of that phase), then scattered back. The weight gradient is a set of
+// dot products over pixels, summed over a fixed split of the batch into groups whose
+// partial sums are added in group order: results do not depend on the thread count.
+//
+// Weights are [cout][cin][k][k]; x is [batch][cin][h][w]; y is [batch][cout][ho][wo].
+#ifndef NAVFEAT_TRAIN_CONV_H_
+#define NAVFEAT_TRAIN_CONV_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "train/tensor.h"
+
+namespace navfeat::train::conv {
+
+struct ConvGeom {
+  int cin = 1, cout = 1, k = 3, stride = 1, pad = 0, h = 1, w = 1;
+  int ho() const { return (h + 2 * pad - k) / stride + 1; }
+  int wo() const { return (w + 2 * pad - k) / stride + 1; }
+  // Multiply-adds of one sample's forward pass.
+  int64_t Macs() const { return int64_t{cout} * cin * k * k * ho() * wo(); }
+};
+
+// What the forward kernel adds after the convolution: per-channel bias, a residual
+// tensor of the output's shape, then ReLU (the folded batch norm of inference).
+struct Epilogue {
+  const float* bias = nullptr;
+  const float* residual = nullptr;
+  bool relu = false;
+};
+
+// A block of output pixels handled by one kernel call (internal, exposed for scratch).
+struct Block {
+  int64_t out_off, src_off, out_vstride, src_vstride;
+  int nv;
+  int lanes[3];
+};
+
+// Buffers reused across calls (and across layers): allocate once per model.
+struct Scratch {
+  Tensor q, d, dp, packed, partial;
+  std::vector<Block> blocks;
+  std::vector<int> taps;
+};
+
+// Weights packed for the forward kernel, for callers that reuse them (inference).
+void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& s);
+
+void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
+             float* y, Scratch& s);
+// As Forward, with weights from PackForward.
+void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,
+                   const Epilogue& e, float* y, Scratch& s);
+// dx (=, or += when accumulate) the gradient with respect to x.
+void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w, float* dx,
+                  bool accumulate, Scratch& s);
+// dw += the weight gradient; db += the bias gradient when db is not null.
+void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* dy, float* dw,
+                     float* db, Scratch& s);
+
+// A plain six-loop convolution, the reference of the tests.
+void ForwardReference(const ConvGeom& g, int batch, const float* x, const float* w,
+                      const float* bias, float* y);
+
+}  // namespace navfeat::train::conv
+
+#endif  // NAVFEAT_TRAIN_CONV_H_

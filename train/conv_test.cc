@@ -1,0 +1,119 @@
+#include "train/conv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/common/random.h"
+#include "train/conv_kernels.h"
+
+namespace navfeat::train::conv {
+namespace {
+
+std::vector<float> Random(int64_t n, uint64_t seed) {
+  sim::common::Rng rng(seed);
+  std::vector<float> v(n + Tensor::kSlackFloats, 0.0f);
+  for (int64_t i = 0; i < n; ++i) v[i] = static_cast<float>(rng.Uniform(-1.0, 1.0));
+  return v;
+}
+
+// Brute-force gradients of L = sum(dy * conv(x, w)).
+void ReferenceGrads(const ConvGeom& g, int batch, const float* x, const float* w, const float* dy,
+                    std::vector<double>& dx, std::vector<double>& dw) {
+  const int ho = g.ho(), wo = g.wo();
+  dx.assign(int64_t{batch} * g.cin * g.h * g.w, 0.0);
+  dw.assign(int64_t{g.cout} * g.cin * g.k * g.k, 0.0);
+  for (int n = 0; n < batch; ++n)
+    for (int co = 0; co < g.cout; ++co)
+      for (int oy = 0; oy < ho; ++oy)
+        for (int ox = 0; ox < wo; ++ox) {
+          const double d = dy[((int64_t{n} * g.cout + co) * ho + oy) * wo + ox];
+          for (int ci = 0; ci < g.cin; ++ci)
+            for (int ky = 0; ky < g.k; ++ky)
+              for (int kx = 0; kx < g.k; ++kx) {
+                const int iy = oy * g.stride + ky - g.pad, ix = ox * g.stride + kx - g.pad;
+                if (iy < 0 || iy >= g.h || ix < 0 || ix >= g.w) continue;
+                const int64_t xi = ((int64_t{n} * g.cin + ci) * g.h + iy) * g.w + ix;
+                const int64_t wi = ((int64_t{co} * g.cin + ci) * g.k + ky) * g.k + kx;
+                dx[xi] += d * w[wi];
+                dw[wi] += d * x[xi];
+              }
+        }
+}
+
+struct Case {
+  int cin, cout, k, stride, pad, h, w, batch;
+};
+
+class ConvTest : public ::testing::TestWithParam<std::tuple<Case, bool>> {};
+
+TEST_P(ConvTest, MatchesBruteForce) {
+  const auto [c, generic] = GetParam();
+  conv_kernels::ForceGeneric(generic);
+  ConvGeom g{c.cin, c.cout, c.k, c.stride, c.pad, c.h, c.w};
+  const int64_t nx = int64_t{c.batch} * c.cin * c.h * c.w;
+  const int64_t ny = int64_t{c.batch} * c.cout * g.ho() * g.wo();
+  const int64_t nw = int64_t{c.cout} * c.cin * c.k * c.k;
+  auto x = Random(nx, 1), w = Random(nw, 2), dy = Random(ny, 3), bias = Random(c.cout, 4),
+       res = Random(ny, 5);
+  Scratch s;
+  std::vector<float> y(ny + 64), yref(ny + 64);
+  Forward(g, c.batch, x.data(), w.data(), Epilogue{}, y.data(), s);
+  ForwardReference(g, c.batch, x.data(), w.data(), nullptr, yref.data());
+  double max_err = 0;
+  for (int64_t i = 0; i < ny; ++i) max_err = std::max(max_err, double{std::fabs(y[i] - yref[i])});
+  EXPECT_LT(max_err, 1e-4) << "forward";
+  // Epilogue: bias, residual, relu.
+  Forward(g, c.batch, x.data(), w.data(), Epilogue{bias.data(), res.data(), true}, y.data(), s);
+  for (int64_t i = 0; i < ny; ++i) {
+    const int co = static_cast<int>(i / (int64_t{g.ho()} * g.wo()) % c.cout);
+    const float want = std::max(0.0f, yref[i] + bias[co] + res[i]);
+    ASSERT_NEAR(y[i], want, 1e-4) << i;
+  }
+  std::vector<double> dxr, dwr;
+  ReferenceGrads(g, c.batch, x.data(), w.data(), dy.data(), dxr, dwr);
+  std::vector<float> dx(nx + 64, 0.5f), dw(nw + 64, 0.25f), db(c.cout, 0.0f);
+  BackwardData(g, c.batch, dy.data(), w.data(), dx.data(), /*accumulate=*/true, s);
+  BackwardWeights(g, c.batch, x.data(), dy.data(), dw.data(), db.data(), s);
+  double ex = 0, ew = 0;
+  for (int64_t i = 0; i < nx; ++i) ex = std::max(ex, std::fabs(dx[i] - 0.5 - dxr[i]));
+  for (int64_t i = 0; i < nw; ++i) ew = std::max(ew, std::fabs(dw[i] - 0.25 - dwr[i]));
+  EXPECT_LT(ex, 1e-4) << "dx";
+  EXPECT_LT(ew, 1e-3) << "dw";
+  for (int co = 0; co < c.cout; ++co) {
+    double sum = 0;
+    for (int n = 0; n < c.batch; ++n)
+      for (int64_t i = 0; i < int64_t{g.ho()} * g.wo(); ++i)
+        sum += dy[(int64_t{n} * c.cout + co) * g.ho() * g.wo() + i];
+    EXPECT_NEAR(db[co], sum, 1e-4);
+  }
+  // Overwrite mode of the input gradient.
+  BackwardData(g, c.batch, dy.data(), w.data(), dx.data(), /*accumulate=*/false, s);
+  for (int64_t i = 0; i < nx; ++i) ASSERT_NEAR(dx[i], dxr[i], 1e-4);
+  conv_kernels::ForceGeneric(false);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, ConvTest,
+    ::testing::Combine(::testing::Values(Case{1, 3, 3, 2, 1, 9, 11, 2},  // first conv, odd size
+                                         Case{3, 9, 3, 1, 1, 7, 37, 2},  // wide rows, 2 cout blocks
+                                         Case{10, 4, 3, 2, 1, 13, 40, 1},
+                                         Case{5, 6, 1, 2, 0, 9, 9, 3},    // 1x1 shortcut
+                                         Case{4, 6, 4, 1, 0, 8, 8, 2},    // final 4x4 valid
+                                         Case{9, 17, 3, 1, 1, 5, 5, 9}),  // > 8 groups
+                       ::testing::Bool()));
+
+// A kernel with a hand-computed result: 1 channel, 3x3 input of ones, 3x3 kernel of ones,
+// pad 1 -> corner 4, edge 6, centre 9.
+TEST(ConvHandMade, OnesKernel) {
+  ConvGeom g{1, 1, 3, 1, 1, 3, 3};
+  std::vector<float> x(9 + 64, 1.0f), w(9 + 64, 1.0f), y(9 + 64, 0.0f);
+  Scratch s;
+  Forward(g, 1, x.data(), w.data(), Epilogue{}, y.data(), s);
+  const float want[9] = {4, 6, 4, 6, 9, 6, 4, 6, 4};
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(y[i], want[i]) << i;
+}
+
+}  // namespace
+}  // namespace navfeat::train::conv
