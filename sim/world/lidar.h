@@ -33,7 +33,7 @@ struct LidarConfig {
   double dropout_prob = 0.0;
   Eigen::Vector3d mount_offset{0.0, 0.0, 0.0};  // x_m, y_m, yaw_rad in the robot frame
 
-  double angle_min_rad() const { return -0.5 * fov_rad; }
+  double angle_min_rad() const { return num_beams > 1 ? -0.5 * fov_rad : 0.0; }
   double angle_increment_rad() const { return num_beams > 1 ? fov_rad / (num_beams - 1) : 0.0; }
   // Throws common::Error naming the bad field (beams < 1, fov outside (0, 2π], ...).
   void Validate() const;
