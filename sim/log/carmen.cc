@@ -1,27 +1,434 @@
 #include "sim/log/carmen.h"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
 
 namespace navfeat::sim::log {
+namespace {
+
+using common::FileError;
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kDefaultMaxRange = 81.91;
+
+std::vector<std::string_view> Tokenize(std::string_view line) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+std::optional<double> ToDouble(std::string_view s) {
+  double v = 0.0;
+  const char* end = s.data() + s.size();
+  const char* b = s.data();
+  if (b != end && *b == '+') ++b;
+  const auto [p, ec] = std::from_chars(b, end, v);
+  if (ec != std::errc() || p != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// Walks the tokens of one line, throwing "<file>: line <n>: ..." on anything wrong.
+class Fields {
+ public:
+  Fields(std::vector<std::string_view> tokens, const std::string& file, int line, bool last)
+      : t_(std::move(tokens)), file_(file), line_(line), last_(last) {}
+
+  size_t size() const { return t_.size(); }
+  size_t left() const { return t_.size() - i_; }
+  std::string_view Word(const char* what) {
+    Need(1, what);
+    return t_[i_++];
+  }
+  double Number(const char* what) {
+    Need(1, what);
+    const auto v = ToDouble(t_[i_]);
+    if (!v) {
+      throw Fail("field " + std::to_string(i_ + 1) + " (" + what + "): expected a number, got '" +
+                 std::string(t_[i_]) + "'");
+    }
+    ++i_;
+    return *v;
+  }
+  int Count(const char* what, size_t max) {
+    const double v = Number(what);
+    if (v < 0 || v != std::floor(v) || v > double(max)) {
+      throw Fail(std::string(what) + ": expected a count that fits the line (at most " +
+                 std::to_string(max) + "), got " + std::string(t_[i_ - 1]));
+    }
+    return static_cast<int>(v);
+  }
+  Eigen::Vector3d Pose(const char* what) {
+    const double x = Number(what), y = Number(what), th = Number(what);
+    return {x, y, th};
+  }
+  Stamp TakeStamp() {
+    Stamp s;
+    s.ipc_timestamp_s = Number("ipc_timestamp");
+    s.host = std::string(Word("host"));
+    s.logger_timestamp_s = Number("logger_timestamp");
+    return s;
+  }
+  void Done() {
+    if (i_ != t_.size()) {
+      throw Fail("expected " + std::to_string(i_) + " fields for " + std::string(t_[0]) + ", got " +
+                 std::to_string(t_.size()));
+    }
+  }
+  common::Error Fail(const std::string& what) const {
+    return FileError(file_, "line " + std::to_string(line_),
+                     last_ ? what + " (truncated last line?)" : what);
+  }
+
+ private:
+  void Need(size_t n, const char* what) {
+    if (left() < n) {
+      throw Fail(std::string(t_[0]) + " ends early: expected " + what + " at field " +
+                 std::to_string(i_ + 1));
+    }
+  }
+  std::vector<std::string_view> t_;
+  size_t i_ = 1;  // after the message name
+  const std::string& file_;
+  int line_;
+  bool last_;
+};
+
+struct LaserParams {
+  std::optional<double> resolution_deg;
+  double max_range_m = kDefaultMaxRange;
+};
+
+double DefaultResolutionDeg(int n) {
+  if (n == 180 || n == 181) return 1.0;
+  if (n == 360 || n == 361 || n == 540 || n == 541) return 0.5;
+  return n > 1 ? 180.0 / (n - 1) : 0.0;
+}
+
+LaserRecord ParseFlaser(Fields& f, std::string_view type, const LaserParams& params) {
+  LaserRecord r;
+  r.type = std::string(type);
+  const int n = f.Count("num_readings", f.left() - 1);
+  r.ranges_m.resize(n);
+  for (double& v : r.ranges_m) v = f.Number("range");
+  r.laser_pose = f.Pose("x y theta");
+  r.odom_pose = f.Pose("odom_x odom_y odom_theta");
+  r.stamp = f.TakeStamp();
+  f.Done();
+  const double res = params.resolution_deg.value_or(DefaultResolutionDeg(n)) * kDeg;
+  r.angle_increment_rad = res;
+  r.angle_min_rad = -(n / 2) * res;
+  r.max_range_m = params.max_range_m;
+  return r;
+}
+
+// RAWLASER1 and ROBOTLASER1 share the header and the range / remission blocks.
+LaserRecord ParseLaser1(Fields& f, std::string_view type) {
+  LaserRecord r;
+  r.type = std::string(type);
+  r.laser_type = static_cast<int>(f.Number("laser_type"));
+  r.angle_min_rad = f.Number("start_angle");
+  const double fov = f.Number("fov");
+  r.angle_increment_rad = f.Number("angular_res");
+  r.max_range_m = f.Number("max_range");
+  r.accuracy_m = f.Number("accuracy");
+  r.remission_mode = static_cast<int>(f.Number("remission_mode"));
+  (void)fov;  // implied by n and the resolution; kept out of the record
+  const int n = f.Count("num_readings", f.left());
+  r.ranges_m.resize(n);
+  for (double& v : r.ranges_m) v = f.Number("range");
+  const int m = f.Count("num_remissions", f.left());
+  r.remissions.resize(m);
+  for (double& v : r.remissions) v = f.Number("remission");
+  if (type == "ROBOTLASER1") {
+    r.laser_pose = f.Pose("laser_pose_x y theta");
+    r.odom_pose = f.Pose("robot_pose_x y theta");
+    r.tv_mps = f.Number("tv");
+    r.rv_radps = f.Number("rv");
+    r.forward_safety_dist_m = f.Number("forward_safety_dist");
+    r.side_safety_dist_m = f.Number("side_safety_dist");
+    r.turn_axis = f.Number("turn_axis");
+  }
+  r.stamp = f.TakeStamp();
+  f.Done();
+  return r;
+}
+
+OdomRecord ParseOdom(Fields& f) {
+  OdomRecord r;
+  r.pose = f.Pose("x y theta");
+  r.tv_mps = f.Number("tv");
+  r.rv_radps = f.Number("rv");
+  r.accel_mps2 = f.Number("accel");
+  r.stamp = f.TakeStamp();
+  f.Done();
+  return r;
+}
+
+// PARAM name value... [ipc_timestamp] host logger_timestamp (old logs omit the first).
+ParamRecord ParseParam(Fields& f, const std::vector<std::string_view>& t) {
+  if (t.size() < 5) throw f.Fail("PARAM: expected name, value, host and logger_timestamp");
+  ParamRecord r;
+  r.name = std::string(t[1]);
+  size_t value_end = t.size() - 2;  // the host's index
+  const auto logger = ToDouble(t.back());
+  if (!logger) throw f.Fail("PARAM: expected a logger_timestamp at the end");
+  r.stamp.logger_timestamp_s = *logger;
+  r.stamp.host = std::string(t[t.size() - 2]);
+  if (value_end - 2 >= 2) {
+    if (const auto ts = ToDouble(t[value_end - 1])) {
+      r.stamp.ipc_timestamp_s = *ts;
+      --value_end;
+    }
+  }
+  for (size_t i = 2; i < value_end; ++i) {
+    if (i > 2) r.value += ' ';
+    r.value += t[i];
+  }
+  return r;
+}
+
+void ApplyParam(const ParamRecord& p, LaserParams& front, LaserParams& rear) {
+  const auto v = ToDouble(p.value.substr(0, p.value.find(' ')));
+  if (!v) return;
+  if (p.name == "laser_front_laser_resolution" || p.name == "laser_frontlaser_resolution") {
+    front.resolution_deg = *v;
+  } else if (p.name == "laser_rear_laser_resolution" || p.name == "laser_rearlaser_resolution") {
+    rear.resolution_deg = *v;
+  } else if (p.name == "robot_front_laser_max") {
+    front.max_range_m = *v;
+  } else if (p.name == "robot_rear_laser_max") {
+    rear.max_range_m = *v;
+  }
+}
+
+// Fixed-point text without locale effects.
+void AppendFixed(std::string& out, double v, int decimals) {
+  char buf[64];
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
+  const auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  if (ec != std::errc()) throw common::Error("carmen: cannot format number");
+  out.append(buf, p);
+}
+
+void AppendStamp(std::string& out, const Stamp& s) {
+  out += ' ';
+  AppendFixed(out, s.ipc_timestamp_s, 6);
+  out += ' ';
+  out += s.host.empty() ? std::string("nohost") : s.host;
+  out += ' ';
+  AppendFixed(out, s.logger_timestamp_s, 6);
+}
+
+void AppendPose(std::string& out, const Eigen::Vector3d& p) {
+  for (int k = 0; k < 3; ++k) {
+    out += ' ';
+    AppendFixed(out, p[k], 6);
+  }
+}
+
+void AppendNumbers(std::string& out, const std::vector<double>& v, int decimals) {
+  out += ' ';
+  out += std::to_string(v.size());
+  for (double x : v) {
+    out += ' ';
+    AppendFixed(out, x, decimals);
+  }
+}
+
+}  // namespace
 
 int CarmenLog::num_skipped() const {
   int n = 0;
   for (const auto& [type, count] : skipped_by_type) n += count;
   return n;
 }
-std::vector<const LaserRecord*> CarmenLog::Lasers(std::string_view) const { return {}; }
-std::vector<const OdomRecord*> CarmenLog::Odoms() const { return {}; }
-CarmenLog ReadCarmenLog(const std::string&) { throw common::Error("not implemented"); }
-CarmenLog ParseCarmenLog(std::string_view, const std::string&) {
-  throw common::Error("not implemented");
+
+std::vector<const LaserRecord*> CarmenLog::Lasers(std::string_view type) const {
+  std::vector<const LaserRecord*> out;
+  for (const Record& r : records) {
+    if (const auto* l = std::get_if<LaserRecord>(&r); l && l->type == type) out.push_back(l);
+  }
+  return out;
 }
-std::string FormatRecord(const Record&) { throw common::Error("not implemented"); }
-CarmenWriter::CarmenWriter() {}
-void CarmenWriter::Comment(std::string_view) {}
-void CarmenWriter::Add(const Record&) {}
-void CarmenWriter::AddFlaser(const std::vector<double>&, double, double, const Eigen::Vector3d&,
-                             double) {}
-void CarmenWriter::AddOdom(const Eigen::Vector3d&, double, double, double) {}
-void CarmenWriter::Write(const std::string&) const {}
+
+std::vector<const OdomRecord*> CarmenLog::Odoms() const {
+  std::vector<const OdomRecord*> out;
+  for (const Record& r : records) {
+    if (const auto* o = std::get_if<OdomRecord>(&r)) out.push_back(o);
+  }
+  return out;
+}
+
+CarmenLog ParseCarmenLog(std::string_view text, const std::string& name) {
+  CarmenLog log;
+  LaserParams front, rear;
+  size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    size_t eol = text.find('\n', pos);
+    const bool last = eol == std::string_view::npos;
+    if (last) eol = text.size();
+    const std::string_view line = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    std::vector<std::string_view> tokens = Tokenize(line);
+    if (tokens.empty()) continue;
+    if (tokens[0][0] == '#') {
+      ++log.num_comments;
+      continue;
+    }
+    const std::string_view type = tokens[0];
+    Fields f(tokens, name, line_no, last);
+    if (type == "FLASER" || type == "RLASER") {
+      log.records.push_back(ParseFlaser(f, type, type == "FLASER" ? front : rear));
+    } else if (type == "ROBOTLASER1" || type == "RAWLASER1") {
+      log.records.push_back(ParseLaser1(f, type));
+    } else if (type == "ODOM") {
+      log.records.push_back(ParseOdom(f));
+    } else if (type == "PARAM") {
+      ParamRecord p = ParseParam(f, tokens);
+      ApplyParam(p, front, rear);
+      log.records.push_back(std::move(p));
+    } else {
+      ++log.skipped_by_type[std::string(type)];
+    }
+  }
+  return log;
+}
+
+CarmenLog ReadCarmenLog(const std::string& path) {
+  return ParseCarmenLog(common::ReadFile(path), path);
+}
+
+std::string FormatRecord(const Record& record) {
+  std::string out;
+  if (const auto* l = std::get_if<LaserRecord>(&record)) {
+    out = l->type;
+    if (l->type == "FLASER" || l->type == "RLASER") {
+      AppendNumbers(out, l->ranges_m, 3);
+      AppendPose(out, l->laser_pose);
+      AppendPose(out, l->odom_pose);
+    } else if (l->type == "ROBOTLASER1" || l->type == "RAWLASER1") {
+      out += ' ' + std::to_string(l->laser_type);
+      const int n = static_cast<int>(l->ranges_m.size());
+      for (double v : {l->angle_min_rad, std::max(0, n - 1) * l->angle_increment_rad,
+                       l->angle_increment_rad, l->max_range_m, l->accuracy_m}) {
+        out += ' ';
+        AppendFixed(out, v, 6);
+      }
+      out += ' ' + std::to_string(l->remission_mode);
+      AppendNumbers(out, l->ranges_m, 3);
+      AppendNumbers(out, l->remissions, 3);
+      if (l->type == "ROBOTLASER1") {
+        AppendPose(out, l->laser_pose);
+        AppendPose(out, l->odom_pose);
+        for (double v : {l->tv_mps, l->rv_radps, l->forward_safety_dist_m, l->side_safety_dist_m,
+                         l->turn_axis}) {
+          out += ' ';
+          AppendFixed(out, v, 6);
+        }
+      }
+    } else {
+      throw common::Error("carmen: cannot write laser message type '" + l->type + "'");
+    }
+    AppendStamp(out, l->stamp);
+  } else if (const auto* o = std::get_if<OdomRecord>(&record)) {
+    out = "ODOM";
+    AppendPose(out, o->pose);
+    for (double v : {o->tv_mps, o->rv_radps, o->accel_mps2}) {
+      out += ' ';
+      AppendFixed(out, v, 6);
+    }
+    AppendStamp(out, o->stamp);
+  } else {
+    const auto& p = std::get<ParamRecord>(record);
+    if (p.name.empty() || p.value.empty() || p.name.find_first_of(" \t\n") != std::string::npos ||
+        p.value.find('\n') != std::string::npos) {
+      throw common::Error("carmen: PARAM '" + p.name + "': name and value must be non-empty, " +
+                          "one line, the name one word");
+    }
+    out = "PARAM " + p.name + " " + p.value;
+    AppendStamp(out, p.stamp);
+  }
+  return out;
+}
+
+CarmenWriter::CarmenWriter() {
+  text_ =
+      "# CARMEN log written by navfeat\n"
+      "# message formats defined: PARAM ODOM FLASER\n"
+      "# FLASER num_readings [range_readings] x y theta odom_x odom_y odom_theta "
+      "ipc_timestamp ipc_hostname logger_timestamp\n"
+      "# ODOM x y theta tv rv accel ipc_timestamp ipc_hostname logger_timestamp\n";
+}
+
+void CarmenWriter::Comment(std::string_view text) {
+  size_t pos = 0;
+  while (pos <= text.size()) {  // one '#' line per line of text
+    const size_t eol = std::min(text.find('\n', pos), text.size());
+    text_ += "# ";
+    text_ += text.substr(pos, eol - pos);
+    text_ += '\n';
+    pos = eol + 1;
+  }
+}
+
+void CarmenWriter::Add(const Record& record) {
+  text_ += FormatRecord(record);
+  text_ += '\n';
+}
+
+void CarmenWriter::AddFlaser(const std::vector<double>& ranges_m, double angle_min_rad,
+                             double angle_increment_rad, double max_range_m,
+                             const Eigen::Vector3d& odom_pose, double time_s) {
+  const int n = static_cast<int>(ranges_m.size());
+  if (std::abs(angle_min_rad + (n / 2) * angle_increment_rad) > 1e-9) {
+    throw common::Error("carmen: FLASER needs a fan with angle_min = -floor(n/2) * increment");
+  }
+  Stamp stamp{time_s, "navfeat", time_s};
+  if (!wrote_laser_params_) {
+    char res[64];
+    const auto [p, ec] = std::to_chars(res, res + sizeof res, angle_increment_rad / kDeg);
+    (void)ec;
+    Add(ParamRecord{"laser_front_laser_resolution", std::string(res, p), stamp});
+    std::string max;
+    AppendFixed(max, max_range_m, 3);
+    Add(ParamRecord{"robot_front_laser_max", max, stamp});
+    wrote_laser_params_ = true;
+  }
+  LaserRecord l;
+  l.type = "FLASER";
+  l.ranges_m = ranges_m;
+  l.laser_pose = odom_pose;  // GMapping takes this triple as the pose...
+  l.odom_pose = odom_pose;   // ...and this one as the odometry: both the noisy odometry
+  l.stamp = stamp;
+  Add(l);
+}
+
+void CarmenWriter::AddOdom(const Eigen::Vector3d& odom_pose, double tv_mps, double rv_radps,
+                           double time_s) {
+  OdomRecord o;
+  o.pose = odom_pose;
+  o.tv_mps = tv_mps;
+  o.rv_radps = rv_radps;
+  o.stamp = Stamp{time_s, "navfeat", time_s};
+  Add(o);
+}
+
+void CarmenWriter::Write(const std::string& path) const {
+  common::WriteFileAtomically(path, text_);
+}
 
 }  // namespace navfeat::sim::log

@@ -9,14 +9,17 @@
 //     tv rv forward_safety_dist side_safty_dist turn_axis ipc_timestamp host logger_timestamp
 //   RAWLASER1 laser_type start_angle fov angular_res max_range accuracy remission_mode
 //     n r_1..r_n m rem_1..rem_m ipc_timestamp host logger_timestamp
-//   PARAM name value... ipc_timestamp host logger_timestamp
+//   PARAM name value... [ipc_timestamp] host logger_timestamp
 // Any other message type (NEFF, SYNC, TRUEPOS, ...) is skipped and counted.
 //
 // Units: metres, radians, seconds. Poses are (x_m, y_m, theta_rad) in the log's world
-// frame. FLASER / RLASER carry no angles: their beams span 180° from -90° (increment
-// π/(n-1) for odd n, π/n for even n: 181/361 beams end on +90°, 180/360 beams stop one
-// step short), unless PARAM laser_front_laser_fov / laser_front_laser_resolution (degrees)
-// came earlier in the log; navfeat's writer emits those PARAMs for its 270° scans.
+// frame. FLASER / RLASER carry no angles: beam i is at (i - floor(n/2)) * resolution
+// (odd n: symmetric, 361 beams = -90°..+90°; even n: from -90°, as the Radish logs and
+// GMapping's reader have it). The resolution is the last PARAM
+// laser_front_laser_resolution (rear: laser_rear_laser_resolution; degrees) read before
+// the line, else GMapping's table (180/181 beams: 1°, 360/361 and 540/541: 0.5°), else
+// 180°/(n-1). The max range is PARAM robot_front_laser_max / robot_rear_laser_max, else
+// 81.91 m. navfeat's writer emits those PARAMs before its first FLASER.
 #ifndef NAVFEAT_SIM_LOG_CARMEN_H_
 #define NAVFEAT_SIM_LOG_CARMEN_H_
 
@@ -41,7 +44,7 @@ struct LaserRecord {
   std::string type = "FLASER";
   double angle_min_rad = -M_PI / 2;  // beam i at angle_min_rad + i * angle_increment_rad
   double angle_increment_rad = M_PI / 360;
-  double max_range_m = 81.91;  // ROBOTLASER1/RAWLASER1: from the line; FLASER: not stored
+  double max_range_m = 81.91;  // ROBOTLASER1/RAWLASER1: from the line; FLASER: see top
   std::vector<double> ranges_m;
   std::vector<double> remissions;       // ROBOTLASER1 / RAWLASER1 only
   Eigen::Vector3d laser_pose{0, 0, 0};  // FLASER's x y theta; ROBOTLASER1's laser pose
@@ -86,9 +89,8 @@ CarmenLog ReadCarmenLog(const std::string& path);
 // The same on text in memory; `name` stands in for the file name in errors.
 CarmenLog ParseCarmenLog(std::string_view text, const std::string& name);
 
-// One line (no trailing newline) in the layouts above; numbers with enough digits to
-// round-trip poses to 1e-6 m / rad and ranges to 1e-4 m... exactly: %.6f poses and
-// times, %.4f ranges. FLASER writes laser_pose then odom_pose.
+// One line (no trailing newline) in the layouts above: ranges with 3 decimals (mm),
+// poses and times with 6. FLASER writes laser_pose then odom_pose.
 std::string FormatRecord(const Record& record);
 
 // Builds a log in memory and writes it atomically (sim/common/atomic_file.h).
@@ -100,8 +102,10 @@ class CarmenWriter {
   // FLASER for a simulated scan: GMapping reads its pose from the first triple and the
   // odometry from the second, so both get the noisy odometry pose. Also emits, once,
   // the PARAMs that tell readers the scan's field of view and resolution.
+  // The fan must be symmetric as FLASER implies (angle_min = -floor(n/2) * increment).
   void AddFlaser(const std::vector<double>& ranges_m, double angle_min_rad,
-                 double angle_increment_rad, const Eigen::Vector3d& odom_pose, double time_s);
+                 double angle_increment_rad, double max_range_m, const Eigen::Vector3d& odom_pose,
+                 double time_s);
   void AddOdom(const Eigen::Vector3d& odom_pose, double tv_mps, double rv_radps, double time_s);
   const std::string& text() const { return text_; }
   void Write(const std::string& path) const;
