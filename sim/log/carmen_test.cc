@@ -163,9 +163,8 @@ TEST(Carmen, WriteReadRoundTrip) {
   EXPECT_EQ(log.Odoms()[0]->rv_radps, -0.1);
   // Formatting what was read gives the same lines back.
   for (const Record& r : log.records) {
-    EXPECT_EQ(
-        FormatRecord(std::get_if<LaserRecord>(&r) ? Record(*std::get_if<LaserRecord>(&r)) : r),
-        FormatRecord(ParseCarmenLog(FormatRecord(r) + "\n", "x").records[0]));
+    const std::string line = FormatRecord(r);
+    EXPECT_EQ(FormatRecord(ParseCarmenLog(line + "\n", "x").records.at(0)), line);
   }
   EXPECT_THAT(w.text(), HasSubstr("PARAM laser_front_laser_resolution 0.5 0.100000 navfeat"));
 }
