@@ -97,6 +97,8 @@ class Tape {
 
   // d(v)/d(every node) for a scalar v; parameter gradients accumulate.
   void Backward(Var v);
+  // Backward from any node with a given upstream gradient (torch's y.backward(dy)).
+  void Backward(Var v, const Tensor& seed);
 
   // For the ops: a new node, node access, and the buffer an op adds an input's
   // gradient into (*accumulate false: the buffer is fresh, overwrite it).
