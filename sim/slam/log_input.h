@@ -1,0 +1,26 @@
+// Turns a CARMEN log (sim/log/carmen.h) into the scans the SLAM eats: every FLASER line
+// (or, in logs without FLASER, ROBOTLASER1 lines) in file order, with time = the ipc
+// timestamp, odometry = the odom pose triple, and the laser offset = the laser pose seen
+// from the odometry pose (zero in the Freiburg logs, where both triples agree).
+#ifndef NAVFEAT_SIM_SLAM_LOG_INPUT_H_
+#define NAVFEAT_SIM_SLAM_LOG_INPUT_H_
+
+#include <string>
+#include <vector>
+
+#include "sim/log/carmen.h"
+#include "sim/slam/slam.h"
+
+namespace navfeat::sim::slam {
+
+struct LogScans {
+  std::vector<Scan> scans;
+  std::string laser_type;   // FLASER or ROBOTLASER1
+  int offset_warnings = 0;  // laser offsets > 1 m, taken as zero
+};
+
+LogScans ScansFromLog(const log::CarmenLog& log);
+
+}  // namespace navfeat::sim::slam
+
+#endif  // NAVFEAT_SIM_SLAM_LOG_INPUT_H_

@@ -1,0 +1,65 @@
+// Scan-to-map matching: a multi-resolution correlative search over a window around the
+// seed pose (exhaustive on the coarsest max-pooled level of the grid's match field, then
+// the best candidates refined level by level), followed by Levenberg–Marquardt on the
+// smoothed field (bilinear, minimising sum (1 - M(T p))^2, as Hector SLAM does).
+// Degeneracy (a featureless corridor lets the match slide along it) is read from the
+// point-to-line Hessian sum(n n^T) of the scan's surface normals: along an eigen-direction
+// with too little curvature the result keeps the seed's value instead of the match's.
+//
+// Poses are the robot (base) pose in the grid's frame; points are in the robot frame.
+#ifndef NAVFEAT_SIM_SLAM_SCAN_MATCHER_H_
+#define NAVFEAT_SIM_SLAM_SCAN_MATCHER_H_
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/slam/log_odds_grid.h"
+#include "sim/slam/pose2.h"
+
+namespace navfeat::sim::slam {
+
+struct MatchOptions {
+  double window_xy_m = 0.3;      // search +- this around the seed, in x and y
+  double window_yaw_rad = 0.15;  // and +- this in heading
+  int start_level = 3;           // coarsest pyramid level searched exhaustively
+  int candidates = 4;            // best coarse candidates refined level by level
+  // The angular step at level k moves a point at this range by one level-k cell.
+  double angle_step_range_m = 10.0;
+  int lm_iterations = 15;
+  // Motion prior of the search: a candidate's mean field score loses
+  // prior_weight * ((dxy / window_xy)^2 + (dyaw / window_yaw)^2). Without it a sparse
+  // keyframe map pulls scans back to where its keyframes were taken (their beams hit the
+  // same cells again). 0 = flat prior (loop closure, where the seed is uncertain).
+  double prior_weight = 0.1;
+  // Mean field value over the points below which a match counts as failed.
+  double min_score = 0.25;
+  // A translation direction is degenerate when its curvature is below this fraction
+  // of the strongest one (straight corridors give about 0.001..0.03; rooms 0.2..1).
+  double degenerate_ratio = 0.05;
+  bool refine = true;  // run LM after the search
+};
+
+struct MatchResult {
+  Pose2 pose;
+  double score = 0.0;                        // mean field value at `pose`, 0..~1
+  double search_score = 0.0;                 // best correlative score (level 0)
+  bool ok = false;                           // score >= min_score
+  bool degenerate = false;                   // the seed was kept along `weak_direction`
+  Eigen::Vector2d weak_direction{0.0, 0.0};  // unit, grid frame
+  double normal_ratio = 0.0;                 // smallest / largest eigenvalue of the normal Hessian
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();  // J^T J at the result (x, y in m)
+};
+
+// Mean field value of the points placed at `pose` on pyramid `level` (0 = bilinear field).
+double ScorePose(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points,
+                 const Pose2& pose, int level);
+
+// sum n n^T over the scan's surface normals (robot frame), from neighbouring points.
+Eigen::Matrix2d NormalHessian(const std::vector<Eigen::Vector2d>& points);
+
+MatchResult MatchScan(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points,
+                      const Pose2& seed, const MatchOptions& options);
+
+}  // namespace navfeat::sim::slam
+
+#endif  // NAVFEAT_SIM_SLAM_SCAN_MATCHER_H_

@@ -1,0 +1,151 @@
+#include "sim/slam/slam.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/common/error.h"
+#include "sim/slam/testing_world.h"
+
+namespace navfeat::sim::slam {
+namespace {
+
+struct RunErrors {
+  double final_m;  // position error at the end of the loop
+  double max_m;    // worst position error along the loop
+  double mean_m;
+  SlamStats stats;
+};
+
+// Drives the loop once with drifting odometry and returns the SLAM's errors (the SLAM
+// frame starts at the first odometry pose = the true start, so they compare directly).
+RunErrors DriveLoop(Options options, double noise_m, uint64_t seed) {
+  const map::OccupancyGrid world = testing::LoopBuilding();
+  const std::vector<Pose2> truth = testing::LoopPath(0.2);
+  common::Rng rng(seed);
+  const std::vector<Pose2> odo = testing::DriftingOdometry(truth, 0.03, 0.01, 0.005, 0.002, &rng);
+  Slam slam(options);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    slam.AddScan(testing::MakeScan(world, truth[i], odo[i], 0.1 * i, 271, 1.5 * M_PI,
+                                   options.match_range_m, noise_m, &rng));
+  }
+  RunErrors e{0, 0, 0, slam.stats()};
+  const std::vector<TrajectoryPoint> traj = slam.Trajectory();
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const double d = (traj[i].pose.translation() - truth[i].translation()).norm();
+    if (getenv("SLAM_DEBUG") && i % 10 == 0)
+      std::printf("%zu truth %.2f %.2f %.3f est %.2f %.2f %.3f odo %.2f %.2f\n", i, truth[i].x_m,
+                  truth[i].y_m, truth[i].yaw_rad, traj[i].pose.x_m, traj[i].pose.y_m,
+                  traj[i].pose.yaw_rad, odo[i].x_m, odo[i].y_m);
+    e.max_m = std::max(e.max_m, d);
+    e.mean_m += d / truth.size();
+  }
+  e.final_m = (traj.back().pose.translation() - truth.back().translation()).norm();
+  return e;
+}
+
+Options ShortRangeOptions() {
+  Options o;
+  // A 6 m range keeps the long sides of the loop featureless for the matcher, so the
+  // front end must lean on the (drifting) odometry there, as in a long real corridor.
+  o.match_range_m = 6.0;
+  o.insert_range_m = 6.0;
+  o.no_return_range_m = 6.0;  // the test sensor reports 6 m for no return
+  o.update_distance_m = 0.5;
+  o.update_angle_rad = 0.3;
+  o.loop_search_radius_m = 6.0;
+  return o;
+}
+
+TEST(SlamTest, LoopStaysNearTruthAndClosureReducesError) {
+  Options with = ShortRangeOptions();
+  Options without = with;
+  without.loop_closure = false;
+  const RunErrors a = DriveLoop(with, 0.01, 7);
+  const RunErrors b = DriveLoop(without, 0.01, 7);
+  std::printf("with closures: final %.3f m, mean %.3f, max %.3f, closures %d, degenerate %d\n",
+              a.final_m, a.mean_m, a.max_m, a.stats.loop_closures, a.stats.degenerate_matches);
+  std::printf("without: final %.3f m, mean %.3f, max %.3f, degenerate %d\n", b.final_m, b.mean_m,
+              b.max_m, b.stats.degenerate_matches);
+  EXPECT_GT(a.stats.loop_closures, 0);
+  EXPECT_EQ(b.stats.loop_closures, 0);
+  EXPECT_LT(a.final_m, 0.10);
+  EXPECT_LT(a.max_m, 1.0);  // the drift before the loop closes (0.74 m at this seed)
+  EXPECT_LT(a.final_m, 0.5 * b.final_m);
+}
+
+TEST(SlamTest, SurvivesBadReadingsAndOdometryJump) {
+  const map::OccupancyGrid world = testing::LoopBuilding();
+  const std::vector<Pose2> truth = testing::LoopPath(0.2);
+  common::Rng rng(3);
+  Options options;
+  Slam slam(options);
+  Pose2 jump;
+  for (size_t i = 0; i < 120; ++i) {
+    Scan s = testing::MakeScan(world, truth[i], jump * truth[i], 0.1 * i, 271, 1.5 * M_PI, 30.0,
+                               0.0, &rng);
+    s.ranges_m[0] = std::nan("");
+    s.ranges_m[1] = INFINITY;
+    s.ranges_m[2] = 0.0;
+    s.ranges_m[3] = -1.0;
+    s.ranges_m[4] = 81.91;                      // no return
+    if (i == 60) jump = Pose2(3.0, -2.0, 1.0);  // the odometry teleports once
+    if (i == 90) std::fill(s.ranges_m.begin(), s.ranges_m.end(), std::nan(""));
+    slam.AddScan(s);
+  }
+  const SlamStats& st = slam.stats();
+  for (const auto& w : slam.warnings()) std::printf("%s\n", w.c_str());
+  EXPECT_EQ(st.odometry_jumps, 1);
+  EXPECT_EQ(st.empty_scans, 1);
+  EXPECT_EQ(st.dropped_readings, 119 * 5 + 271);
+  EXPECT_FALSE(slam.warnings().empty());
+  const Pose2 p = slam.pose();
+  EXPECT_LT((p.translation() - truth[119].translation()).norm(), 0.05);
+  EXPECT_LT(std::abs(NormalizeAngle(p.yaw_rad - truth[119].yaw_rad)), 0.01);
+}
+
+TEST(SlamTest, MapLagsUntilTheMotionThreshold) {
+  const map::OccupancyGrid world = testing::LoopBuilding();
+  const std::vector<Pose2> truth = testing::LoopPath(0.2);
+  common::Rng rng(5);
+  Options options;
+  // 0.9 m: the scans are 0.2 m apart, the estimate may be a few cm short of 1 m.
+  options.update_distance_m = 0.9;
+  Slam slam(options);
+  int updates = 0;
+  for (size_t i = 0; i < 21; ++i) {  // 4 m straight ahead
+    const AddScanResult r = slam.AddScan(
+        testing::MakeScan(world, truth[i], truth[i], 0.1 * i, 271, 1.5 * M_PI, 30.0, 0.0, &rng));
+    updates += r.map_updated;
+    std::printf("%zu truth %.3f %.3f est %.3f %.3f %.4f score %.3f ok %d deg %d\n", i, truth[i].x_m,
+                truth[i].y_m, slam.pose().x_m, slam.pose().y_m, slam.pose().yaw_rad, r.match_score,
+                r.match_ok, r.degenerate);
+  }
+  EXPECT_EQ(updates, 5);  // scans 0, 5, 10, 15, 20
+  EXPECT_EQ(slam.stats().keyframes, 5);
+}
+
+TEST(SlamTest, WorldFromMapUndoesTheOdometryFrame) {
+  Slam slam;
+  Scan s;
+  s.odometry = Pose2(10.0, 5.0, M_PI / 2);
+  s.ranges_m = {1.0};
+  s.angles_rad = {0.0};
+  slam.AddScan(s);
+  const Pose2 w = slam.WorldFromMap(Pose2(1.0, 2.0, 0.0)) * slam.pose();
+  EXPECT_NEAR(w.x_m, 1.0, 1e-12);
+  EXPECT_NEAR(w.y_m, 2.0, 1e-12);
+  EXPECT_NEAR(w.yaw_rad, 0.0, 1e-12);
+}
+
+TEST(SlamTest, RejectsMismatchedScan) {
+  Slam slam;
+  Scan s;
+  s.ranges_m = {1.0, 2.0};
+  s.angles_rad = {0.0};
+  EXPECT_THROW(slam.AddScan(s), common::Error);
+}
+
+}  // namespace
+}  // namespace navfeat::sim::slam

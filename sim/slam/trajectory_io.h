@@ -1,0 +1,49 @@
+// The estimated-trajectory text format written by `navfeat slam` and the Freiburg
+// relations files (Kümmerle et al. 2009) it is scored with.
+//
+// Trajectory ("trajectory.txt"): '#' comment lines, then one scan per line:
+//   time_s x_m y_m yaw_rad keyframe
+// time_s = the scan's ipc timestamp from the log, the pose = robot pose in the SLAM map
+// frame (the frame of map.yaml), keyframe = 1 if the scan was inserted into the map.
+//
+// Relations: one per line "t1 t2 dx dy dz droll dpitch dyaw": the pose of the scan at t2
+// in the frame of the scan at t1 (z, roll, pitch ignored). Error of a relation
+// (Kümmerle et al.): e = true^-1 * estimated; translational |e.xy|, rotational |e.yaw|.
+#ifndef NAVFEAT_SIM_SLAM_TRAJECTORY_IO_H_
+#define NAVFEAT_SIM_SLAM_TRAJECTORY_IO_H_
+
+#include <string>
+#include <vector>
+
+#include "sim/slam/pose2.h"
+#include "sim/slam/slam.h"
+
+namespace navfeat::sim::slam {
+
+std::string FormatTrajectory(const std::vector<TrajectoryPoint>& trajectory);
+void WriteTrajectory(const std::string& path, const std::vector<TrajectoryPoint>& trajectory);
+// Errors name the file and line.
+std::vector<TrajectoryPoint> ReadTrajectory(const std::string& path);
+std::vector<TrajectoryPoint> ParseTrajectory(const std::string& text, const std::string& name);
+
+struct Relation {
+  double t1_s, t2_s;
+  Pose2 delta;
+};
+std::vector<Relation> ParseRelations(const std::string& text, const std::string& name);
+std::vector<Relation> ReadRelations(const std::string& path);
+
+struct RelationStats {
+  int relations = 0;  // in the file
+  int used = 0;       // both ends found in the trajectory
+  double trans_mean_m = 0, trans_std_m = 0;
+  double rot_mean_rad = 0, rot_std_rad = 0;
+};
+// Matches relation times to trajectory times within max_time_gap_s (nearest).
+RelationStats EvaluateRelations(const std::vector<TrajectoryPoint>& trajectory,
+                                const std::vector<Relation>& relations,
+                                double max_time_gap_s = 0.005);
+
+}  // namespace navfeat::sim::slam
+
+#endif  // NAVFEAT_SIM_SLAM_TRAJECTORY_IO_H_
