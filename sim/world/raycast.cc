@@ -10,32 +10,25 @@ namespace navfeat::sim::world {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr uint8_t kHitCode = 255;   // a hit cell
-constexpr uint8_t kExitCode = 254;  // padding under UnknownPolicy::kFree: leave -> max range
-constexpr uint8_t kMaxSkip = 253;
 // Jump by the clearance only when it is at least this many cells: a jump (floor, two
 // boundary distances) costs about as much as four DDA steps.
 constexpr uint8_t kMinJump = 4;
 
 // Felzenszwalb–Huttenlocher 1D squared distance transform of f (n values) into d.
+// "Far" is a large finite value, not infinity, so the parabola intersections stay
+// finite (infinity - infinity would be NaN).
+constexpr double kFar = 1e30;
 void Edt1d(const double* f, int n, double* d, int* v, double* z) {
+  auto meet = [&](int q, int p) {
+    return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
+  };
   int k = 0;
   v[0] = 0;
   z[0] = -kInf;
   z[1] = kInf;
   for (int q = 1; q < n; ++q) {
-    double s;
-    for (;;) {
-      const int p = v[k];
-      s = ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
-      if (s > z[k] || k == 0) break;
-      --k;
-    }
-    if (s <= z[k]) {  // only when k == 0 and f[v[0]] is infinite: replace it
-      v[k] = q;
-      z[k + 1] = kInf;
-      continue;
-    }
+    double s = meet(q, v[k]);
+    while (s <= z[k]) s = meet(q, v[--k]);  // z[0] = -inf ends the loop
     ++k;
     v[k] = q;
     z[k] = s;
@@ -47,13 +40,6 @@ void Edt1d(const double* f, int n, double* d, int* v, double* z) {
     const double dq = q - v[k];
     d[q] = dq * dq + f[v[k]];
   }
-}
-
-// Entry distance of the cell reached by the last step: the crossed boundary's distance
-// from the origin, computed from integers so every caller gets the same bits.
-inline double EntryT(bool x_step, int ix, int iy, int sx, int sy, double ox, double oy,
-                     double inv_dx, double inv_dy) {
-  return x_step ? ((sx > 0 ? ix : ix + 1) - ox) * inv_dx : ((sy > 0 ? iy : iy + 1) - oy) * inv_dy;
 }
 
 }  // namespace
@@ -104,6 +90,7 @@ RayCaster::RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown)
       outside_hit_(unknown == UnknownPolicy::kHit),
       stride_(grid.width() + 2) {
   if (width_ <= 0 || height_ <= 0) throw common::Error("RayCaster: empty grid");
+  inv_resolution_ = 1.0 / resolution_m_;
   cos_o_ = std::cos(origin_.z());
   sin_o_ = std::sin(origin_.z());
   const int pw = width_ + 2, ph = height_ + 2;
@@ -133,7 +120,7 @@ RayCaster::RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown)
           near = xx < 0 || yy < 0 || xx >= pw || yy >= ph || stop[size_t(yy) * pw + xx];
         }
       }
-      f[size_t(y) * pw + x] = near ? 0.0 : kInf;
+      f[size_t(y) * pw + x] = near ? 0.0 : kFar;
     }
   }
   const int m = std::max(pw, ph);
@@ -171,7 +158,10 @@ float RayCaster::Clearance(int ix, int iy) const {
 
 // Does the closed square of any hit cell contain grid point (x, y)? (Up to four cells.)
 bool RayCaster::PointTouchesHit(double x, double y) const {
-  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+  const int ix = FloorToInt(x), iy = FloorToInt(y);
+  if (x != ix && y != iy && ix >= -1 && iy >= -1 && ix <= width_ && iy <= height_) {
+    return code_[Index(ix, iy)] == kHitCode;  // strictly inside one cell: the usual case
+  }
   const int ix0 = (x == ix) ? ix - 1 : ix, iy0 = (y == iy) ? iy - 1 : iy;
   for (int cy = iy0; cy <= iy; ++cy) {
     for (int cx = ix0; cx <= ix; ++cx) {
@@ -235,16 +225,16 @@ double RayCaster::CastOnGridLine(double gx, double gy, double dx, double dy,
 
 double RayCaster::CastGridPlain(double gx, double gy, double dx, double dy,
                                 double max_range_cells) const {
-  return CastGridImpl(gx, gy, dx, dy, max_range_cells, /*skip=*/false);
+  return CastGridImpl(gx, gy, dx, dy, max_range_cells, /*skip=*/false, /*columns=*/false);
 }
 
 double RayCaster::CastGrid(double gx, double gy, double dx, double dy,
                            double max_range_cells) const {
-  return CastGridImpl(gx, gy, dx, dy, max_range_cells, /*skip=*/true);
+  return CastGridImpl(gx, gy, dx, dy, max_range_cells, /*skip=*/true, /*columns=*/true);
 }
 
 double RayCaster::CastGridImpl(double gx, double gy, double dx, double dy, double max_range,
-                               bool skip) const {
+                               bool skip, bool columns) const {
   if (max_range <= 0.0) return max_range;
   double t_offset = 0.0;
   if (gx < 0 || gy < 0 || gx >= width_ || gy >= height_) {
@@ -257,68 +247,76 @@ double RayCaster::CastGridImpl(double gx, double gy, double dx, double dy, doubl
   if ((dx == 0.0 && gx == std::floor(gx)) || (dy == 0.0 && gy == std::floor(gy))) {
     return t_offset + CastOnGridLine(gx, gy, dx, dy, max_range);
   }
+  if (columns) {
+    const double r = CastColumns(gx, gy, dx, dy, max_range);
+    if (r >= 0.0) return t_offset + r;
+    // The ray runs exactly through a lattice point: the scalar DDA handles the corner.
+  }
   const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
   const double inv_dx = dx != 0.0 ? 1.0 / dx : kInf, inv_dy = dy != 0.0 ? 1.0 / dy : kInf;
   const double tdx = std::abs(inv_dx), tdy = std::abs(inv_dy);
   const int64_t step_x = sx, step_y = sy * int64_t(stride_);
+  // Where the next x / y boundary lies relative to the cell index.
+  const int off_x = sx > 0 ? 1 : 0, off_y = sy > 0 ? 1 : 0;
+  const uint8_t min_jump = skip ? kMinJump : kHitCode - 1;  // plain: never jump
   const uint8_t* code = code_.data();
   double t = 0.0;
+  int64_t cell;
+  bool x_step = true;
   for (;;) {
-    // (Re)start the DDA at distance t: the cell containing the ray point and the
-    // distances to its next x and y boundaries.
-    const double px = gx + t * dx, py = gy + t * dy;
-    int ix = static_cast<int>(std::floor(px)), iy = static_cast<int>(std::floor(py));
+    // (Re)start at distance t: the cell holding the ray point, and the distances to its
+    // next x and y boundaries computed from the origin (no accumulated error).
+    int ix = FloorToInt(gx + t * dx), iy = FloorToInt(gy + t * dy);
     ix = std::clamp(ix, -1, width_);
     iy = std::clamp(iy, -1, height_);
-    double tmx = dx != 0.0 ? ((sx > 0 ? ix + 1 : ix) - gx) * inv_dx : kInf;
-    double tmy = dy != 0.0 ? ((sy > 0 ? iy + 1 : iy) - gy) * inv_dy : kInf;
-    int64_t cell = Index(ix, iy);
+    cell = Index(ix, iy);
     uint8_t c = code[cell];
-    if (skip && c >= kMinJump && c != kExitCode && c != kHitCode) {
+    if (c >= min_jump && c <= kMaxSkip) {
       t += c;
       if (t >= max_range) return t_offset + max_range;
       continue;
     }
+    double tmx = dx != 0.0 ? (ix + off_x - gx) * inv_dx : kInf;
+    double tmy = dy != 0.0 ? (iy + off_y - gy) * inv_dy : kInf;
+    // The DDA: branch-free steps (selects, not jumps) and one exit test per cell, so
+    // the loop costs a few cycles per cell whatever the ray's direction.
     for (;;) {
-      bool x_step;
-      if (tmx < tmy) {
-        x_step = true;
-        t = tmx;
-        tmx += tdx;
-        ix += sx;
-        cell += step_x;
-      } else if (tmy < tmx) {
-        x_step = false;
-        t = tmy;
-        tmy += tdy;
-        iy += sy;
-        cell += step_y;
-      } else {
+      if (tmx == tmy) [[unlikely]] {
         // Through a lattice point: the two side cells are touched too.
         t = tmx;
         if (t >= max_range) return t_offset + max_range;
-        const double te = EntryT(true, ix + sx, iy, sx, sy, gx, gy, inv_dx, inv_dy);
-        if (code[cell + step_x] == kHitCode || code[cell + step_y] == kHitCode)
-          return t_offset + te;
+        x_step = true;  // the diagonal cell's entry distance is also tmx
+        if (code[cell + step_x] == kHitCode || code[cell + step_y] == kHitCode) {
+          cell += step_x;
+          c = kHitCode;
+          break;
+        }
         tmx += tdx;
         tmy += tdy;
-        ix += sx;
-        iy += sy;
         cell += step_x + step_y;
         c = code[cell];
-        if (c == kHitCode) return t_offset + te;
-        if (c == kExitCode) return t_offset + max_range;
+        if (c >= min_jump) break;
         continue;
       }
-      if (t >= max_range) return t_offset + max_range;
+      x_step = tmx < tmy;
+      t = x_step ? tmx : tmy;
+      const double nx = tmx + tdx, ny = tmy + tdy;
+      tmx = x_step ? nx : tmx;
+      tmy = x_step ? tmy : ny;
+      cell += x_step ? step_x : step_y;
       c = code[cell];
-      if (c == kHitCode) {
-        return t_offset + EntryT(x_step, ix, iy, sx, sy, gx, gy, inv_dx, inv_dy);
-      }
-      if (c == kExitCode) return t_offset + max_range;
-      if (skip && c >= kMinJump) break;  // far from walls again: jump
+      if (c >= min_jump || t >= max_range) [[unlikely]]
+        break;
     }
-    t += c;  // t is where the ray entered this cell
+    if (t >= max_range) return t_offset + max_range;
+    if (c == kHitCode) {
+      // The entry distance from integers, so both paths give the same bits.
+      const int64_t row = cell / stride_, col = cell - row * stride_;
+      const int hx = int(col) - 1, hy = int(row) - 1;
+      return t_offset + (x_step ? (hx + 1 - off_x - gx) * inv_dx : (hy + 1 - off_y - gy) * inv_dy);
+    }
+    if (c == kExitCode) return t_offset + max_range;
+    t += c;  // far from walls again: jump from where the ray entered this cell
     if (t >= max_range) return t_offset + max_range;
   }
 }
@@ -329,20 +327,23 @@ Eigen::Vector2d RayCaster::ToGrid(const Eigen::Vector2d& p_m) const {
 }
 
 double RayCaster::CastCulled(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& g,
-                             double yaw_rad, double max_range_m,
+                             const Eigen::Vector2d& dir, double max_range_m,
                              const std::vector<const Panel*>& panels) const {
-  const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));
   double best = max_range_m;
   for (const Panel* p : panels) best = std::min(best, IntersectPanel(*p, origin_m, dir));
-  const double a = yaw_rad - origin_.z();
-  const double cells = CastGrid(g.x(), g.y(), std::cos(a), std::sin(a), best / resolution_m_);
+  // The direction in grid axes: rotated by minus the grid origin's yaw.
+  const double gdx = cos_o_ * dir.x() + sin_o_ * dir.y();
+  const double gdy = -sin_o_ * dir.x() + cos_o_ * dir.y();
+  const double cells = CastGrid(g.x(), g.y(), gdx, gdy, best * inv_resolution_);
   return std::min(best, cells * resolution_m_);
 }
 
 double RayCaster::Cast(const Eigen::Vector2d& origin_m, double yaw_rad, double max_range_m) const {
   std::vector<const Panel*> all;
+  all.reserve(panels_.size());
   for (const Panel& p : panels_) all.push_back(&p);
-  return CastCulled(origin_m, ToGrid(origin_m), yaw_rad, max_range_m, all);
+  const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));
+  return CastCulled(origin_m, ToGrid(origin_m), dir, max_range_m, all);
 }
 
 void RayCaster::CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double increment_rad,
@@ -354,8 +355,19 @@ void RayCaster::CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double
     if ((p.center_m() - origin_m).norm() - reach <= max_range_m) near.push_back(&p);
   }
   const Eigen::Vector2d g = ToGrid(origin_m);
+  // Beam directions by rotation from an exactly computed anchor every kAnchor beams: the
+  // drift stays within a few ulps while sin/cos cost 1/kAnchor of a ray.
+  constexpr int kAnchor = 32;
+  const double ci = std::cos(increment_rad), si = std::sin(increment_rad);
+  Eigen::Vector2d dir;
   for (int i = 0; i < n; ++i) {
-    out[i] = CastCulled(origin_m, g, yaw0_rad + i * increment_rad, max_range_m, near);
+    if (i % kAnchor == 0) {
+      const double a = yaw0_rad + i * increment_rad;
+      dir = {std::cos(a), std::sin(a)};
+    } else {
+      dir = Eigen::Vector2d(ci * dir.x() - si * dir.y(), si * dir.x() + ci * dir.y());
+    }
+    out[i] = CastCulled(origin_m, g, dir, max_range_m, near);
   }
 }
 

@@ -64,7 +64,8 @@ class RayCaster {
   double Cast(const Eigen::Vector2d& origin_m, double yaw_rad, double max_range_m) const;
 
   // A fan of n rays from one origin: ray i at yaw0_rad + i * increment_rad. Writes n
-  // ranges to out. Same values as n calls of Cast, faster (panels culled once).
+  // ranges to out. The values of n calls of Cast (directions to within a few ulps),
+  // faster: panels culled once, sin/cos once per 32 beams.
   void CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double increment_rad, int n,
                double max_range_m, double* out) const;
 
@@ -81,19 +82,30 @@ class RayCaster {
   float Clearance(int ix, int iy) const;
 
  private:
+  // Cell codes (see code_).
+  static constexpr uint8_t kHitCode = 255;   // a hit cell
+  static constexpr uint8_t kExitCode = 254;  // padding under kFree: leaving -> max range
+  static constexpr uint8_t kMaxSkip = 253;
+  // floor() without a libm call (x86-64 without SSE4.1 has no rounding instruction).
+  static int FloorToInt(double v) {
+    const int i = static_cast<int>(v);
+    return i - (v < i);
+  }
   int64_t Index(int ix, int iy) const { return int64_t(iy + 1) * stride_ + ix + 1; }
   bool PointTouchesHit(double x, double y) const;
   double ClipToGrid(double& gx, double& gy, double dx, double dy) const;
   double CastOnGridLine(double gx, double gy, double dx, double dy, double max_range_cells) const;
-  double CastGridImpl(double gx, double gy, double dx, double dy, double max_range_cells,
-                      bool skip) const;
+  double CastGridImpl(double gx, double gy, double dx, double dy, double max_range_cells, bool skip,
+                      bool columns) const;
+  // The fast traversal (raycast_columns.cc); -1 when the ray meets a lattice point.
+  double CastColumns(double gx, double gy, double dx, double dy, double max_range_cells) const;
   Eigen::Vector2d ToGrid(const Eigen::Vector2d& p_m) const;
   double CastCulled(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& grid_origin,
-                    double yaw_rad, double max_range_m,
+                    const Eigen::Vector2d& dir, double max_range_m,
                     const std::vector<const Panel*>& panels) const;
 
   int width_ = 0, height_ = 0;
-  double resolution_m_ = 1.0;
+  double resolution_m_ = 1.0, inv_resolution_ = 1.0;
   Eigen::Vector3d origin_{0, 0, 0};
   double cos_o_ = 1.0, sin_o_ = 0.0;
   bool outside_hit_ = true;
