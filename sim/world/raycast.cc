@@ -328,14 +328,26 @@ Eigen::Vector2d RayCaster::ToGrid(const Eigen::Vector2d& p_m) const {
 
 double RayCaster::CastCulled(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& g,
                              const Eigen::Vector2d& dir, double max_range_m,
-                             const std::vector<const Panel*>& panels) const {
+                             const std::vector<const Panel*>& panels, bool clear_origin) const {
   double best = max_range_m;
   for (const Panel* p : panels) best = std::min(best, IntersectPanel(*p, origin_m, dir));
   // The direction in grid axes: rotated by minus the grid origin's yaw.
   const double gdx = cos_o_ * dir.x() + sin_o_ * dir.y();
   const double gdy = -sin_o_ * dir.x() + cos_o_ * dir.y();
-  const double cells = CastGrid(g.x(), g.y(), gdx, gdy, best * inv_resolution_);
+  const double max_cells = best * inv_resolution_;
+  double cells = -1.0;
+  // An origin strictly inside a free cell of the grid needs none of CastGrid's special
+  // cases unless the ray runs along an axis (it might lie on a grid line).
+  if (clear_origin && gdx != 0.0 && gdy != 0.0)
+    cells = CastColumns(g.x(), g.y(), gdx, gdy, max_cells);
+  if (cells < 0.0) cells = CastGrid(g.x(), g.y(), gdx, gdy, max_cells);
   return std::min(best, cells * resolution_m_);
+}
+
+bool RayCaster::ClearOrigin(const Eigen::Vector2d& g) const {
+  if (!(g.x() >= 0 && g.y() >= 0 && g.x() < width_ && g.y() < height_)) return false;
+  const int ix = int(g.x()), iy = int(g.y());
+  return g.x() != ix && g.y() != iy && code_[Index(ix, iy)] != kHitCode;
 }
 
 double RayCaster::Cast(const Eigen::Vector2d& origin_m, double yaw_rad, double max_range_m) const {
@@ -343,7 +355,8 @@ double RayCaster::Cast(const Eigen::Vector2d& origin_m, double yaw_rad, double m
   all.reserve(panels_.size());
   for (const Panel& p : panels_) all.push_back(&p);
   const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));
-  return CastCulled(origin_m, ToGrid(origin_m), dir, max_range_m, all);
+  const Eigen::Vector2d g = ToGrid(origin_m);
+  return CastCulled(origin_m, g, dir, max_range_m, all, ClearOrigin(g));
 }
 
 void RayCaster::CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double increment_rad,
@@ -355,6 +368,7 @@ void RayCaster::CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double
     if ((p.center_m() - origin_m).norm() - reach <= max_range_m) near.push_back(&p);
   }
   const Eigen::Vector2d g = ToGrid(origin_m);
+  const bool clear = ClearOrigin(g);
   // Beam directions by rotation from an exactly computed anchor every kAnchor beams: the
   // drift stays within a few ulps while sin/cos cost 1/kAnchor of a ray.
   constexpr int kAnchor = 32;
@@ -367,7 +381,7 @@ void RayCaster::CastFan(const Eigen::Vector2d& origin_m, double yaw0_rad, double
     } else {
       dir = Eigen::Vector2d(ci * dir.x() - si * dir.y(), si * dir.x() + ci * dir.y());
     }
-    out[i] = CastCulled(origin_m, g, dir, max_range_m, near);
+    out[i] = CastCulled(origin_m, g, dir, max_range_m, near, clear);
   }
 }
 

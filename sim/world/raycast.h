@@ -102,7 +102,9 @@ class RayCaster {
   Eigen::Vector2d ToGrid(const Eigen::Vector2d& p_m) const;
   double CastCulled(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& grid_origin,
                     const Eigen::Vector2d& dir, double max_range_m,
-                    const std::vector<const Panel*>& panels) const;
+                    const std::vector<const Panel*>& panels, bool clear_origin) const;
+  // The grid point lies strictly inside a grid cell that is not a hit.
+  bool ClearOrigin(const Eigen::Vector2d& g) const;
 
   int width_ = 0, height_ = 0;
   double resolution_m_ = 1.0, inv_resolution_ = 1.0;

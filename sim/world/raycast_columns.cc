@@ -3,12 +3,16 @@
 // |dw|) the ray crosses one u boundary per column and at most one w boundary inside a
 // column, so each column holds one or two of its cells: the one it enters through the
 // u boundary and the one it leaves through the next (the same cell if it crosses no w
-// boundary). The loop adds the slope to w, truncates, and tests both cells' codes with
-// one predictable branch, where the DDA's "x or y next?" branch mispredicts on every
-// diagonal ray. Far from walls it jumps by the clearance as the DDA does. Hit distances
-// come from the same integer-boundary formula as the DDA's, so both return the same
-// bits; a ray through a lattice point (the closed-square rule needs both side cells)
-// is handed back to the DDA (-1).
+// boundary). The walk keeps w at the u boundaries in fixed point, so its carried state
+// is integer adds, and tests both cells' codes with one predictable branch (the DDA's
+// "x or y next?" branch mispredicts on every diagonal ray).
+//
+// Far from walls it jumps: from a boundary point lying in a cell of clearance c it may
+// skip floor(c * |du|) columns (their length along the ray is at most c), staying in
+// the column walk: no floating-point restart. Hit distances come from the DDA's own
+// integer-boundary formula, so both return the same bits; a ray walking exactly
+// through a lattice point (the closed-square rule needs both side cells there) is
+// handed back to the DDA (-1).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,9 +22,9 @@
 namespace navfeat::sim::world {
 namespace {
 
-// A jump costs a restart (two products, two truncations, an index); a column costs a
-// few cycles: jump only when the clearance is worth several columns.
-constexpr uint8_t kMinJumpColumns = 8;
+// Jump when the clearance is worth a few columns (a jump costs about two columns).
+constexpr uint8_t kMinJumpColumns = 4;
+static_assert(kMinJumpColumns >= 2, "a jump must advance: floor(c * |du|) >= 1");
 constexpr int kFracBits = 40;  // 2^-40 cells: the drift over 1000 columns stays < 1e-9
 constexpr double kFixedOne = double(int64_t{1} << kFracBits);
 constexpr int64_t kFracMask = (int64_t{1} << kFracBits) - 1;
@@ -33,82 +37,89 @@ double RayCaster::CastColumns(double gx, double gy, double dx, double dy, double
   const double du = x_major ? dx : dy, dw = x_major ? dy : dx;
   const int su = du > 0 ? 1 : -1, sw = dw > 0 ? 1 : -1;
   const int off_u = su > 0 ? 1 : 0, off_w = sw > 0 ? 1 : 0;
-  const int extent_u = x_major ? width_ : height_, extent_w = x_major ? height_ : width_;
+  const int extent_u = x_major ? width_ : height_;
   const int64_t u_stride = x_major ? 1 : stride_, w_stride = x_major ? stride_ : 1;
-  const int64_t col_step = su * u_stride;
+  const int64_t col_step = su * u_stride, w_step = sw * w_stride;
+  const double abs_du = std::abs(du);
   const double inv_du = 1.0 / du;  // du != 0: the larger component of a unit vector
   const double inv_dw = dw != 0.0 ? 1.0 / dw : std::numeric_limits<double>::infinity();
-  const double tdu = std::abs(inv_du);
-  const double slope = dw * tdu;  // w change per column, |slope| <= 1
+  const double slope = dw / abs_du;  // w change per column, |slope| <= 1
+  // Columns per cell of clearance, 16.16 fixed point, rounded down (jumps stay short).
+  const int64_t jump_fx = static_cast<int64_t>(abs_du * 65536.0);
   const uint8_t* code = code_.data();
   // Entry distance into column iu through its u boundary / into row iw through a w
   // boundary: the DDA's expressions exactly.
-  auto t_major = [&](int iu) { return (iu + 1 - off_u - gu) * inv_du; };
+  auto t_major = [&](int64_t iu) { return (int(iu) + 1 - off_u - gu) * inv_du; };
   auto t_minor = [&](int iw) { return (iw + 1 - off_w - gw) * inv_dw; };
+  auto done = [&](double t) { return t < max_range ? t : max_range; };
 
-  double t = 0.0;
+  // The origin lies strictly inside free cell (iu, iw) (the caller checked).
+  const int iu = int(gu), iw = int(gw);
+  const uint8_t c0 = code[x_major ? Index(iu, iw) : Index(iw, iu)];
+  const double tb = t_major(iu + su);  // boundary 0: where the ray leaves that column
+  int64_t j = 0;                       // the boundary the walk stands on
+  if (c0 >= kMinJumpColumns && c0 <= kMaxSkip && tb <= c0) {
+    j = static_cast<int64_t>((c0 - tb) * abs_du);  // boundaries within the clearance
+  } else {
+    // The start column's other cell, if the ray changes row before boundary 0.
+    const double wp0 = gw + tb * dw + 1.0;  // padded w at boundary 0
+    const int row0 = int(wp0);
+    if (wp0 == double(row0)) return -1.0;
+    if (row0 != iw + 1) {
+      const uint8_t cb = code[x_major ? Index(iu, row0 - 1) : Index(row0 - 1, iu)];
+      if (cb == kHitCode) return done(t_minor(row0 - 1));
+      if (cb == kExitCode) return max_range;
+    }
+  }
+  const double rem = max_range - tb;
+  if (rem <= 0.0) return max_range;
+  // Boundaries before max range (one too many is harmless: it resolves to max range);
+  // the padding ring stops every ray before the grid ends anyway.
+  const int64_t n = static_cast<int64_t>(std::min(rem * abs_du, double(extent_u + 2))) + 1;
+  if (j >= n) return max_range;
+
+  // Walk state at boundary j: w (padded, fixed point), the column entered there, its row
+  // and the cell a the ray enters the column by.
+  const double wp = gw + t_major(iu + su * (j + 1)) * dw + 1.0;
+  int64_t wf = static_cast<int64_t>(wp * kFixedOne);
+  const int64_t sf = static_cast<int64_t>(slope * kFixedOne);
+  int64_t col = int64_t(iu + su * (j + 1) + 1) * u_stride;
+  int row = int(wf >> kFracBits);
+  int64_t a = col + int64_t(row) * w_stride;
   for (;;) {
-    // The point is inside the padded grid (>= -1 on both axes): truncating the padded
-    // coordinate is floor().
-    const int iu = std::min(int(gu + 1.0 + t * du), extent_u + 1) - 1;
-    const int iw = std::min(int(gw + 1.0 + t * dw), extent_w + 1) - 1;
-    int64_t col = int64_t(iu + 1) * u_stride;  // cell (iu, padded w = 0)
-    const uint8_t c0 = code[col + int64_t(iw + 1) * w_stride];
-    if (c0 >= kMinJumpColumns && c0 <= kMaxSkip) {
-      t += c0;
-      if (t >= max_range) return max_range;
+    const int64_t wf_next = wf + sf;
+    if ((wf_next & kFracMask) == 0) [[unlikely]]
+      return -1.0;
+    const int next_row = int(wf_next >> kFracBits);
+    const int64_t b = next_row != row ? a + w_step : a;
+    const uint8_t ca = code[a], cb = code[b];
+    if (std::max(ca, cb) >= kMinJumpColumns) [[unlikely]] {
+      // The first of the two in ray order decides: a hit, an exit, or a jump from a
+      // boundary point in that cell (a: boundary j, b: boundary j + 1).
+      int64_t from = j;
+      uint8_t c = ca;
+      if (ca >= kMinJumpColumns) {
+        if (ca == kHitCode) return done(t_major(iu + su * (j + 1)));
+      } else {
+        if (cb == kHitCode) return done(t_minor(next_row - 1));
+        from = j + 1;
+        c = cb;
+      }
+      if (c == kExitCode) return max_range;
+      const int64_t to = from + ((c * jump_fx) >> 16);
+      if (to >= n) return max_range;
+      wf += (to - j) * sf;
+      col += (to - j) * col_step;
+      j = to;
+      row = int(wf >> kFracBits);
+      a = col + int64_t(row) * w_stride;
       continue;
     }
-    // The event: the first cell on the ray that is a hit, an exit or far enough from
-    // walls to jump; (ev_u, ev_w) unpadded, entered through a u boundary or not.
-    int ev_u = iu, ev_w = 0;
-    bool via_u = false;
-    const double tb = t_major(iu + su);  // where the ray leaves the start column
-    double wp = gw + tb * dw + 1.0;      // padded w there (>= 0 inside the padded grid)
-    int w_in = int(wp);
-    if (wp == double(w_in)) return -1.0;
-    if (w_in != iw + 1 && code[col + int64_t(w_in) * w_stride] >= kMinJumpColumns) {
-      ev_w = w_in - 1;
-    } else {
-      const double rem = max_range - tb;
-      if (rem <= 0.0) return max_range;
-      // Columns entered before max range; the padding ring stops every ray anyway.
-      // (One column too many is harmless: its entry is past max range, so whatever it
-      // holds resolves to max range below.)
-      const int n = static_cast<int>(std::min(rem * std::abs(du), double(extent_u + 2))) + 1;
-      // w in fixed point (kFracBits fraction bits): the loop's carried state is then
-      // integer adds, and a lattice crossing is an all-zero fraction.
-      int64_t wf = static_cast<int64_t>(wp * kFixedOne);
-      const int64_t sf = static_cast<int64_t>(slope * kFixedOne);
-      const int64_t w_step = sw * w_stride;
-      int64_t a = col + int64_t(w_in) * w_stride;  // the cell the ray leaves column 0 by
-      int k = 0;
-      for (; k < n; ++k) {
-        a += col_step;  // enters the next column in the same row
-        wf += sf;
-        const bool crossed = (wf >> kFracBits) != w_in;
-        if ((wf & kFracMask) == 0) [[unlikely]]
-          return -1.0;
-        const int64_t b = crossed ? a + w_step : a;
-        const uint8_t ca = code[a], cb = code[b];
-        if (std::max(ca, cb) >= kMinJumpColumns) [[unlikely]] {
-          ev_u = iu + su * (k + 1);
-          via_u = ca >= kMinJumpColumns;
-          ev_w = (via_u ? w_in : w_in + (crossed ? sw : 0)) - 1;
-          break;
-        }
-        a = b;
-        w_in += crossed ? sw : 0;
-      }
-      if (k == n) return max_range;
-    }
-    const int ev_x = x_major ? ev_u : ev_w, ev_y = x_major ? ev_w : ev_u;
-    const uint8_t c = code[Index(ev_x, ev_y)];
-    const double te = via_u ? t_major(ev_u) : t_minor(ev_w);
-    if (c == kHitCode) return te < max_range ? te : max_range;
-    if (c == kExitCode) return max_range;
-    t = te + c;  // far from walls again: jump from where the ray entered that cell
-    if (t >= max_range) return max_range;
+    if (++j >= n) return max_range;
+    wf = wf_next;
+    row = next_row;
+    col += col_step;
+    a = b + col_step;
   }
 }
 
