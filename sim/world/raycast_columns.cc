@@ -23,7 +23,7 @@ namespace navfeat::sim::world {
 namespace {
 
 // Jump when the clearance is worth a few columns (a jump costs about two columns).
-constexpr uint8_t kMinJumpColumns = 4;
+constexpr uint8_t kMinJumpColumns = 6;
 static_assert(kMinJumpColumns >= 2, "a jump must advance: floor(c * |du|) >= 1");
 constexpr int kFracBits = 40;  // 2^-40 cells: the drift over 1000 columns stays < 1e-9
 constexpr double kFixedOne = double(int64_t{1} << kFracBits);
@@ -41,16 +41,16 @@ double RayCaster::CastColumns(double gx, double gy, double dx, double dy, double
   const int64_t u_stride = x_major ? 1 : stride_, w_stride = x_major ? stride_ : 1;
   const int64_t col_step = su * u_stride, w_step = sw * w_stride;
   const double abs_du = std::abs(du);
-  const double inv_du = 1.0 / du;  // du != 0: the larger component of a unit vector
-  const double inv_dw = dw != 0.0 ? 1.0 / dw : std::numeric_limits<double>::infinity();
-  const double slope = dw / abs_du;  // w change per column, |slope| <= 1
+  const double inv_du = 1.0 / du;              // du != 0: the larger component of a unit vector
+  const double slope = dw * std::abs(inv_du);  // w change per column, |slope| <= 1
   // Columns per cell of clearance, 16.16 fixed point, rounded down (jumps stay short).
   const int64_t jump_fx = static_cast<int64_t>(abs_du * 65536.0);
   const uint8_t* code = code_.data();
   // Entry distance into column iu through its u boundary / into row iw through a w
   // boundary: the DDA's expressions exactly.
   auto t_major = [&](int64_t iu) { return (int(iu) + 1 - off_u - gu) * inv_du; };
-  auto t_minor = [&](int iw) { return (iw + 1 - off_w - gw) * inv_dw; };
+  // (1 / dw only here: one division per ray saved; dw != 0 when the ray changes row.)
+  auto t_minor = [&](int iw) { return (iw + 1 - off_w - gw) * (1.0 / dw); };
   auto done = [&](double t) { return t < max_range ? t : max_range; };
 
   // The origin lies strictly inside free cell (iu, iw) (the caller checked).
