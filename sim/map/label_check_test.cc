@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "sim/map/map_io.h"
+
 namespace navfeat::sim::map {
 namespace {
 
@@ -154,6 +158,34 @@ TEST(LabelCheckTest, CountsPerSplitAndClass) {
   c = CountLabels(l);
   EXPECT_EQ(c[kNoSplit][static_cast<int>(FeatureClass::kCorridor)], 0);
   EXPECT_EQ(c[static_cast<int>(Split::kTrain)][static_cast<int>(FeatureClass::kCorridor)], 1);
+}
+
+}  // namespace
+}  // namespace navfeat::sim::map
+
+namespace navfeat::sim::map {
+namespace {
+
+using ::testing::IsEmpty;
+
+// The shipped real-map labels load and pass every check against their maps.
+TEST(RealLabelsTest, ShippedRealLabelsAreClean) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(fs::path(NAVFEAT_SHARED_DIR) / "real-maps")) {
+    GTEST_SKIP() << "no " << NAVFEAT_SHARED_DIR << "/real-maps (third-party maps absent)";
+  }
+  const fs::path dir = fs::path(NAVFEAT_SOURCE_DIR) / "labels" / "real";
+  int files = 0;
+  for (const char* name : {"willow_garage.yaml", "g4s_office.yaml"}) {
+    const fs::path path = dir / name;
+    ASSERT_TRUE(fs::exists(path)) << path;
+    const MapLabels labels = LoadLabels(path.string());
+    const OccupancyGrid grid = LoadMap((dir / labels.map).string());
+    EXPECT_THAT(CheckLabels(grid, labels), IsEmpty()) << path;
+    EXPECT_GE(labels.features.size(), 10u) << path;
+    ++files;
+  }
+  EXPECT_EQ(files, 2);
 }
 
 }  // namespace
