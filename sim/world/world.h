@@ -37,7 +37,7 @@ struct DoorConfig {
   double thickness_m = 0.04;
   // Erasing drawn panels: cells whose centre lies within this distance of the drawn
   // panel's axis segment are set free...
-  double erase_half_width_m = 0.10;
+  double erase_half_width_m = 0.15;
   // ...except wall cells: within this distance of the jamb line and outside the opening.
   double wall_protect_m = 0.15;
 };

@@ -65,15 +65,17 @@ TEST(World, PlacePanelHingeAndSwing) {
 }
 
 TEST(World, ErasesDrawnPanelsButNotWalls) {
-  // Drawn open at 90° (up) from jamb a: column 8, rows 11..14; row 15 is something else.
+  // Drawn open at 90° (up) from jamb a: column 8, rows 11..14 (the panel's axis runs
+  // up x = 0.8 from y = 1.05 to 1.45). Row 15's centre is 0.11 m past its end (within the
+  // 0.15 m erase margin), row 16 is 0.21 m off: something else, kept.
   map::OccupancyGrid g = WallWithDoorway();
-  for (int y = 11; y <= 15; ++y) g.at(8, y) = map::kOccupied;
+  for (int y = 11; y <= 16; ++y) g.at(8, y) = map::kOccupied;
   Doorway d = Door();
   d.panel_in_map = true;
   d.panel_angle_deg = 90;
-  EXPECT_EQ(World::ErasePanel(d, DoorConfig{}, g), 4);
-  for (int y = 11; y <= 14; ++y) EXPECT_EQ(g.at(8, y), map::kFree) << y;
-  EXPECT_EQ(g.at(8, 15), map::kOccupied);
+  EXPECT_EQ(World::ErasePanel(d, DoorConfig{}, g), 5);
+  for (int y = 11; y <= 15; ++y) EXPECT_EQ(g.at(8, y), map::kFree) << y;
+  EXPECT_EQ(g.at(8, 16), map::kOccupied);
   for (int x : {0, 6, 7, 12, 13, 19}) EXPECT_EQ(g.at(x, 10), map::kOccupied) << x;
   // Drawn closed: the doorway's cells.
   map::OccupancyGrid c = WallWithDoorway();
