@@ -1,0 +1,118 @@
+#include "train/inference.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "sim/common/error.h"
+
+namespace navfeat::train {
+
+InferenceEngine::FoldedConv InferenceEngine::Fold(const Parameter& w, const BatchNorm* bn,
+                                                  const Parameter* bias, int stride, int pad, int h,
+                                                  int win) {
+  const Shape s = w.value.shape();
+  FoldedConv f;
+  f.geom = conv::ConvGeom{s.c, s.n, s.h, stride, pad, h, win};
+  Tensor wf = w.value;
+  f.bias.Resize({1, s.n, 1, 1});
+  const int64_t per = int64_t{s.c} * s.h * s.w;
+  for (int co = 0; co < s.n; ++co) {
+    double scale = 1.0, shift = bias ? bias->value[co] : 0.0;
+    if (bn) {
+      scale = bn->weight.value[co] / std::sqrt(double{bn->state.running_var[co]} + bn->state.eps);
+      shift = bn->bias.value[co] - bn->state.running_mean[co] * scale;
+    }
+    for (int64_t i = 0; i < per; ++i)
+      wf[co * per + i] = static_cast<float>(wf[co * per + i] * scale);
+    f.bias[co] = static_cast<float>(shift);
+  }
+  conv::PackForward(f.geom, wf.data(), &f.packed, scratch_);
+  return f;
+}
+
+InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int size, int& out_size) {
+  Block k;
+  k.projection = b.projection;
+  k.conv1 = Fold(b.conv1, &b.bn1, nullptr, b.stride, 1, size, size);
+  const int o = k.conv1.geom.ho();
+  k.conv2 = Fold(b.conv2, &b.bn2, nullptr, 1, 1, o, o);
+  if (b.projection)
+    k.shortcut = Fold(b.shortcut_conv, &b.shortcut_bn, nullptr, b.stride, 0, size, size);
+  k.h.Resize({max_batch_, b.cout, o, o});
+  k.out.Resize({max_batch_, b.cout, o, o});
+  if (b.projection) k.s.Resize({max_batch_, b.cout, o, o});
+  out_size = o;
+  return k;
+}
+
+InferenceEngine::InferenceEngine(Network& net, int max_batch)
+    : config_(net.config()), max_batch_(max_batch) {
+  int size = 0;
+  for (auto& br : net.branch_blocks()) {
+    branches_.emplace_back();
+    size = config_.input_size;
+    for (auto& b : br) branches_.back().push_back(MakeBlock(*b, size, size));
+  }
+  const int c = config_.branch_widths[2] * config_.branches;
+  concat_.Resize({max_batch, c, size, size});
+  for (auto& b : net.trunk_blocks()) trunk_.push_back(MakeBlock(*b, size, size));
+  head_ = Fold(net.head_weight(), nullptr, &net.head_bias(), 1, 0, size, size);
+  output_.Resize({max_batch, config_.outputs, head_.geom.ho(), head_.geom.wo()});
+}
+
+void InferenceEngine::RunBlock(Block& b, int n, const float* x, float* out) {
+  conv::Epilogue e1{b.conv1.bias.data(), nullptr, true};
+  conv::ForwardPacked(b.conv1.geom, n, x, b.conv1.packed.data(), e1, b.h.data(), scratch_);
+  const float* resid = x;
+  if (b.projection) {
+    conv::Epilogue es{b.shortcut.bias.data(), nullptr, false};
+    conv::ForwardPacked(b.shortcut.geom, n, x, b.shortcut.packed.data(), es, b.s.data(), scratch_);
+    resid = b.s.data();
+  }
+  conv::Epilogue e2{b.conv2.bias.data(), resid, true};
+  conv::ForwardPacked(b.conv2.geom, n, b.h.data(), b.conv2.packed.data(), e2, out, scratch_);
+}
+
+const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
+  if (static_cast<int>(inputs.size()) != config_.branches) {
+    throw sim::common::Error("InferenceEngine::Run: " + std::to_string(inputs.size()) +
+                             " inputs for " + std::to_string(config_.branches) + " branches");
+  }
+  const int n = inputs[0]->shape().n;
+  const Shape want{n, 1, config_.input_size, config_.input_size};
+  for (const Tensor* t : inputs) {
+    if (!(t->shape() == want) || n > max_batch_) {
+      throw sim::common::Error("InferenceEngine::Run: input " + t->shape().ToString() +
+                               ", expected " + want.ToString() +
+                               " with n <= " + std::to_string(max_batch_));
+    }
+  }
+  const int nb = config_.branches;
+  const int64_t per = concat_.shape().c / nb * concat_.shape().plane();  // one branch, one sample
+  for (int br = 0; br < nb; ++br) {
+    const float* x = inputs[br]->data();
+    auto& blocks = branches_[br];
+    for (size_t i = 0; i < blocks.size(); ++i) {
+      // A single-branch or batch-1 model writes its last block straight into the trunk input.
+      const bool direct = i + 1 == blocks.size() && (nb == 1 || n == 1);
+      float* out = direct ? concat_.data() + br * per : blocks[i].out.data();
+      RunBlock(blocks[i], n, x, out);
+      x = out;
+    }
+    if (nb > 1 && n > 1) {
+      for (int s = 0; s < n; ++s)
+        std::memcpy(concat_.data() + (int64_t{s} * nb + br) * per, x + s * per, 4 * per);
+    }
+  }
+  const float* x = concat_.data();
+  for (auto& b : trunk_) {
+    RunBlock(b, n, x, b.out.data());
+    x = b.out.data();
+  }
+  conv::Epilogue eh{head_.bias.data(), nullptr, false};
+  conv::ForwardPacked(head_.geom, n, x, head_.packed.data(), eh, output_.data(), scratch_);
+  output_.Resize({n, config_.outputs, head_.geom.ho(), head_.geom.wo()});
+  return output_;
+}
+
+}  // namespace navfeat::train

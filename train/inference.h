@@ -1,0 +1,55 @@
+// Batch-norm-folded inference of a trained Network: no tape, every buffer allocated in
+// the constructor and reused by every Run(). Each convolution followed by a batch norm
+// (running statistics, eval mode) becomes one convolution with
+//   w' = w * gamma / sqrt(var + eps)   (per output channel),  b' = beta - mean * that,
+// and the bias, the residual add and the ReLUs run in the convolution kernel's epilogue:
+//   h = relu(conv1'(x) + b1'),  out = relu(conv2'(h) + b2' + shortcut'(x) or x).
+// Weights are packed for the kernel once. Output [N,6,G,G], raw (no sigmoid / softmax).
+// Re-create the engine after the network's weights change.
+#ifndef NAVFEAT_TRAIN_INFERENCE_H_
+#define NAVFEAT_TRAIN_INFERENCE_H_
+
+#include <vector>
+
+#include "train/conv.h"
+#include "train/network.h"
+
+namespace navfeat::train {
+
+class InferenceEngine {
+ public:
+  InferenceEngine(Network& net, int max_batch = 1);
+  InferenceEngine(const InferenceEngine&) = delete;
+  InferenceEngine& operator=(const InferenceEngine&) = delete;
+
+  // inputs: one [n,1,S,S] tensor per branch, n <= max_batch. The result stays valid
+  // until the next Run().
+  const Tensor& Run(const std::vector<const Tensor*>& inputs);
+
+ private:
+  struct FoldedConv {
+    conv::ConvGeom geom;
+    Tensor packed, bias;
+  };
+  struct Block {
+    FoldedConv conv1, conv2, shortcut;
+    bool projection = false;
+    Tensor h, s, out;  // conv1 output, shortcut output, block output
+  };
+  FoldedConv Fold(const Parameter& w, const BatchNorm* bn, const Parameter* bias, int stride,
+                  int pad, int h, int win);
+  Block MakeBlock(const ResidualBlock& b, int size, int& out_size);
+  void RunBlock(Block& b, int n, const float* x, float* out);
+
+  NetworkConfig config_;
+  int max_batch_;
+  std::vector<std::vector<Block>> branches_;
+  std::vector<Block> trunk_;
+  FoldedConv head_;
+  Tensor concat_, output_;
+  conv::Scratch scratch_;
+};
+
+}  // namespace navfeat::train
+
+#endif  // NAVFEAT_TRAIN_INFERENCE_H_

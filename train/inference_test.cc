@@ -1,0 +1,54 @@
+#include "train/inference.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/common/random.h"
+#include "train/fixture.h"
+#include "train/ops.h"
+
+namespace navfeat::train {
+namespace {
+
+// The folded engine against the tape in eval mode, and against torch's eval output.
+TEST(InferenceEngine, MatchesEvalModeAndTorch) {
+  const Fixture f = Fixture::Load("testdata/net.nvfx");
+  Network net(NetworkConfig::Tiny(2));
+  for (auto& [name, t] : net.StateTensors()) *t = f.at("after1." + name);
+  InferenceEngine engine(net, 3);
+  const Tensor& out = engine.Run({&f.at("x0"), &f.at("x1")});
+  const Diff d = Compare("engine vs torch eval", out, f.at("eval_out"), 2e-5, 1e-4);
+  EXPECT_TRUE(d.within);
+  // Batch 1 (written straight into the trunk input) gives the first sample's output.
+  Tensor x0(1, 1, 40, 40), x1(1, 1, 40, 40);
+  std::copy_n(f.at("x0").data(), 1600, x0.data());
+  std::copy_n(f.at("x1").data(), 1600, x1.data());
+  const Tensor first = engine.Run({&x0, &x1});
+  for (int64_t i = 0; i < first.size(); ++i) EXPECT_NEAR(first[i], f.at("eval_out")[i], 2e-5);
+}
+
+TEST(InferenceEngine, OneBranchMatchesTapeAndRepeats) {
+  NetworkConfig c = NetworkConfig::Tiny(1);
+  c.input_size = 72;
+  Network net(c);
+  net.Init(5);
+  sim::common::Rng rng(6);
+  for (auto* b : {net.branch_blocks()[0][1].get(), net.trunk_blocks()[0].get()}) {
+    for (int i = 0; i < b->cout; ++i) {
+      b->bn2.state.running_mean[i] = static_cast<float>(rng.Uniform(-0.2, 0.2));
+      b->bn2.state.running_var[i] = static_cast<float>(rng.Uniform(0.5, 2.0));
+      b->bn2.weight.value[i] = static_cast<float>(rng.Uniform(0.5, 1.5));
+    }
+  }
+  Tensor x(2, 1, 72, 72);
+  for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
+  Tape t;
+  Var y = net.Forward(t, {t.InputRef(x)}, false);
+  InferenceEngine engine(net, 2);
+  const Tensor a = engine.Run({&x});
+  const Tensor b = engine.Run({&x});
+  EXPECT_TRUE(Compare("engine vs tape", a, t.value(y), 1e-5, 1e-4).within);
+  for (int64_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]);
+}
+
+}  // namespace
+}  // namespace navfeat::train

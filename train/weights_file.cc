@@ -1,0 +1,163 @@
+#include "train/weights_file.h"
+
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "dataset/crc32.h"
+#include "sim/common/atomic_file.h"
+#include "sim/common/error.h"
+
+namespace navfeat::train {
+namespace {
+
+using sim::common::Error;
+using sim::common::FileError;
+
+void PutU32(std::string& s, uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
+
+// Sequential reads that report truncation with the place being read.
+struct Reader {
+  const std::string& path;
+  const std::string& bytes;
+  size_t pos = 0;
+  void Take(void* dst, size_t n, const std::string& where) {
+    if (bytes.size() - pos < n) {
+      throw FileError(path, where, "file truncated (" + std::to_string(bytes.size()) + " bytes)");
+    }
+    std::memcpy(dst, bytes.data() + pos, n);
+    pos += n;
+  }
+  uint32_t U32(const std::string& where) {
+    uint32_t v;
+    Take(&v, 4, where);
+    return v;
+  }
+  std::string Str(const std::string& where) {
+    const uint32_t n = U32(where);
+    if (n > bytes.size())
+      throw FileError(path, where, "file truncated or corrupt (length " + std::to_string(n) + ")");
+    std::string s(n, '\0');
+    Take(s.data(), n, where);
+    return s;
+  }
+};
+
+struct Parsed {
+  std::string description;
+  std::vector<std::pair<std::string, Tensor>> tensors;
+};
+
+Parsed Parse(const std::string& path) {
+  const std::string bytes = sim::common::ReadFile(path);
+  Reader r{path, bytes};
+  char magic[4];
+  r.Take(magic, 4, "header");
+  if (std::memcmp(magic, "NVWT", 4) != 0)
+    throw FileError(path, "header", "not a navfeat weights file (magic NVWT expected)");
+  const uint32_t version = r.U32("header");
+  if (version != kWeightsVersion) {
+    throw FileError(path, "header",
+                    "version " + std::to_string(version) + ", this build reads " +
+                        std::to_string(kWeightsVersion));
+  }
+  Parsed p;
+  p.description = r.Str("architecture");
+  const uint32_t count = r.U32("tensor count");
+  for (uint32_t i = 0; i < count; ++i) {
+    const std::string where = "tensor " + std::to_string(i);
+    std::string name = r.Str(where);
+    int32_t d[4];
+    r.Take(d, sizeof d, where + " (" + name + ")");
+    for (int32_t v : d)
+      if (v < 0 || v > (1 << 24)) throw FileError(path, where + " (" + name + ")", "corrupt shape");
+    Tensor t(Shape{d[0], d[1], d[2], d[3]});
+    r.Take(t.data(), 4 * t.size(), where + " (" + name + ")");
+    p.tensors.emplace_back(std::move(name), std::move(t));
+  }
+  const size_t body = r.pos;
+  const uint32_t crc = r.U32("checksum");
+  if (r.pos != bytes.size()) throw FileError(path, "checksum", "trailing bytes after the checksum");
+  const uint32_t want = dataset::Crc32(bytes.data(), body);
+  if (crc != want) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "checksum mismatch (stored %08x, computed %08x): file corrupt",
+                  crc, want);
+    throw FileError(path, "checksum", buf);
+  }
+  return p;
+}
+
+}  // namespace
+
+void SaveWeights(const std::string& path, Network& net) {
+  std::string s = "NVWT";
+  PutU32(s, kWeightsVersion);
+  const std::string desc = net.config().Describe();
+  PutU32(s, static_cast<uint32_t>(desc.size()));
+  s += desc;
+  const auto state = net.StateTensors();
+  PutU32(s, static_cast<uint32_t>(state.size()));
+  for (const auto& [name, t] : state) {
+    PutU32(s, static_cast<uint32_t>(name.size()));
+    s += name;
+    const Shape sh = t->shape();
+    const int32_t d[4] = {sh.n, sh.c, sh.h, sh.w};
+    s.append(reinterpret_cast<const char*>(d), sizeof d);
+    s.append(reinterpret_cast<const char*>(t->data()), 4 * t->size());
+  }
+  PutU32(s, dataset::Crc32(s.data(), s.size()));
+  sim::common::WriteFileAtomically(path, s);
+}
+
+void LoadWeights(const std::string& path, Network& net) {
+  Parsed p = Parse(path);
+  const std::string mine = net.config().Describe();
+  if (p.description != mine) {
+    throw FileError(path, "architecture",
+                    "file holds \"" + p.description + "\", the network is \"" + mine + "\"");
+  }
+  const auto state = net.StateTensors();
+  if (p.tensors.size() != state.size()) {
+    throw FileError(path, "tensor count",
+                    std::to_string(p.tensors.size()) + " tensors, the network has " +
+                        std::to_string(state.size()));
+  }
+  for (size_t i = 0; i < state.size(); ++i) {
+    const auto& [name, t] = p.tensors[i];
+    const std::string where = "tensor " + std::to_string(i) + " (" + name + ")";
+    if (name != state[i].first) throw FileError(path, where, "expected tensor " + state[i].first);
+    if (!(t.shape() == state[i].second->shape())) {
+      throw FileError(path, where,
+                      "shape " + t.shape().ToString() + ", the network expects " +
+                          state[i].second->shape().ToString());
+    }
+  }
+  for (size_t i = 0; i < state.size(); ++i) *state[i].second = p.tensors[i].second;
+}
+
+NetworkConfig ReadWeightsConfig(const std::string& path) {
+  const std::string desc = Parse(path).description;
+  try {
+    return ParseDescription(desc);
+  } catch (const Error& e) {
+    throw FileError(path, "architecture", e.what());
+  }
+}
+
+NetworkConfig ParseDescription(const std::string& text) {
+  NetworkConfig c;
+  int n = 0;
+  const int got = std::sscanf(text.c_str(),
+                              "navfeat-rbnet branches=%d input=%d branch=%d,%d,%d trunk=%d,%d "
+                              "head=%d outputs=%d%n",
+                              &c.branches, &c.input_size, &c.branch_widths[0], &c.branch_widths[1],
+                              &c.branch_widths[2], &c.trunk_widths[0], &c.trunk_widths[1],
+                              &c.head_kernel, &c.outputs, &n);
+  if (got != 9 || n != static_cast<int>(text.size()) || c.Describe() != text) {
+    throw Error("malformed architecture description \"" + text + "\"");
+  }
+  return c;
+}
+
+}  // namespace navfeat::train
