@@ -10,10 +10,12 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
@@ -227,7 +229,14 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
   if (!fs::is_regular_file(image_path)) {
     throw FileError(yaml_path, where, "image file " + image_path.string() + " not found");
   }
-  const std::string bytes = common::ReadFile(image_path.string());
+  // Only the header is read here; OpenCV reads the file itself (one buffer fewer: fresh
+  // pages are expensive, see docs/maps.md).
+  std::string bytes(512, '\0');
+  {
+    std::ifstream in(image_path, std::ios::binary);
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<size_t>(in.gcount()));
+  }
   if (bytes.empty()) {
     throw FileError(yaml_path, where, "image file " + image_path.string() + " is empty");
   }
@@ -247,8 +256,7 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
                         std::to_string(header->width) + " x " + std::to_string(header->height) +
                         " px; at most " + std::to_string(kMaxImageSidePx) + " px per side)");
   }
-  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-  const cv::Mat img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
+  const cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
   if (img.empty()) {
     throw FileError(yaml_path, where, "cannot decode image " + image_path.string());
   }
@@ -265,15 +273,26 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
   const bool has_alpha = channels == 4;
   const int avg_n = (info.mode == MapMode::kTrinary || !has_alpha) ? channels : channels - 1;
 
+  // The cell depends only on the channel sum (and, in scale mode, on full transparency),
+  // so convert through a table: same values as Convert() per pixel, far fewer flops.
+  std::vector<int8_t> by_sum(255 * avg_n + 1);
+  for (int sum = 0; sum <= 255 * avg_n; ++sum) by_sum[sum] = Convert(info, sum, avg_n, 255);
+  const bool transparent_unknown = has_alpha && info.mode == MapMode::kScale;
   OccupancyGrid grid(img.cols, img.rows, info, kUnknown);
   for (int j = 0; j < img.rows; ++j) {
     const uint8_t* row = img.ptr<uint8_t>(j);
-    const int iy = img.rows - 1 - j;
+    int8_t* out = &grid.at(0, img.rows - 1 - j);
+    if (channels == 1) {
+      for (int i = 0; i < img.cols; ++i) out[i] = by_sum[row[i]];
+      continue;
+    }
     for (int i = 0; i < img.cols; ++i) {
       const uint8_t* p = row + i * channels;
       int sum = 0;
       for (int k = 0; k < avg_n; ++k) sum += p[k];
-      grid.at(i, iy) = Convert(info, sum, avg_n, has_alpha ? p[3] : 255);
+      int8_t v = by_sum[sum];
+      if (transparent_unknown && p[3] == 0 && v != kFree && v != kOccupied) v = kUnknown;
+      out[i] = v;
     }
   }
   return grid;
