@@ -109,38 +109,59 @@ RayCaster::RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown)
     }
   }
   // Clearance = centre distance to the stop set dilated by one cell (3x3), which equals
-  // the distance between the cell's square and the nearest stop square.
-  std::vector<double> f(n);
+  // the distance between the cell's square and the nearest stop square. The dilation is
+  // separable: a 3-wide OR along rows, then along columns (outside the array = stop).
+  std::vector<uint8_t> row_or(n);
+  for (int y = 0; y < ph; ++y) {
+    const uint8_t* src = &stop[size_t(y) * pw];
+    uint8_t* dst = &row_or[size_t(y) * pw];
+    for (int x = 0; x < pw; ++x) {
+      dst[x] = (x == 0 || x == pw - 1) ? 1 : (src[x - 1] | src[x] | src[x + 1]);
+    }
+  }
+  // Squared distances in float: exact integers below 2^24, i.e. sides up to 4096 cells
+  // stay exact; beyond that the clearance is still rounded down by the byte code.
+  std::vector<float> f(n);
   for (int y = 0; y < ph; ++y) {
     for (int x = 0; x < pw; ++x) {
-      bool near = false;
-      for (int ey = -1; ey <= 1 && !near; ++ey) {
-        for (int ex = -1; ex <= 1 && !near; ++ex) {
-          const int xx = x + ex, yy = y + ey;
-          near = xx < 0 || yy < 0 || xx >= pw || yy >= ph || stop[size_t(yy) * pw + xx];
-        }
-      }
-      f[size_t(y) * pw + x] = near ? 0.0 : kFar;
+      const size_t i = size_t(y) * pw + x;
+      const bool near = y == 0 || y == ph - 1 || row_or[i - pw] || row_or[i] || row_or[i + pw];
+      f[i] = near ? 0.0f : float(kFar);
     }
   }
   const int m = std::max(pw, ph);
-  std::vector<double> line(m), out(m), z(m + 1);
+  std::vector<double> line(m), out(m), z(m + 2);
   std::vector<int> v(m);
-  for (int x = 0; x < pw; ++x) {
-    for (int y = 0; y < ph; ++y) line[y] = f[size_t(y) * pw + x];
-    Edt1d(line.data(), ph, out.data(), v.data(), z.data());
-    for (int y = 0; y < ph; ++y) f[size_t(y) * pw + x] = out[y];
+  for (int y = 0; y < ph; ++y) {  // rows first: contiguous
+    float* r = &f[size_t(y) * pw];
+    for (int x = 0; x < pw; ++x) line[x] = r[x];
+    Edt1d(line.data(), pw, out.data(), v.data(), z.data());
+    for (int x = 0; x < pw; ++x) r[x] = float(out[x]);
   }
   clearance_.assign(n, 0.0f);
-  for (int y = 0; y < ph; ++y) {
-    Edt1d(&f[size_t(y) * pw], pw, out.data(), v.data(), z.data());
-    for (int x = 0; x < pw; ++x) {
-      const size_t i = size_t(y) * pw + x;
-      const double c = std::sqrt(out[x]);
-      clearance_[i] = static_cast<float>(c);
-      if (code_[i] == 0 && c >= 1.0) {
-        // Strictly below the clearance, so a jump never lands on a stop square.
-        code_[i] = static_cast<uint8_t>(std::min<double>(std::ceil(c) - 1.0, kMaxSkip));
+  // Columns in blocks of kBlock, gathered row by row, so the strided pass touches each
+  // cache line once instead of once per column.
+  constexpr int kBlock = 16;
+  std::vector<double> block(size_t(kBlock) * ph), block_out(size_t(kBlock) * ph);
+  for (int x0 = 0; x0 < pw; x0 += kBlock) {
+    const int nb = std::min(kBlock, pw - x0);
+    for (int y = 0; y < ph; ++y) {
+      for (int b = 0; b < nb; ++b) block[size_t(b) * ph + y] = f[size_t(y) * pw + x0 + b];
+    }
+    for (int b = 0; b < nb; ++b) {
+      Edt1d(&block[size_t(b) * ph], ph, &block_out[size_t(b) * ph], v.data(), z.data());
+    }
+    for (int y = 0; y < ph; ++y) {
+      for (int b = 0; b < nb; ++b) {
+        const size_t i = size_t(y) * pw + x0 + b;
+        const double c = std::sqrt(block_out[size_t(b) * ph + y]);
+        clearance_[i] = static_cast<float>(c);
+        if (code_[i] == 0 && c >= 1.0) {
+          // ceil(c) - 1: strictly below the clearance, so a jump never lands on a stop
+          // square.
+          const int k = static_cast<int>(c);
+          code_[i] = static_cast<uint8_t>(std::min(k - (k == c ? 1 : 0), int(kMaxSkip)));
+        }
       }
     }
   }
