@@ -1,0 +1,55 @@
+#include "sim/run/trajectory.h"
+
+#include <cmath>
+
+#include "sim/plan/waypoints.h"
+
+namespace navfeat::sim::run {
+
+map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways) {
+  map::OccupancyGrid grid = world.grid();
+  const double step = 0.25 * grid.resolution_m();
+  std::vector<world::Panel> blocks = world.panels();
+  if (block_doorways) {
+    for (const map::Feature& f : world.labels().features) {
+      if (!f.door) continue;
+      const Eigen::Vector2d d = f.door->jamb_b_m - f.door->jamb_a_m;
+      world::Panel line;
+      line.hinge_m = f.door->jamb_a_m;
+      line.yaw_rad = std::atan2(d.y(), d.x());
+      line.length_m = d.norm();
+      line.thickness_m = grid.resolution_m();
+      blocks.push_back(line);
+    }
+  }
+  for (const world::Panel& p : blocks) {
+    const Eigen::Vector2d axis = p.axis(), across(-axis.y(), axis.x());
+    const int n_along = static_cast<int>(std::ceil(p.length_m / step));
+    const int n_across = static_cast<int>(std::ceil(p.thickness_m / step));
+    for (int i = 0; i <= n_along; ++i) {
+      for (int j = 0; j <= n_across; ++j) {
+        const Eigen::Vector2d q =
+            p.hinge_m + axis * (p.length_m * i / n_along) +
+            across * (p.thickness_m * (static_cast<double>(j) / n_across - 0.5));
+        const Eigen::Vector2i c = grid.WorldToCell(q);
+        if (grid.Contains(c.x(), c.y())) grid.at(c.x(), c.y()) = map::kOccupied;
+      }
+    }
+  }
+  return grid;
+}
+
+plan::PlannedPath PlanTrajectory(const world::World& world, const std::string& trajectory,
+                                 const plan::PlanOptions& options, const std::string& source,
+                                 bool enter_rooms) {
+  const map::OccupancyGrid grid = GridWithPanels(world, !enter_rooms);
+  if (trajectory == "auto" || trajectory == "every-edge") {
+    return plan::PlanRoute(grid, plan::RouteKind::kEveryEdgeTwice, options, source);
+  }
+  if (trajectory == "coverage") {
+    return plan::PlanRoute(grid, plan::RouteKind::kCoverage, options, source);
+  }
+  return plan::PlanThroughWaypoints(grid, plan::LoadWaypoints(trajectory), options, trajectory);
+}
+
+}  // namespace navfeat::sim::run
