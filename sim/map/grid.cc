@@ -5,7 +5,9 @@
 namespace navfeat::sim::map {
 
 OccupancyGrid::OccupancyGrid(int width, int height, const MapInfo& info, int8_t fill)
-    : width_(width), height_(height), info_(info),
+    : width_(width),
+      height_(height),
+      info_(info),
       cells_(static_cast<size_t>(width) * height, fill) {}
 
 bool OccupancyGrid::IsOccupied(int ix, int iy) const {
@@ -42,7 +44,8 @@ Eigen::Vector2d OccupancyGrid::CellCenterWorld(int ix, int iy) const {
 bool OccupancyGrid::operator==(const OccupancyGrid& other) const {
   return width_ == other.width_ && height_ == other.height_ &&
          info_.resolution_m == other.info_.resolution_m && info_.origin == other.info_.origin &&
-         info_.negate == other.info_.negate && info_.occupied_thresh == other.info_.occupied_thresh &&
+         info_.negate == other.info_.negate &&
+         info_.occupied_thresh == other.info_.occupied_thresh &&
          info_.free_thresh == other.info_.free_thresh && info_.mode == other.info_.mode &&
          cells_ == other.cells_;
 }

@@ -31,7 +31,7 @@ enum class MapMode { kTrinary, kScale, kRaw };
 
 // Everything of a map_server YAML besides the image itself.
 struct MapInfo {
-  double resolution_m = 0.05;            // metres per cell edge
+  double resolution_m = 0.05;             // metres per cell edge
   Eigen::Vector3d origin{0.0, 0.0, 0.0};  // x_m, y_m, yaw_rad of cell (0,0)'s lower-left corner
   bool negate = false;
   double occupied_thresh = 0.65;
@@ -50,9 +50,7 @@ class OccupancyGrid {
   MapInfo& mutable_info() { return info_; }
   double resolution_m() const { return info_.resolution_m; }
 
-  bool Contains(int ix, int iy) const {
-    return ix >= 0 && iy >= 0 && ix < width_ && iy < height_;
-  }
+  bool Contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
   int8_t at(int ix, int iy) const { return cells_[Index(ix, iy)]; }
   int8_t& at(int ix, int iy) { return cells_[Index(ix, iy)]; }
   // Cells outside the grid read as unknown.
