@@ -1,7 +1,161 @@
 #include "dataset/commands.h"
 
-namespace navfeat::dataset {
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
 
-void RegisterCommands(CLI::App& /*app*/) {}
+#include "dataset/loader.h"
+#include "dataset/shard.h"
+#include "dataset/show.h"
+#include "dataset/stats.h"
+#include "dataset/synthetic.h"
+#include "sim/common/cli_util.h"
+#include "sim/common/error.h"
+
+namespace navfeat::dataset {
+namespace {
+
+struct StatsArgs {
+  std::string data;
+  GridOptions grid;
+};
+
+struct ShowArgs {
+  std::string data;
+  size_t frame = 0;
+  std::string out;
+  bool augmented = false;
+  uint64_t seed = 1;
+  uint64_t epoch = 0;
+  InputOptions input;
+  GridOptions grid;
+};
+
+struct SynthArgs {
+  std::string out;
+  uint64_t seed = 1;
+  int worlds = 4;
+  double length_m = 30.0;
+  double step_m = 0.5;
+};
+
+void RunStats(const StatsArgs& a) {
+  const Dataset data(a.data);
+  const DatasetStats stats = ComputeStats(data, a.grid);
+  std::cout << a.data << ": " << data.size() << " frames in " << data.num_shards()
+            << " shards (format version " << kFormatVersion << ", every checksum verified)\n"
+            << FormatStats(stats, a.grid);
+}
+
+void RunShow(const ShowArgs& a) {
+  const Dataset data(a.data);
+  const Frame frame = data.Read(a.frame);
+  LoaderOptions o;
+  o.seed = a.seed;
+  o.augment = a.augmented;
+  const Similarity t = AugmentationFor(o, a.epoch, a.frame);
+  const auto [shard, k] = data.Locate(a.frame);
+  char caption[512];
+  std::snprintf(caption, sizeof(caption),
+                "%s frame %zu (%s #%zu): map %s run %u step %u split %s, %zu labels; "
+                "rot %.1f deg, shift (%.2f, %.2f) m, scale %.2f",
+                a.data.c_str(), a.frame,
+                std::filesystem::path(data.shard(shard).path()).filename().c_str(), k,
+                frame.map.c_str(), frame.run_id, frame.step,
+                frame.split ? sim::map::ToString(*frame.split) : "none", frame.features.size(),
+                t.rotation_rad * 180 / M_PI, t.translation_m.x(), t.translation_m.y(), t.scale);
+  WriteFramePng(a.out, RenderFrame(frame, t, a.input, a.grid, caption));
+  std::cout << "wrote " << a.out << "\n";
+}
+
+void RunSynth(const SynthArgs& a) {
+  std::vector<ShardInfo> shards(a.worlds);
+  // One shard per world, each from its own random stream: the same bytes whatever the
+  // thread count.
+#pragma omp parallel for schedule(dynamic)
+  for (int w = 0; w < a.worlds; ++w) {
+    sim::common::Rng rng = sim::common::Rng::ForStream(a.seed, w);
+    SyntheticWorld world = MakeCorridorWorld(rng, a.length_m, a.step_m);
+    char name[64];
+    std::snprintf(name, sizeof(name), "synthetic_%03d", w);
+    world.name = name;
+    std::vector<Frame> frames;
+    for (size_t k = 0; k < world.trajectory.size(); ++k) {
+      frames.push_back(MakeSyntheticFrame(world, world.trajectory[k]));
+      frames.back().run_id = w;
+      frames.back().step = k;
+      frames.back().time_s = 0.5 * k;
+    }
+    const std::string file = std::string(name) + ".nvfd";
+    WriteShard((std::filesystem::path(a.out) / file).string(), frames);
+    shards[w] = {file, frames.size()};
+  }
+  WriteManifest(a.out, shards);
+  size_t total = 0;
+  for (const ShardInfo& s : shards) total += s.frames;
+  std::cout << "wrote " << total << " frames in " << shards.size() << " shards to " << a.out
+            << "\n";
+}
+
+void AddGridOptions(CLI::App* cmd, InputOptions* input, GridOptions* grid) {
+  if (input) {
+    cmd->add_option("--crop-m", input->crop_m, "side of the network crop, metres")
+        ->capture_default_str();
+    cmd->add_option("--size-px", input->size_px, "network input side, pixels")
+        ->capture_default_str();
+  }
+  cmd->add_option("--cells", grid->cells, "target grid cells per side")->capture_default_str();
+}
+
+}  // namespace
+
+void RegisterCommands(CLI::App& app) {
+  CLI::App* group = sim::common::GetOrAddGroup(
+      app, "dataset", "labelled frames: inspect, render and (synthetic) generation");
+
+  auto stats = std::make_shared<StatsArgs>();
+  CLI::App* s = group->add_subcommand(
+      "stats",
+      "Frames and labels per class per split (the paper's Table I layout), with percentages,\n"
+      "and how many labels shared an output cell with another. Reads every frame, so it also\n"
+      "verifies every checksum: a corrupt or truncated shard is reported by file and frame.");
+  s->add_option("DATA", stats->data, "dataset folder (with manifest.json)")->required();
+  AddGridOptions(s, nullptr, &stats->grid);
+  s->add_option("--crop-m", stats->grid.crop_m, "side of the network crop, metres")
+      ->capture_default_str();
+  s->callback([stats] { RunStats(*stats); });
+
+  auto show = std::make_shared<ShowArgs>();
+  CLI::App* v = group->add_subcommand(
+      "show",
+      "Render frame K: the laser input, the GMap input (network crop with the 5 x 5 target\n"
+      "grid and the labels), the whole GMap local map with the crop outline, and the targets.\n"
+      "Robot forward is up. --augmented applies the training augmentation of (seed, epoch).");
+  v->add_option("DATA", show->data, "dataset folder")->required();
+  v->add_option("--frame", show->frame, "global frame index (manifest order)")->required();
+  v->add_option("--out", show->out, "output PNG")->required();
+  v->add_flag("--augmented", show->augmented, "apply the training-time augmentation");
+  v->add_option("--seed", show->seed, "augmentation seed (as the loader's)")->capture_default_str();
+  v->add_option("--epoch", show->epoch, "augmentation epoch")->capture_default_str();
+  AddGridOptions(v, &show->input, &show->grid);
+  v->callback([show] {
+    show->grid.crop_m = show->input.crop_m;
+    RunShow(*show);
+  });
+
+  auto synth = std::make_shared<SynthArgs>();
+  CLI::App* y = group->add_subcommand(
+      "synth",
+      "Write a synthetic dataset without the simulator: corridors lined with rectangular\n"
+      "rooms (open or closed doors) and one crossing, the laser ray-cast exactly, the local\n"
+      "map rasterised from the walls. One shard per world; for tests and demos.");
+  y->add_option("--out", synth->out, "output dataset folder")->required();
+  y->add_option("--seed", synth->seed, "random seed")->capture_default_str();
+  y->add_option("--worlds", synth->worlds, "number of worlds (shards)")->capture_default_str();
+  y->add_option("--length-m", synth->length_m, "corridor length")->capture_default_str();
+  y->add_option("--step-m", synth->step_m, "distance between frames")->capture_default_str();
+  y->callback([synth] { RunSynth(*synth); });
+}
 
 }  // namespace navfeat::dataset

@@ -1,0 +1,141 @@
+#include "dataset/loader.h"
+
+#include <algorithm>
+
+#include "sim/common/error.h"
+#include "sim/common/random.h"
+
+namespace navfeat::dataset {
+
+using sim::common::Rng;
+
+std::vector<size_t> FramesOfSplit(const Dataset& dataset, std::optional<Split> split) {
+  std::vector<size_t> out;
+  for (size_t i = 0; i < dataset.size(); ++i) {
+    if (!split || dataset.ReadInfo(i).split == split) out.push_back(i);
+  }
+  return out;
+}
+
+namespace {
+uint64_t EpochSeed(uint64_t seed, uint64_t epoch) { return Rng::ForStream(seed, epoch).NextU64(); }
+}  // namespace
+
+Similarity AugmentationFor(const LoaderOptions& options, uint64_t epoch, size_t frame) {
+  if (!options.augment) return Similarity{};
+  // A stream of its own (distinct from the shuffle's) per (epoch, frame).
+  Rng rng = Rng::ForStream(EpochSeed(options.seed, epoch) ^ 0xA5A5A5A5A5A5A5A5ull, frame);
+  return SampleAugmentation(options.augmentation, rng);
+}
+
+BatchLoader::BatchLoader(const Dataset& dataset, std::vector<size_t> frames, LoaderOptions options)
+    : dataset_(dataset), frames_(std::move(frames)), options_(options) {
+  if (options_.batch_size < 1) throw sim::common::Error("BatchLoader: batch_size must be >= 1");
+  if (options_.threads < 1) throw sim::common::Error("BatchLoader: threads must be >= 1");
+  options_.prefetch_batches = std::max(options_.prefetch_batches, options_.threads);
+}
+
+BatchLoader::~BatchLoader() { Stop(); }
+
+size_t BatchLoader::batches_per_epoch() const {
+  const size_t b = options_.batch_size;
+  return options_.drop_last ? frames_.size() / b : (frames_.size() + b - 1) / b;
+}
+
+void BatchLoader::Stop() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  for (std::thread& t : workers_) t.join();
+  workers_.clear();
+}
+
+void BatchLoader::StartEpoch(uint64_t epoch) {
+  Stop();
+  epoch_ = epoch;
+  order_ = frames_;
+  if (options_.shuffle) {
+    Rng rng = Rng::ForStream(options_.seed, epoch);
+    for (size_t i = order_.size(); i > 1; --i) std::swap(order_[i - 1], order_[rng.UniformInt(i)]);
+  }
+  stop_ = false;
+  next_to_make_ = next_to_hand_ = 0;
+  ready_.clear();
+  started_ = true;
+  for (int i = 0; i < options_.threads; ++i) workers_.emplace_back([this] { Work(); });
+}
+
+void BatchLoader::Work() {
+  const size_t total = batches_per_epoch();
+  while (true) {
+    size_t b;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [&] {
+        return stop_ || next_to_make_ >= total ||
+               next_to_make_ < next_to_hand_ + options_.prefetch_batches;
+      });
+      if (stop_ || next_to_make_ >= total) return;
+      b = next_to_make_++;
+    }
+    Slot slot;
+    try {
+      slot.batch = Make(b);
+    } catch (...) {
+      slot.error = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      ready_[b] = std::move(slot);
+    }
+    cv_.notify_all();
+  }
+}
+
+std::optional<Batch> BatchLoader::Next() {
+  if (!started_) throw sim::common::Error("BatchLoader::Next called before StartEpoch");
+  std::unique_lock<std::mutex> lock(mu_);
+  if (next_to_hand_ >= batches_per_epoch()) return std::nullopt;
+  const size_t b = next_to_hand_;
+  cv_.wait(lock, [&] { return ready_.count(b) > 0; });
+  Slot slot = std::move(ready_[b]);
+  ready_.erase(b);
+  ++next_to_hand_;
+  lock.unlock();
+  cv_.notify_all();
+  if (slot.error) std::rethrow_exception(slot.error);
+  return std::move(slot.batch);
+}
+
+Batch BatchLoader::Make(size_t b) const {
+  const size_t first = b * options_.batch_size;
+  const size_t last = std::min(order_.size(), first + options_.batch_size);
+  Batch batch;
+  batch.size = static_cast<int>(last - first);
+  batch.size_px = options_.input.size_px;
+  const size_t px = static_cast<size_t>(batch.size_px) * batch.size_px;
+  const size_t cells = options_.grid.size();
+  batch.laser.resize(px * batch.size);
+  batch.gmap.resize(px * batch.size);
+  batch.targets.resize(cells * batch.size);
+  for (size_t k = first; k < last; ++k) {
+    const size_t s = k - first;
+    const size_t frame_index = order_[k];
+    const Frame frame = dataset_.Read(frame_index);
+    const Similarity t = AugmentationFor(options_, epoch_, frame_index);
+    RasterizeScan(frame.scan, t, options_.input, batch.laser.data() + s * px);
+    ResampleLocalMap(frame.gmap, t, options_.input, batch.gmap.data() + s * px);
+    const EncodeStats st = EncodeTargets(TransformFeatures(frame.features, t), options_.grid,
+                                         batch.targets.data() + s * cells);
+    batch.stats.encoded += st.encoded;
+    batch.stats.outside += st.outside;
+    batch.stats.collisions += st.collisions;
+    batch.frames.push_back(frame_index);
+    batch.transforms.push_back(t);
+  }
+  return batch;
+}
+
+}  // namespace navfeat::dataset
