@@ -134,13 +134,22 @@ void AddSplit(SplitMode mode, const map::OccupancyGrid& g, Rng& rng, map::MapLab
   if (mode == SplitMode::kTrain) labels->whole_map = map::Split::kTrain;
   if (mode == SplitMode::kTest) labels->whole_map = map::Split::kTest;
   if (mode != SplitMode::kRegions) return;
-  // Cut the map across its longer side; the larger part trains, the rest tests.
+  // Cut the map across its longer side so that about a third of the labels test.
   const Vec2 lo = g.info().origin.head<2>();
   const Vec2 hi = lo + Vec2(g.width_m(), g.height_m());
   const int axis = g.width_m() >= g.height_m() ? 0 : 1;
-  const double f = rng.Uniform(0.55, 0.7);
+  std::vector<double> coords;
+  for (const map::Feature& f : labels->features) coords.push_back(f.position_m[axis]);
+  std::sort(coords.begin(), coords.end());
   const bool train_low = rng.Bernoulli(0.5);
-  const double cut = Round(lo[axis] + (train_low ? f : 1 - f) * (hi[axis] - lo[axis]), 1e-3);
+  const double f = rng.Uniform(0.6, 0.72);
+  double cut = 0.5 * (lo[axis] + hi[axis]);
+  if (coords.size() >= 2) {
+    const size_t k =
+        std::min(coords.size() - 2, static_cast<size_t>((train_low ? f : 1 - f) * coords.size()));
+    cut = 0.5 * (coords[k] + coords[k + 1]);  // between two labels, not through one
+  }
+  cut = Round(cut, 1e-3);
   auto rect = [&](double a0, double a1) {
     std::vector<Vec2> r;
     for (const Vec2& c : {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)}) {

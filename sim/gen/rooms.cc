@@ -144,7 +144,7 @@ class Placer {
 
   // Doors on the frontage side of a room spanning [tau, tau + rw].
   void AddFrontDoors(const Frontage& f, double tau, double rw, int room) {
-    const int n_doors = (rw >= 5.5 && rng_.Bernoulli(0.45)) ? 2 : 1;
+    const int n_doors = (rw >= 5.0 && rng_.Bernoulli(0.6)) ? 2 : 1;
     const bool corridor_side_ok = plan_.KindOf(f.parent) == SpaceKind::kHall || f.face >= 0.9;
     for (int k = 0; k < n_doors; ++k) {
       for (int attempt = 0; attempt < 4; ++attempt) {

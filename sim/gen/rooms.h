@@ -19,10 +19,10 @@ struct RoomParams {
   double min_depth_m = 2.8, max_depth_m = 6.5;
   double large_room_prob = 0.08;  // open-plan rooms 7..12 m wide
   double gap_prob = 0.06;         // plain wall stretches between rooms
-  double closed_prob = 0.64;      // door states: closed, open with panel, no panel drawn
-  double open_panel_prob = 0.26;
-  double connect_prob = 0.12;  // a door between neighbouring rooms
-  double alcove_prob = 0.35;   // where a room does not fit
+  double closed_prob = 0.65;      // door states: closed, open with panel, no panel drawn
+  double open_panel_prob = 0.25;
+  double connect_prob = 0.3;  // a door between neighbouring rooms
+  double alcove_prob = 0.35;  // where a room does not fit
   double recesses_per_m = 0.06;
 };
 

@@ -29,24 +29,26 @@ std::vector<DefaultMap> DefaultMaps() {
   // Seeds picked by looking at the renders (docs/generator.md): together they cover every
   // style, L / T / X / odd-angled junctions, halls, and clean to rough SLAM looks.
   auto make = [](const char* name, uint64_t seed, const char* style, double sx, double sy,
-                 SplitMode split) {
+                 double yaw_deg, SplitMode split) {
     DefaultMap m;
     m.name = name;
     m.options.seed = seed;
     m.options.style = style;
     m.options.size_m = Vec2(sx, sy);
+    m.options.yaw_deg = yaw_deg;
     m.options.split = split;
     return m;
   };
+  using enum SplitMode;
   return {
-      make("gen_office_a", 101, "office", 56, 44, SplitMode::kTrain),
-      make("gen_hall_a", 202, "hall", 54, 50, SplitMode::kTrain),
-      make("gen_campus_a", 303, "campus", 58, 52, SplitMode::kTest),
-      make("gen_office_b", 404, "office", 58, 40, SplitMode::kRegions),
-      make("gen_office_c", 505, "office", 50, 50, SplitMode::kRegions),
-      make("gen_hall_b", 606, "hall", 56, 48, SplitMode::kRegions),
-      make("gen_campus_b", 707, "campus", 58, 56, SplitMode::kRegions),
-      make("gen_mixed_a", 808, "mixed", 56, 50, SplitMode::kRegions),
+      make("gen_office_a", 11, "office", 54, 46, 0, kTrain),
+      make("gen_campus_a", 21, "campus", 54, 46, 0, kTrain),
+      make("gen_hall_a", 15, "hall", 54, 46, 0, kTest),
+      make("gen_office_b", 13, "office", 54, 46, 90, kRegions),
+      make("gen_office_c", 22, "office", 44, 40, 35, kRegions),
+      make("gen_hall_b", 12, "hall", 46, 40, 340, kRegions),
+      make("gen_campus_b", 15, "campus", 44, 40, 15, kRegions),
+      make("gen_office_d", 19, "office", 54, 46, 0, kRegions),
   };
 }
 
