@@ -141,7 +141,8 @@ void RegisterCommands(CLI::App& app) {
   r->add_option("--out", render->out, "output PNG")->required();
   r->add_option("--scale", render->scale, "output pixels per map cell (1..32)")
       ->check(CLI::Range(1, 32));
-  r->add_option("--crop", render->crop, "world box X0,Y0,X1,Y1 in metres to show")
+  r->add_option("--crop", render->crop,
+                "world box X0,Y0,X1,Y1 in metres to show (negative values: --crop=-6,-6,0,0)")
       ->delimiter(',')
       ->expected(4);
   r->add_flag("--ids", render->ids, "write each feature's id beside its marker");
