@@ -148,6 +148,25 @@ TEST(RayCaster, FastEqualsPlainAndIsCorrectOnRandomRays) {
   }
 }
 
+TEST(RayCaster, FanMatchesSingleCastsWithPanelsAndRotatedOrigin) {
+  common::Rng rng(3);
+  OccupancyGrid g = Grid(80, 60, {}, 0.05);
+  g.mutable_info().origin = Eigen::Vector3d(-1.0, 2.0, 0.3);
+  for (int k = 0; k < 150; ++k) g.at(rng.UniformInt(0, 79), rng.UniformInt(0, 59)) = 100;
+  RayCaster rc(g);
+  rc.SetPanels({Panel{g.GridToWorld({40, 30}), 1.0, 0.8, 0.04},
+                Panel{g.GridToWorld({20, 10}), -2.0, 0.9, 0.04}});
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::Vector2d o = g.GridToWorld({rng.Uniform(0, 80), rng.Uniform(0, 60)});
+    const double yaw0 = rng.Uniform(-M_PI, M_PI), inc = 1.5 * M_PI / 540;
+    std::vector<double> fan(541);
+    rc.CastFan(o, yaw0, inc, 541, 3.0, fan.data());
+    for (int i = 0; i < 541; ++i) {
+      ASSERT_NEAR(fan[i], rc.Cast(o, yaw0 + i * inc, 3.0), 1e-9) << k << " beam " << i;
+    }
+  }
+}
+
 TEST(RayCaster, WorldFrameWithRotatedOrigin) {
   // 0.5 m cells, origin at (10, 20) turned by +90°: grid +x points along world +y.
   OccupancyGrid g = Grid(8, 4, {{6, 1}}, 0.5);
