@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "sim/map/label_check.h"
 #include "sim/map/labels.h"
 #include "sim/map/map_io.h"
 
@@ -120,6 +121,33 @@ TEST_F(CommandsTest, RenderWritesPng) {
             0);
   EXPECT_TRUE(fs::exists(P("r.png")));
   EXPECT_NE(Run({"map", "render", P("m.yaml"), "--out", P("r.png"), "--scale", "0"}), 0);
+}
+
+}  // namespace
+}  // namespace navfeat::sim::map
+
+namespace navfeat::sim::map {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The documented example (docs/labels.md): a T-junction with a door, checked and counted.
+TEST(CommandsExampleTest, TJunctionExampleChecksAndCounts) {
+  CLI::App app;
+  RegisterCommands(app);
+  const std::string dir = std::string(NAVFEAT_SOURCE_DIR) + "/sim/map/testdata/";
+  std::vector<std::string> args = {"navfeat", "labels", "check", dir + "t_junction.yaml",
+                                   dir + "t_junction_labels.yaml"};
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  testing::internal::CaptureStdout();
+  EXPECT_NO_THROW(app.parse(static_cast<int>(argv.size()), argv.data()));
+  EXPECT_THAT(testing::internal::GetCapturedStdout(),
+              HasSubstr("4 features (0 closed_room, 1 open_room, 3 corridor), 1 split regions"));
+  const MapLabels l = LoadLabels(dir + "t_junction_labels.yaml");
+  const LabelCounts c = CountLabels(l);
+  EXPECT_EQ(c[static_cast<int>(Split::kTest)][static_cast<int>(FeatureClass::kOpenRoom)], 1);
+  EXPECT_EQ(c[static_cast<int>(Split::kTrain)][static_cast<int>(FeatureClass::kCorridor)], 3);
 }
 
 }  // namespace
