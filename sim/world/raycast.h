@@ -27,30 +27,11 @@
 #include <vector>
 
 #include "sim/map/grid.h"
+#include "sim/world/panel.h"
 
 namespace navfeat::sim::world {
 
 enum class UnknownPolicy { kFree, kHit };
-
-// A thin rigid rectangle (a door panel), in world metres.
-struct Panel {
-  Eigen::Vector2d hinge_m{0, 0};  // midpoint of the short edge at the hinge
-  double yaw_rad = 0.0;           // direction of the long axis, from the hinge
-  double length_m = 0.0;
-  double thickness_m = 0.04;
-
-  Eigen::Vector2d axis() const;  // unit vector along yaw_rad
-  Eigen::Vector2d center_m() const;
-  // Corners counter-clockwise: hinge-right, far-right, far-left, hinge-left.
-  std::array<Eigen::Vector2d, 4> Corners() const;
-  // Inside or on the boundary.
-  bool Contains(const Eigen::Vector2d& p_m) const;
-};
-
-// Distance along the ray (origin, unit direction) to the rectangle, 0 if the origin is
-// inside, +infinity if missed.
-double IntersectPanel(const Panel& panel, const Eigen::Vector2d& origin_m,
-                      const Eigen::Vector2d& dir);
 
 class RayCaster {
  public:
