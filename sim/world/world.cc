@@ -23,6 +23,23 @@ double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return (a + s * ab - p).norm();
 }
 
+void ValidateDoorConfig(const DoorConfig& c) {
+  auto bad = [](const std::string& what) { return common::Error("door config: " + what); };
+  if (!(c.p_open >= 0.0 && c.p_open <= 1.0)) throw bad("p_open: expected in [0, 1]");
+  if (!(c.min_open_angle_deg <= c.max_open_angle_deg))
+    throw bad("min_open_angle_deg: expected <= max_open_angle_deg");
+  if (!(c.thickness_m > 0.0)) throw bad("thickness_m: expected > 0");
+  if (!(c.erase_half_width_m >= 0.0 && c.wall_protect_m >= 0.0))
+    throw bad("erase_half_width_m, wall_protect_m: expected >= 0");
+}
+
+// A door the world cannot build names its feature.
+void CheckDoorway(const map::Feature& f) {
+  if (!(f.door->width_m() > 0.0)) {
+    throw common::Error("labels: feature '" + f.id + "': door jambs coincide (zero width)");
+  }
+}
+
 }  // namespace
 
 Panel World::PlacePanel(const map::Doorway& door, double angle_deg, double thickness_m) {
@@ -86,11 +103,11 @@ World::World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldC
              uint64_t seed)
     : grid_(std::move(grid)), labels_(labels) {
   const DoorConfig& dc = config.doors;
-  if (!(dc.min_open_angle_deg <= dc.max_open_angle_deg))
-    throw common::Error("door config: min_open_angle_deg exceeds max_open_angle_deg");
+  ValidateDoorConfig(dc);
   common::Rng rng = common::Rng::ForStream(seed, 0);
   for (map::Feature& f : labels_.features) {
     if (!IsDoorFeature(f)) continue;
+    CheckDoorway(f);
     const map::Doorway& door = *f.door;
     ErasePanel(door, dc, grid_);
     // Both draws for every door, so one door's state never shifts another's.
@@ -112,10 +129,12 @@ World::World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldC
 World::World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldConfig& config,
              const std::vector<DoorState>& doors)
     : grid_(std::move(grid)), labels_(labels) {
+  ValidateDoorConfig(config.doors);
   std::map<std::string, const DoorState*> by_id;
   for (const DoorState& d : doors) by_id[d.feature_id] = &d;
   for (map::Feature& f : labels_.features) {
     if (!IsDoorFeature(f)) continue;
+    CheckDoorway(f);
     const auto it = by_id.find(f.id);
     if (it == by_id.end())
       throw common::Error("door states: feature '" + f.id + "': no recorded state for its door");

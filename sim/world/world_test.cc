@@ -138,6 +138,23 @@ TEST(World, SameSeedSameDoorsAndReplay) {
                common::Error);
 }
 
+TEST(World, BadInputNamesTheProblem) {
+  Doorway d = Door();
+  d.jamb_b_m = d.jamb_a_m;
+  try {
+    World(WallWithDoorway(), OneDoor(d), WorldConfig{}, 1);
+    FAIL() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_STREQ(e.what(), "labels: feature 'door1': door jambs coincide (zero width)");
+  }
+  WorldConfig cfg;
+  cfg.doors.p_open = 1.5;
+  EXPECT_THROW(World(WallWithDoorway(), OneDoor(Door()), cfg, 1), common::Error);
+  cfg = WorldConfig{};
+  cfg.doors.min_open_angle_deg = 120;
+  EXPECT_THROW(World(WallWithDoorway(), OneDoor(Door()), cfg, 1), common::Error);
+}
+
 TEST(World, TheLaserSeesDoorPanels) {
   WorldConfig cfg;
   cfg.doors.p_open = 0.0;  // closed: the panel fills the frame, its face at y = 1.03
