@@ -1,28 +1,32 @@
 // Exact 2D ray casting through an occupancy grid and against thin rectangles (door
-// panels).
+// panels, sim/world/panel.h).
 //
-// Grid: an Amanatides–Woo DDA visits every cell the ray passes through, in order; the
-// hit distance is where the ray enters the first hit cell (sub-cell exact, not the cell
-// centre). Far from walls the ray first skips ahead by a precomputed clearance: the
-// Euclidean distance from the cell (as a square) to the nearest hit cell, which no
-// point of the cell can undershoot, so skipping never jumps over a wall and the result
-// equals the plain DDA's. Rectangles are intersected analytically (slab test in their
-// own frame). The closest hit wins; nothing hit within max range -> max range.
+// Grid: the reference is an Amanatides–Woo DDA (CastGridPlain) visiting every cell the
+// ray passes through, in order; the hit distance is where the ray enters the first hit
+// cell (sub-cell exact, not the cell centre), computed from the crossed boundary's
+// integer coordinate. The fast path (CastGrid, raycast_columns.cc) visits the same cells
+// a column at a time and, far from walls, jumps by a precomputed clearance: the
+// Euclidean distance from the cell (as a square) to the nearest hit square, which no
+// point of the cell can undershoot, so a jump never crosses a wall and the result equals
+// the plain DDA's. Rectangles are intersected analytically; the closest hit wins;
+// nothing hit within max range -> exactly max range.
 //
 // What a hit is: an occupied cell (OccupancyGrid::IsOccupied); an unknown cell (-1) and
 // everything outside the grid is a hit under UnknownPolicy::kHit (the default: a beam
-// never sees into space the map does not know) and free under kFree. A ray starting
-// inside a hit cell or a rectangle has range 0. Cells on a ray that only touches a
-// cell's corner exactly are not entered (the ray passes between diagonal neighbours
-// only when it crosses no cell interior — measure zero).
+// never sees into space the map does not know) and free under kFree (leaving the grid
+// -> max range). Cells are closed squares: the range is the first point of the ray that
+// lies in a hit cell, boundary included. So a ray starting inside or on a hit cell (or a
+// rectangle) has range 0, a ray through the corner shared by two diagonal wall cells
+// stops there (no leaking through diagonal walls), and a ray lying on a grid line
+// touches the cells on both sides.
 //
 // Coordinates: origins and rectangles in world metres and yaw in radians in the map
-// frame (sim/map/grid.h, the grid's origin may be rotated); ranges in metres.
+// frame (sim/map/grid.h, the grid's origin may be rotated); ranges in metres. The
+// grid-level entry points take grid coordinates (cells, see grid.h) instead.
 #ifndef NAVFEAT_SIM_WORLD_RAYCAST_H_
 #define NAVFEAT_SIM_WORLD_RAYCAST_H_
 
 #include <Eigen/Core>
-#include <array>
 #include <cstdint>
 #include <vector>
 
