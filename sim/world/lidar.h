@@ -11,8 +11,9 @@
 // Noise, per beam, drawn in beam order from the Lidar's own Rng (same seed and same poses
 // => the same ranges): with probability dropout_prob the beam returns max_range_m (no
 // return); else a beam that hit something gets N(0, range_noise_stddev_m) added, clamped
-// to [0, max_range_m]; a beam that hit nothing returns max_range_m. Both random draws are
-// made for every beam so one beam's outcome never shifts the next beam's numbers.
+// to [0, max_range_m) (a return never turns into a no-return); a beam that hit nothing
+// returns max_range_m. Both random draws are made for every beam, so one beam's outcome
+// never shifts the next beam's numbers.
 #ifndef NAVFEAT_SIM_WORLD_LIDAR_H_
 #define NAVFEAT_SIM_WORLD_LIDAR_H_
 
