@@ -115,8 +115,7 @@ void ResampleLocalMap(const LocalMap& map, const Similarity& t, const InputOptio
   const int h = map.height_px, w = map.width_px;
   std::array<float, 256> lut;
   for (int v = 0; v < 256; ++v) lut[v] = EncodeOccupancy(static_cast<int8_t>(v));
-  std::vector<float> src(map.cells.size());
-  for (size_t k = 0; k < src.size(); ++k) src[k] = lut[static_cast<uint8_t>(map.cells[k])];
+  const int8_t* src = map.cells.data();
   // Output pixel (c, r) -> source sample point (x, y) in pixel-index units (pixel centres at
   // integers) is affine: evaluate it at three pixels.
   auto source = [&](double c, double r) {
@@ -126,22 +125,28 @@ void ResampleLocalMap(const LocalMap& map, const Similarity& t, const InputOptio
   };
   const Eigen::Vector2d s00 = source(0, 0), dc = source(1, 0) - s00, dr = source(0, 1) - s00;
   auto tap = [&](int x, int y) {
-    return (x >= 0 && y >= 0 && x < w && y < h) ? src[static_cast<size_t>(y) * w + x]
-                                                : kUnknownValue;
+    return (x >= 0 && y >= 0 && x < w && y < h)
+               ? lut[static_cast<uint8_t>(src[static_cast<size_t>(y) * w + x])]
+               : kUnknownValue;
   };
+  // floor() of a double is a library call on baseline x86-64; truncating after an offset
+  // that makes every reachable coordinate positive is the same and several times faster.
+  constexpr double kOffset = 1 << 20;
   for (int r = 0; r < n; ++r) {
-    Eigen::Vector2d s = s00 + r * dr;
-    for (int c = 0; c < n; ++c, s += dc) {
-      const double fx = std::floor(s.x()), fy = std::floor(s.y());
-      const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-      const float ax = static_cast<float>(s.x() - fx), ay = static_cast<float>(s.y() - fy);
+    const double x_row = s00.x() + r * dr.x() + kOffset, y_row = s00.y() + r * dr.y() + kOffset;
+    float* row_out = out + static_cast<size_t>(r) * n;
+    for (int c = 0; c < n; ++c) {
+      const double sx = x_row + c * dc.x(), sy = y_row + c * dc.y();
+      const auto ix = static_cast<int64_t>(sx), iy = static_cast<int64_t>(sy);
+      const float ax = static_cast<float>(sx - ix), ay = static_cast<float>(sy - iy);
+      const int x0 = static_cast<int>(ix - (1 << 20)), y0 = static_cast<int>(iy - (1 << 20));
       float v00, v01, v10, v11;
       if (x0 >= 0 && y0 >= 0 && x0 + 1 < w && y0 + 1 < h) {
-        const float* p = &src[static_cast<size_t>(y0) * w + x0];
-        v00 = p[0];
-        v01 = p[1];
-        v10 = p[w];
-        v11 = p[w + 1];
+        const int8_t* p = src + static_cast<size_t>(y0) * w + x0;
+        v00 = lut[static_cast<uint8_t>(p[0])];
+        v01 = lut[static_cast<uint8_t>(p[1])];
+        v10 = lut[static_cast<uint8_t>(p[w])];
+        v11 = lut[static_cast<uint8_t>(p[w + 1])];
       } else {
         v00 = tap(x0, y0);
         v01 = tap(x0 + 1, y0);
@@ -149,7 +154,7 @@ void ResampleLocalMap(const LocalMap& map, const Similarity& t, const InputOptio
         v11 = tap(x0 + 1, y0 + 1);
       }
       const float top = v00 + ax * (v01 - v00), bottom = v10 + ax * (v11 - v10);
-      out[static_cast<size_t>(r) * n + c] = top + ay * (bottom - top);
+      row_out[c] = top + ay * (bottom - top);
     }
   }
 }

@@ -63,6 +63,32 @@ void BM_MakeSample(benchmark::State& state) {
 }
 BENCHMARK(BM_MakeSample)->Unit(benchmark::kMicrosecond);
 
+void BM_RasterizeScan(benchmark::State& state) {
+  const Dataset data(BenchData());
+  const Frame f = data.Read(data.size() / 3);
+  sim::common::Rng rng(2);
+  const InputOptions in;
+  std::vector<float> out(in.size_px * in.size_px);
+  for (auto _ : state) {
+    RasterizeScan(f.scan, SampleAugmentation(AugmentOptions{}, rng), in, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_RasterizeScan)->Unit(benchmark::kMicrosecond);
+
+void BM_ResampleLocalMap(benchmark::State& state) {
+  const Dataset data(BenchData());
+  const Frame f = data.Read(data.size() / 3);
+  sim::common::Rng rng(2);
+  const InputOptions in;
+  std::vector<float> out(in.size_px * in.size_px);
+  for (auto _ : state) {
+    ResampleLocalMap(f.gmap, SampleAugmentation(AugmentOptions{}, rng), in, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_ResampleLocalMap)->Unit(benchmark::kMicrosecond);
+
 void BM_ReadFrame(benchmark::State& state) {
   const Dataset data(BenchData());
   size_t i = 0;
