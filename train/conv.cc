@@ -81,25 +81,26 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
   return q;
 }
 
-// Splits a rows x cols output plane into kernel blocks: up to three 16-pixel vectors
+// Splits a rows x cols output plane into kernel blocks: up to three vectors of pixels
 // along a row when rows are wide, else up to three whole rows, one per vector.
 void BuildBlocks(int rows, int cols, int64_t out_rstride, int64_t src_rstride,
                  std::vector<Block>& blocks) {
   blocks.clear();
-  if (cols > 16) {
-    const int nvec = (cols + 15) / 16;
+  const int vw = ck::VectorWidth();
+  if (cols > vw) {
+    const int nvec = (cols + vw - 1) / vw;
     const int nchunks = (nvec + 2) / 3;
     for (int r = 0; r < rows; ++r) {
       int start = 0;
       for (int c = 0; c < nchunks; ++c) {
         Block b;
         b.nv = nvec / nchunks + (c < nvec % nchunks ? 1 : 0);
-        const int x0 = start * 16;
-        for (int j = 0; j < 3; ++j) b.lanes[j] = std::clamp(cols - (x0 + 16 * j), 0, 16);
+        const int x0 = start * vw;
+        for (int j = 0; j < 3; ++j) b.lanes[j] = std::clamp(cols - (x0 + vw * j), 0, vw);
         b.out_off = r * out_rstride + x0;
         b.src_off = r * src_rstride + x0;
-        b.out_vstride = 16;
-        b.src_vstride = 16;
+        b.out_vstride = vw;
+        b.src_vstride = vw;
         blocks.push_back(b);
         start += b.nv;
       }

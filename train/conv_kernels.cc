@@ -7,43 +7,62 @@
 namespace navfeat::train::conv_kernels {
 namespace {
 
-bool DetectAvx512() {
+int Detect() {
   const char* env = std::getenv("NAVFEAT_NN_GENERIC");
-  if (env != nullptr && std::strcmp(env, "1") == 0) return false;
+  if (env != nullptr && std::strcmp(env, "1") == 0) return 0;
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f");
+  if (__builtin_cpu_supports("avx512f")) return 2;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return 1;
+  return 0;
 }
 
-std::atomic<int> g_path{-1};  // -1 unknown, 0 generic, 1 AVX-512
+std::atomic<int> g_path{-1};  // -1: not detected yet
 
 }  // namespace
 
-bool UsingAvx512() {
+Path ActivePath() {
   int p = g_path.load(std::memory_order_relaxed);
   if (p < 0) {
-    p = DetectAvx512() ? 1 : 0;
+    p = Detect();
     g_path.store(p, std::memory_order_relaxed);
   }
-  return p == 1;
+  return static_cast<Path>(p);
 }
 
-void ForceGeneric(bool generic) {
-  g_path.store(generic ? 0 : (DetectAvx512() ? 1 : 0), std::memory_order_relaxed);
+const char* PathName() {
+  switch (ActivePath()) {
+    case Path::kAvx512:
+      return "avx512";
+    case Path::kAvx2:
+      return "avx2";
+    default:
+      return "generic";
+  }
 }
+
+int VectorWidth() { return ActivePath() == Path::kAvx2 ? 8 : 16; }
+
+void ForceGeneric(bool generic) { g_path.store(generic ? 0 : Detect(), std::memory_order_relaxed); }
 
 void ForwardBlock(const BlockArgs& a) {
-  if (UsingAvx512()) {
-    ForwardBlockAvx512(a);
-  } else {
-    ForwardBlockGeneric(a);
+  switch (ActivePath()) {
+    case Path::kAvx512:
+      return ForwardBlockAvx512(a);
+    case Path::kAvx2:
+      return ForwardBlockAvx2(a);
+    default:
+      return ForwardBlockGeneric(a);
   }
 }
 
 void WeightsBlock(const WeightsArgs& a) {
-  if (UsingAvx512()) {
-    WeightsBlockAvx512(a);
-  } else {
-    WeightsBlockGeneric(a);
+  switch (ActivePath()) {
+    case Path::kAvx512:
+      return WeightsBlockAvx512(a);
+    case Path::kAvx2:
+      return WeightsBlockAvx2(a);
+    default:
+      return WeightsBlockGeneric(a);
   }
 }
 

@@ -13,8 +13,10 @@
 // WeightsBlock, the weight-gradient dot products: for up to 8 channels m and 3 sources t,
 //   out[m*out_ld + t] += sum_{y < rows, x < wo} dy[m][y*dy_rstride + x] * src[t][y*src_rstride + x]
 //
-// Two implementations: AVX-512 (chosen at run time when the CPU has it, whatever the
-// compiler flags) and a portable one that is also the reference in the tests.
+// Three implementations, chosen at run time from the CPU whatever the compiler flags:
+// AVX-512 (16-float vectors), AVX2 + FMA (8-float vectors) and a portable one that is
+// also the reference in the tests. VectorWidth() is the lanes per vector the caller
+// must block by (16 for AVX-512 and the portable path, 8 for AVX2).
 #ifndef NAVFEAT_TRAIN_CONV_KERNELS_H_
 #define NAVFEAT_TRAIN_CONV_KERNELS_H_
 
@@ -33,9 +35,9 @@ struct BlockArgs {
   float* out = nullptr;
   int64_t out_cstride = 0;
   int64_t out_vstride = 16;
-  int mr = 8;  // output channels, 1..8
-  int nv = 1;  // vectors, 1..3
-  int lanes[3] = {16, 16, 16};
+  int mr = 8;                    // output channels, 1..8
+  int nv = 1;                    // vectors, 1..3
+  int lanes[3] = {16, 16, 16};   // valid lanes of each vector, <= VectorWidth()
   const float* bias = nullptr;   // bias[m], or null
   const float* resid = nullptr;  // same offsets as out, or null
   bool relu = false;
@@ -58,9 +60,12 @@ struct WeightsArgs {
 void ForwardBlock(const BlockArgs& a);
 void WeightsBlock(const WeightsArgs& a);
 
-// Which implementation runs: the AVX-512 one when the CPU supports it, unless forced off
-// (tests compare both; NAVFEAT_NN_GENERIC=1 in the environment also forces it off).
-bool UsingAvx512();
+enum class Path { kGeneric = 0, kAvx2 = 1, kAvx512 = 2 };
+// The implementation in use: the best the CPU supports, unless forced to the portable
+// one (tests compare both; NAVFEAT_NN_GENERIC=1 in the environment also forces it).
+Path ActivePath();
+const char* PathName();
+int VectorWidth();
 void ForceGeneric(bool generic);
 
 // Portable implementations, always available.
@@ -69,6 +74,9 @@ void WeightsBlockGeneric(const WeightsArgs& a);
 // AVX-512 implementations (train/conv_kernels_avx512.cc); call only if the CPU has it.
 void ForwardBlockAvx512(const BlockArgs& a);
 void WeightsBlockAvx512(const WeightsArgs& a);
+// AVX2 + FMA implementations (train/conv_kernels_avx2.cc); lanes[j] <= 8.
+void ForwardBlockAvx2(const BlockArgs& a);
+void WeightsBlockAvx2(const WeightsArgs& a);
 
 }  // namespace navfeat::train::conv_kernels
 

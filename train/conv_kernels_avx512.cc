@@ -16,16 +16,19 @@ inline __mmask16 Mask(int lanes) {
 
 // Horizontal sum in a fixed order (the library's reduce intrinsic warns in GCC 12).
 inline float HSum(__m512 v) {
-  const __m256 a = _mm256_add_ps(_mm512_castps512_ps256(v), _mm512_extractf32x8_ps(v, 1));
-  const __m128 b = _mm_add_ps(_mm256_castps256_ps128(a), _mm256_extractf128_ps(a, 1));
-  const __m128 c = _mm_add_ps(b, _mm_movehl_ps(b, b));
-  return _mm_cvtss_f32(_mm_add_ss(c, _mm_shuffle_ps(c, c, 1)));
+  alignas(64) float t[16];
+  _mm512_store_ps(t, v);
+  float s = 0.0f;
+  for (float x : t) s += x;
+  return s;
 }
 
 template <int MR, int NV>
 void Forward(const BlockArgs& a) {
   __m512 acc[MR][NV];
+#pragma GCC unroll 8
   for (int m = 0; m < MR; ++m)
+#pragma GCC unroll 8
     for (int j = 0; j < NV; ++j) acc[m][j] = _mm512_setzero_ps();
   const float* w = a.w;
   const int ntaps = a.ntaps;
@@ -35,16 +38,21 @@ void Forward(const BlockArgs& a) {
     for (int t = 0; t < ntaps; ++t, w += 8) {
       const float* st = s + a.tap_off[t];
       __m512 v[NV];
+#pragma GCC unroll 8
       for (int j = 0; j < NV; ++j) v[j] = _mm512_loadu_ps(st + j * vs);
+#pragma GCC unroll 8
       for (int m = 0; m < MR; ++m) {
         const __m512 b = _mm512_set1_ps(w[m]);
+#pragma GCC unroll 8
         for (int j = 0; j < NV; ++j) acc[m][j] = _mm512_fmadd_ps(b, v[j], acc[m][j]);
       }
     }
   }
   const __m512 zero = _mm512_setzero_ps();
+#pragma GCC unroll 8
   for (int j = 0; j < NV; ++j) {
     const __mmask16 k = Mask(a.lanes[j]);
+#pragma GCC unroll 8
     for (int m = 0; m < MR; ++m) {
       const int64_t off = m * a.out_cstride + j * a.out_vstride;
       float* o = a.out + off;
@@ -52,7 +60,8 @@ void Forward(const BlockArgs& a) {
       if (a.accumulate) x = _mm512_add_ps(x, _mm512_maskz_loadu_ps(k, o));
       if (a.bias) x = _mm512_add_ps(x, _mm512_set1_ps(a.bias[m]));
       if (a.resid) x = _mm512_add_ps(x, _mm512_maskz_loadu_ps(k, a.resid + off));
-      if (a.relu) x = _mm512_max_ps(x, zero);
+      if (a.relu)
+        x = _mm512_maskz_max_ps(__mmask16(0xFFFF), x, zero);  // (no undefined-value warning)
       _mm512_mask_storeu_ps(o, k, x);
     }
   }
@@ -61,33 +70,45 @@ void Forward(const BlockArgs& a) {
 template <int MR, int NT>
 void Weights(const WeightsArgs& a) {
   __m512 acc[MR][NT];
+#pragma GCC unroll 8
   for (int m = 0; m < MR; ++m)
+#pragma GCC unroll 8
     for (int t = 0; t < NT; ++t) acc[m][t] = _mm512_setzero_ps();
   const int full = a.wo / 16 * 16;
   const __mmask16 tail = Mask(a.wo - full);
   for (int y = 0; y < a.rows; ++y) {
     const float* d[MR];
     const float* s[NT];
+#pragma GCC unroll 8
     for (int m = 0; m < MR; ++m) d[m] = a.dy[m] + y * a.dy_rstride;
+#pragma GCC unroll 8
     for (int t = 0; t < NT; ++t) s[t] = a.src[t] + y * a.src_rstride;
     for (int x = 0; x < full; x += 16) {
       __m512 v[NT];
+#pragma GCC unroll 8
       for (int t = 0; t < NT; ++t) v[t] = _mm512_loadu_ps(s[t] + x);
+#pragma GCC unroll 8
       for (int m = 0; m < MR; ++m) {
         const __m512 g = _mm512_loadu_ps(d[m] + x);
+#pragma GCC unroll 8
         for (int t = 0; t < NT; ++t) acc[m][t] = _mm512_fmadd_ps(g, v[t], acc[m][t]);
       }
     }
     if (full < a.wo) {
       __m512 v[NT];
+#pragma GCC unroll 8
       for (int t = 0; t < NT; ++t) v[t] = _mm512_maskz_loadu_ps(tail, s[t] + full);
+#pragma GCC unroll 8
       for (int m = 0; m < MR; ++m) {
         const __m512 g = _mm512_maskz_loadu_ps(tail, d[m] + full);
+#pragma GCC unroll 8
         for (int t = 0; t < NT; ++t) acc[m][t] = _mm512_fmadd_ps(g, v[t], acc[m][t]);
       }
     }
   }
+#pragma GCC unroll 8
   for (int m = 0; m < MR; ++m)
+#pragma GCC unroll 8
     for (int t = 0; t < NT; ++t) a.out[m * a.out_ld + t] += HSum(acc[m][t]);
 }
 

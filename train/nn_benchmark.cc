@@ -1,0 +1,116 @@
+// Benchmarks of the engine on the reference networks (../shared/reference/ANCHORS.md):
+// a training step (forward + loss + backward + Adadelta) at batch 60 and batch-1 folded
+// inference, for the one-branch (Laser / Map) and Combined models. Threads come from
+// OMP_NUM_THREADS. Counter "GFLOPs" = 2 x multiply-adds (training: 3 x forward) / time.
+// scripts/bench-nn runs this beside PyTorch and prints the ratios.
+#include <benchmark/benchmark.h>
+
+#include "sim/common/random.h"
+#include "train/adadelta.h"
+#include "train/conv_kernels.h"
+#include "train/inference.h"
+#include "train/loss.h"
+#include "train/network.h"
+
+namespace navfeat::train {
+namespace {
+
+// Multiply-adds of one forward sample.
+double ForwardMacs(Network& net) {
+  const NetworkConfig& c = net.config();
+  double macs = 0;
+  auto block = [&](const ResidualBlock& b, int& s) {
+    const conv::ConvGeom g1{b.cin, b.cout, 3, b.stride, 1, s, s};
+    const int o = g1.ho();
+    macs += g1.Macs() + conv::ConvGeom{b.cout, b.cout, 3, 1, 1, o, o}.Macs();
+    if (b.projection) macs += conv::ConvGeom{b.cin, b.cout, 1, b.stride, 0, s, s}.Macs();
+    s = o;
+  };
+  int s = 0;
+  for (auto& br : net.branch_blocks()) {
+    s = c.input_size;
+    for (auto& b : br) block(*b, s);
+  }
+  for (auto& b : net.trunk_blocks()) block(*b, s);
+  const int o = s - c.head_kernel + 1;
+  macs +=
+      static_cast<double>(c.outputs) * c.trunk_widths[1] * c.head_kernel * c.head_kernel * o * o;
+  return macs;
+}
+
+Tensor RandomInput(int n, int size, uint64_t seed) {
+  sim::common::Rng rng(seed);
+  Tensor t(n, 1, size, size);
+  for (int64_t i = 0; i < t.size(); ++i) t[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
+  return t;
+}
+
+void BM_TrainStep(benchmark::State& state) {
+  const int branches = static_cast<int>(state.range(0)), batch = 60;
+  Network net(NetworkConfig::Reference(branches));
+  net.Init(1);
+  const int s = net.config().input_size, g = net.config().grid();
+  std::vector<Tensor> x;
+  for (int b = 0; b < branches; ++b) x.push_back(RandomInput(batch, s, 10 + b));
+  sim::common::Rng rng(3);
+  DetectionTargets tg{Tensor(batch, 1, g, g), Tensor(batch, 2, g, g), Tensor(batch, 1, g, g)};
+  for (int64_t i = 0; i < tg.conf.size(); ++i) tg.conf[i] = rng.Bernoulli(0.2) ? 1.0f : 0.0f;
+  for (int64_t i = 0; i < tg.xy.size(); ++i) tg.xy[i] = static_cast<float>(rng.Uniform());
+  for (int64_t i = 0; i < tg.cls.size(); ++i) tg.cls[i] = static_cast<float>(rng.UniformInt(3));
+  Tape tape;
+  Adadelta opt(net.Parameters());
+  auto step = [&] {
+    tape.Clear();
+    opt.ZeroGrad();
+    std::vector<Var> in;
+    for (auto& t : x) in.push_back(tape.InputRef(t));
+    Var out = net.Forward(tape, in, true);
+    tape.Backward(DetectionLoss(tape, out, tg).total);
+    opt.Step();
+  };
+  step();  // first touch of every buffer
+  for (auto _ : state) step();
+  state.counters["GFLOPs"] = benchmark::Counter(3 * 2 * ForwardMacs(net) * batch * 1e-9,
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Inference(benchmark::State& state) {
+  const int branches = static_cast<int>(state.range(0));
+  Network net(NetworkConfig::Reference(branches));
+  net.Init(1);
+  InferenceEngine engine(net, 1);
+  std::vector<Tensor> x;
+  std::vector<const Tensor*> in;
+  for (int b = 0; b < branches; ++b) x.push_back(RandomInput(1, net.config().input_size, 20 + b));
+  for (auto& t : x) in.push_back(&t);
+  engine.Run(in);
+  for (auto _ : state) benchmark::DoNotOptimize(engine.Run(in).data());
+  state.counters["GFLOPs"] = benchmark::Counter(2 * ForwardMacs(net) * 1e-9,
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_TrainStep)
+    ->ArgName("branches")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK(BM_Inference)
+    ->ArgName("branches")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+}  // namespace
+}  // namespace navfeat::train
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::AddCustomContext("kernels", navfeat::train::conv_kernels::PathName());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
