@@ -4,10 +4,10 @@ map: ../maps/gen_campus_b.yaml
 features:
   - id: "d001"
     class: closed_room
-    position: [-5.09385, -8.69835]
+    position: [-1.97495, -6.3595500000000005]
     door:
-      jamb_a: [-5.4406, -8.9584]
-      jamb_b: [-4.7471, -8.4383]
+      jamb_a: [-2.3217, -6.6196]
+      jamb_b: [-1.6282, -6.0995]
       hinge: b
       swing: left
       room: left
@@ -16,46 +16,46 @@ features:
       panel_angle_deg: 0
   - id: "d002"
     class: open_room
-    position: [-5.20645, -11.61915]
+    position: [-3.63245, -7.602399999999999]
     door:
-      jamb_a: [-5.5705, -11.8921]
-      jamb_b: [-4.8424, -11.3462]
+      jamb_a: [-3.992, -7.872]
+      jamb_b: [-3.2729, -7.3328]
       hinge: a
-      swing: right
-      room: right
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 77.9
+      panel_angle_deg: 32.1
   - id: "d003"
-    class: open_room
-    position: [-2.24615, -9.39925]
+    class: closed_room
+    position: [2.2393, -3.19935]
     door:
-      jamb_a: [-2.6972, -9.7375]
-      jamb_b: [-1.7951, -9.061]
+      jamb_a: [1.842, -3.4973]
+      jamb_b: [2.6366, -2.9014]
       hinge: a
-      swing: right
-      room: right
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 85.1
+      panel_angle_deg: 0
   - id: "d004"
     class: closed_room
-    position: [-11.52375, -10.788250000000001]
+    position: [4.6065000000000005, -1.4242]
     door:
-      jamb_a: [-11.2577, -11.143]
-      jamb_b: [-11.7898, -10.4335]
+      jamb_a: [4.2267, -1.709]
+      jamb_b: [4.9863, -1.1394]
       hinge: a
-      swing: right
+      swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d005"
     class: closed_room
-    position: [-12.485299999999999, 3.1188000000000002]
+    position: [7.53245, 0.7699]
     door:
-      jamb_a: [-12.9132, 2.7979]
-      jamb_b: [-12.0574, 3.4397]
+      jamb_a: [7.1822, 0.5073]
+      jamb_b: [7.8827, 1.0325]
       hinge: a
       swing: left
       room: left
@@ -64,46 +64,46 @@ features:
       panel_angle_deg: 0
   - id: "d006"
     class: closed_room
-    position: [-14.17315, 1.85315]
+    position: [5.56245, 1.62555]
     door:
-      jamb_a: [-14.5251, 1.5892]
-      jamb_b: [-13.8212, 2.1171]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d007"
-    class: closed_room
-    position: [-13.62855, -0.12359999999999999]
-    door:
-      jamb_a: [-14.0709, -0.4553]
-      jamb_b: [-13.1862, 0.2081]
+      jamb_a: [5.8216, 1.28]
+      jamb_b: [5.3033, 1.9711]
       hinge: a
       swing: right
       room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
-  - id: "d008"
+  - id: "d007"
     class: closed_room
-    position: [-6.2927, 9.5505]
+    position: [-1.3925, -8.75915]
     door:
-      jamb_a: [-6.0315, 9.2022]
-      jamb_b: [-6.5539, 9.8988]
-      hinge: a
+      jamb_a: [-1.745, -9.0235]
+      jamb_b: [-1.04, -8.4948]
+      hinge: b
       swing: left
-      room: left
+      room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
+  - id: "d008"
+    class: open_room
+    position: [0.6377, -7.236750000000001]
+    door:
+      jamb_a: [0.2009, -7.5643]
+      jamb_b: [1.0745, -6.9092]
+      hinge: b
+      swing: left
+      room: right
+      room_mapped: true
+      panel_in_map: false
+      panel_angle_deg: 0
   - id: "d009"
     class: closed_room
-    position: [-3.74365, 11.90325]
+    position: [3.2586500000000003, -5.27135]
     door:
-      jamb_a: [-3.4645, 11.531]
-      jamb_b: [-4.0228, 12.2755]
+      jamb_a: [2.9176, -5.5271]
+      jamb_b: [3.5997, -5.0156]
       hinge: b
       swing: right
       room: right
@@ -112,46 +112,46 @@ features:
       panel_angle_deg: 0
   - id: "d010"
     class: closed_room
-    position: [-12.52805, 14.11195]
+    position: [2.7283, -8.0729]
     door:
-      jamb_a: [-12.0877, 14.4422]
-      jamb_b: [-12.9684, 13.7817]
-      hinge: b
-      swing: right
-      room: right
+      jamb_a: [2.4608, -7.7162]
+      jamb_b: [2.9958, -8.4296]
+      hinge: a
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d011"
-    class: open_room
-    position: [-15.237549999999999, 12.080100000000002]
-    door:
-      jamb_a: [-14.8631, 12.3609]
-      jamb_b: [-15.612, 11.7993]
-      hinge: a
-      swing: left
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 115.8
-  - id: "d012"
     class: closed_room
-    position: [11.973749999999999, 6.6677]
+    position: [6.0045, -3.2123]
     door:
-      jamb_a: [12.3978, 6.5992]
-      jamb_b: [11.5497, 6.7362]
-      hinge: b
+      jamb_a: [5.5624, -3.5438]
+      jamb_b: [6.4466, -2.8808]
+      hinge: a
       swing: right
       room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
+  - id: "d012"
+    class: open_room
+    position: [7.9285000000000005, -1.76955]
+    door:
+      jamb_a: [7.5662, -2.0412]
+      jamb_b: [8.2908, -1.4979]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 92.8
   - id: "d013"
     class: closed_room
-    position: [-15.874, -8.1887]
+    position: [10.57575, 0.21555000000000002]
     door:
-      jamb_a: [-15.5289, -7.9299]
-      jamb_b: [-16.2191, -8.4475]
+      jamb_a: [10.1064, -0.1364]
+      jamb_b: [11.0451, 0.5675]
       hinge: b
       swing: right
       room: right
@@ -159,251 +159,415 @@ features:
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d014"
-    class: open_room
-    position: [-6.885, 4.933199999999999]
-    door:
-      jamb_a: [-7.3593, 4.5775]
-      jamb_b: [-6.4107, 5.2889]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: false
-      panel_angle_deg: 0
-  - id: "d015"
     class: closed_room
-    position: [1.8447500000000001, -3.4951999999999996]
+    position: [-8.2418, -9.27095]
     door:
-      jamb_a: [1.3765, -3.8463]
-      jamb_b: [2.313, -3.1441]
-      hinge: b
+      jamb_a: [-7.9806, -9.6193]
+      jamb_b: [-8.503, -8.9226]
+      hinge: a
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
+  - id: "d015"
+    class: open_room
+    position: [-11.8888, 3.5661]
+    door:
+      jamb_a: [-12.2502, 3.2951]
+      jamb_b: [-11.5274, 3.8371]
+      hinge: b
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 161.3
   - id: "d016"
     class: closed_room
-    position: [4.6607, -1.38355]
+    position: [-9.57995, 2.91235]
     door:
-      jamb_a: [4.3216, -1.6378]
-      jamb_b: [4.9998, -1.1293]
-      hinge: b
+      jamb_a: [-9.9277, 2.6516]
+      jamb_b: [-9.2322, 3.1731]
+      hinge: a
       swing: right
-      room: left
+      room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d017"
-    class: open_room
-    position: [3.4450000000000003, -5.1316500000000005]
-    door:
-      jamb_a: [3.077, -5.4076]
-      jamb_b: [3.813, -4.8557]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 59
-  - id: "d018"
     class: closed_room
-    position: [6.64835, -2.7295499999999997]
+    position: [-3.53195, 11.762799999999999]
     door:
-      jamb_a: [6.3054, -2.9867]
-      jamb_b: [6.9913, -2.4724]
-      hinge: b
-      swing: right
-      room: right
+      jamb_a: [-3.2052, 11.3271]
+      jamb_b: [-3.8587, 12.1985]
+      hinge: a
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
-  - id: "d019"
+  - id: "d018"
     class: open_room
-    position: [12.1523, 1.3977499999999998]
+    position: [-1.04635, 14.20015]
     door:
-      jamb_a: [11.8275, 1.1542]
-      jamb_b: [12.4771, 1.6413]
-      hinge: a
+      jamb_a: [-0.7656, 13.8258]
+      jamb_b: [-1.3271, 14.5745]
+      hinge: b
       swing: left
       room: right
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 77.6
-  - id: "d020"
-    class: open_room
-    position: [8.366900000000001, -1.4407999999999999]
+      panel_angle_deg: 95.5
+  - id: "d019"
+    class: closed_room
+    position: [11.09445, 5.58395]
     door:
-      jamb_a: [8.0184, -1.7021]
-      jamb_b: [8.7154, -1.1795]
-      hinge: a
+      jamb_a: [11.3856, 5.1957]
+      jamb_b: [10.8033, 5.9722]
+      hinge: b
       swing: right
       room: right
       room_mapped: true
-      panel_in_map: false
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d020"
+    class: closed_room
+    position: [14.57675, 0.9401]
+    door:
+      jamb_a: [14.2933, 1.3181]
+      jamb_b: [14.8602, 0.5621]
+      hinge: a
+      swing: right
+      room: left
+      room_mapped: true
+      panel_in_map: true
       panel_angle_deg: 0
   - id: "d021"
     class: closed_room
-    position: [8.69215, -3.6422999999999996]
+    position: [-12.040849999999999, -4.20475]
     door:
-      jamb_a: [8.3941, -3.2448]
-      jamb_b: [8.9902, -4.0398]
-      hinge: b
+      jamb_a: [-11.7853, -4.5455]
+      jamb_b: [-12.2964, -3.864]
+      hinge: a
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d022"
-    class: open_room
-    position: [-20.80465, 10.176649999999999]
-    door:
-      jamb_a: [-20.4912, 9.7586]
-      jamb_b: [-21.1181, 10.5947]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: false
-      panel_angle_deg: 0
-  - id: "d023"
     class: closed_room
-    position: [-0.048250000000000015, 3.3801]
+    position: [-4.14935, 6.9846]
     door:
-      jamb_a: [-0.4091, 3.1095]
-      jamb_b: [0.3126, 3.6507]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d024"
-    class: open_room
-    position: [9.088750000000001, -12.8651]
-    door:
-      jamb_a: [8.7138, -13.1463]
-      jamb_b: [9.4637, -12.5839]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 174.6
-  - id: "d025"
-    class: open_room
-    position: [11.0852, -11.36805]
-    door:
-      jamb_a: [10.7272, -11.6365]
-      jamb_b: [11.4432, -11.0996]
+      jamb_a: [-4.4784, 6.7379]
+      jamb_b: [-3.8203, 7.2313]
       hinge: b
       swing: right
       room: right
       room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d023"
+    class: open_room
+    position: [-3.92745, -0.2228]
+    door:
+      jamb_a: [-4.21, 0.154]
+      jamb_b: [-3.6449, -0.5996]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 87.5
+  - id: "d024"
+    class: closed_room
+    position: [-9.29805, -14.64555]
+    door:
+      jamb_a: [-9.6567, -14.1672]
+      jamb_b: [-8.9394, -15.1239]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d025"
+    class: closed_room
+    position: [-7.860799999999999, -16.5622]
+    door:
+      jamb_a: [-8.1182, -16.2189]
+      jamb_b: [-7.6034, -16.9055]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d026"
+    class: open_room
+    position: [-12.26035, -14.01775]
+    door:
+      jamb_a: [-12.5424, -13.6416]
+      jamb_b: [-11.9783, -14.3939]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 79.9
+  - id: "d027"
+    class: closed_room
+    position: [-9.5959, -17.57095]
+    door:
+      jamb_a: [-9.9219, -17.1362]
+      jamb_b: [-9.2699, -18.0057]
+      hinge: b
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d028"
+    class: closed_room
+    position: [12.752749999999999, -7.43765]
+    door:
+      jamb_a: [13.1114, -7.1687]
+      jamb_b: [12.3941, -7.7066]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d029"
+    class: closed_room
+    position: [11.55355, 13.2543]
+    door:
+      jamb_a: [11.148, 12.9502]
+      jamb_b: [11.9591, 13.5584]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d030"
+    class: closed_room
+    position: [14.72645, 15.633600000000001]
+    door:
+      jamb_a: [14.3201, 15.3289]
+      jamb_b: [15.1328, 15.9383]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d031"
+    class: open_room
+    position: [14.947, 13.58575]
+    door:
+      jamb_a: [14.5721, 13.3046]
+      jamb_b: [15.3219, 13.8669]
+      hinge: b
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 129.2
+  - id: "d032"
+    class: closed_room
+    position: [1.95705, 6.0581]
+    door:
+      jamb_a: [2.4181, 6.4038]
+      jamb_b: [1.496, 5.7124]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d033"
+    class: open_room
+    position: [4.46615, 7.9396]
+    door:
+      jamb_a: [4.8854, 8.254]
+      jamb_b: [4.0469, 7.6252]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
       panel_in_map: false
+      panel_angle_deg: 0
+  - id: "d034"
+    class: closed_room
+    position: [-14.11355, 12.28265]
+    door:
+      jamb_a: [-13.6447, 12.2141]
+      jamb_b: [-14.5824, 12.3512]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d035"
+    class: open_room
+    position: [6.9807500000000005, -11.76595]
+    door:
+      jamb_a: [7.3421, -11.495]
+      jamb_b: [6.6194, -12.0369]
+      hinge: b
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 89.7
+  - id: "d036"
+    class: open_room
+    position: [4.28975, -13.783850000000001]
+    door:
+      jamb_a: [4.72, -13.4612]
+      jamb_b: [3.8595, -14.1065]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 84.7
+  - id: "d037"
+    class: closed_room
+    position: [6.32395, -14.558399999999999]
+    door:
+      jamb_a: [6.0672, -14.216]
+      jamb_b: [6.5807, -14.9008]
+      hinge: b
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
       panel_angle_deg: 0
   - id: "c001"
     class: corridor
-    position: [-7.2789, -11.7551]
+    position: [-4.45, -9.6337]
     intersection: j001
   - id: "c002"
     class: corridor
-    position: [-8.9611, -11.7545]
+    position: [-6.1322, -9.6332]
     intersection: j001
   - id: "c003"
     class: corridor
-    position: [14.2703, 4.4042]
+    position: [11.2044, 2.1052]
     intersection: j002
   - id: "c004"
     class: corridor
-    position: [11.5536, 2.3671]
+    position: [11.3484, 3.4751]
     intersection: j002
   - id: "c005"
     class: corridor
-    position: [-15.7196, -0.4991]
-    intersection: j003
+    position: [12.5598, 1.8596]
+    intersection: j002
   - id: "c006"
     class: corridor
-    position: [-16.2986, -1.9696]
+    position: [-12.8906, 1.6223]
     intersection: j003
   - id: "c007"
     class: corridor
-    position: [-3.9791, 9.3412]
-    intersection: j004
+    position: [-13.4697, 0.1518]
+    intersection: j003
   - id: "c008"
     class: corridor
-    position: [-4.7621, 7.7177]
+    position: [-1.1501, 11.4626]
     intersection: j004
   - id: "c009"
     class: corridor
-    position: [-7.5068, 14.0456]
-    intersection: j005
+    position: [-1.9332, 9.8391]
+    intersection: j004
   - id: "c010"
     class: corridor
-    position: [-9.6693, 14.2617]
+    position: [-3.3782, 14.4337]
     intersection: j005
   - id: "c011"
     class: corridor
-    position: [-16.007, 9.5091]
-    intersection: j006
+    position: [-5.3682, 14.4199]
+    intersection: j005
   - id: "c012"
     class: corridor
-    position: [-18.2143, 9.6917]
-    intersection: j006
+    position: [-2.8074, 16.3402]
+    intersection: j005
   - id: "c013"
     class: corridor
-    position: [-11.4728, -8.4051]
-    intersection: j007
+    position: [7.7157, 8.3194]
+    intersection: j006
   - id: "c014"
     class: corridor
-    position: [-13.0858, -6.2541]
-    intersection: j007
+    position: [8.0092, 9.4899]
+    intersection: j006
   - id: "c015"
     class: corridor
-    position: [-13.3557, -8.1368]
-    intersection: j007
+    position: [6.5099, 8.3656]
+    intersection: j006
   - id: "c016"
     class: corridor
-    position: [-10.4485, 3.4536]
-    intersection: j008
+    position: [15.9958, -2.7225]
+    intersection: j007
   - id: "c017"
     class: corridor
-    position: [-9.1684, 4.4135]
-    intersection: j008
+    position: [15.7566, -3.9654]
+    intersection: j007
   - id: "c018"
     class: corridor
-    position: [-9.311, 3.2702]
+    position: [-8.3592, -6.6633]
     intersection: j008
   - id: "c019"
     class: corridor
-    position: [-5.9548, -1.2054]
-    intersection: j009
+    position: [-9.4807, -5.1677]
+    intersection: j008
   - id: "c020"
     class: corridor
-    position: [-4.5367, -1.7631]
-    intersection: j009
+    position: [-9.9964, -6.7227]
+    intersection: j008
   - id: "c021"
     class: corridor
-    position: [-1.4588, -7.3907]
-    intersection: j010
+    position: [-13.4522, -9.3142]
+    intersection: j009
   - id: "c022"
     class: corridor
-    position: [-0.0389, -6.3259]
-    intersection: j010
+    position: [-13.5888, -10.5849]
+    intersection: j009
   - id: "c023"
     class: corridor
-    position: [-0.1431, -7.666]
+    position: [-7.9392, 5.3353]
     intersection: j010
   - id: "c024"
     class: corridor
-    position: [4.2297, -13.4973]
-    intersection: j011
+    position: [-6.6741, 6.2839]
+    intersection: j010
   - id: "c025"
     class: corridor
-    position: [5.6249, -13.8787]
+    position: [-6.8092, 5.1463]
+    intersection: j010
+  - id: "c026"
+    class: corridor
+    position: [-8.193, 12.3016]
     intersection: j011
+  - id: "c027"
+    class: corridor
+    position: [-8.8021, 12.3907]
+    intersection: j011
+  - id: "c028"
+    class: corridor
+    position: [9.8067, -8.4271]
+    intersection: j012
+  - id: "c029"
+    class: corridor
+    position: [8.5147, -9.3959]
+    intersection: j012
+  - id: "c030"
+    class: corridor
+    position: [9.6712, -9.5922]
+    intersection: j012
 regions:
   - split: train
-    polygon: [[-26.6, -20.9], [-0.044, -20.9], [-0.044, 21.35], [-26.6, 21.35]]
+    polygon: [[-24.25, -22.25], [6.745, -22.25], [6.745, 21.55], [-24.25, 21.55]]
   - split: test
-    polygon: [[-0.044, -20.9], [17.7, -20.9], [17.7, 21.35], [-0.044, 21.35]]
+    polygon: [[6.745, -22.25], [21.5, -22.25], [21.5, 21.55], [6.745, 21.55]]

@@ -661,25 +661,9 @@ features:
     intersection: j005
   - id: "c015"
     class: corridor
-    position: [22.0016, -5.9984]
+    position: [22.0016, -6.5332]
     intersection: j006
   - id: "c016"
     class: corridor
     position: [22.0016, -7.3887]
     intersection: j006
-  - id: "c017"
-    class: corridor
-    position: [-2.6768, 4.1208]
-    intersection: h001
-  - id: "c018"
-    class: corridor
-    position: [13.8221, 3.1353]
-    intersection: h001
-  - id: "c019"
-    class: corridor
-    position: [3.8722, 0.1589]
-    intersection: h001
-  - id: "c020"
-    class: corridor
-    position: [7.5794, 9.5912]
-    intersection: h001

@@ -4,10 +4,10 @@ map: ../maps/gen_hall_b.yaml
 features:
   - id: "d001"
     class: open_room
-    position: [-5.8514, -11.75375]
+    position: [-5.785, -11.5817]
     door:
-      jamb_a: [-5.6955, -11.3499]
-      jamb_b: [-6.0073, -12.1576]
+      jamb_a: [-5.6291, -11.1779]
+      jamb_b: [-5.9409, -11.9855]
       hinge: a
       swing: left
       room: left
@@ -16,10 +16,10 @@ features:
       panel_angle_deg: 59.3
   - id: "d002"
     class: closed_room
-    position: [-3.86625, -6.61215]
+    position: [-3.73155, -6.2631]
     door:
-      jamb_a: [-3.7007, -6.1834]
-      jamb_b: [-4.0318, -7.0409]
+      jamb_a: [-3.566, -5.8343]
+      jamb_b: [-3.8971, -6.6919]
       hinge: b
       swing: right
       room: left
@@ -28,10 +28,10 @@ features:
       panel_angle_deg: 0
   - id: "d003"
     class: closed_room
-    position: [-7.7789, -10.357199999999999]
+    position: [-7.64415, -10.00815]
     door:
-      jamb_a: [-7.6189, -9.9429]
-      jamb_b: [-7.9389, -10.7715]
+      jamb_a: [-7.4842, -9.5938]
+      jamb_b: [-7.8041, -10.4225]
       hinge: b
       swing: left
       room: right
@@ -40,10 +40,10 @@ features:
       panel_angle_deg: 0
   - id: "d004"
     class: closed_room
-    position: [-6.3450500000000005, -6.64335]
+    position: [-6.21025, -6.29425]
     door:
-      jamb_a: [-6.1905, -6.243]
-      jamb_b: [-6.4996, -7.0437]
+      jamb_a: [-6.0557, -5.8939]
+      jamb_b: [-6.3648, -6.6946]
       hinge: b
       swing: right
       room: right
@@ -52,10 +52,10 @@ features:
       panel_angle_deg: 0
   - id: "d005"
     class: open_room
-    position: [3.77395, 9.2649]
+    position: [3.6971499999999997, 9.272400000000001]
     door:
-      jamb_a: [3.2328, 9.3174]
-      jamb_b: [4.3151, 9.2124]
+      jamb_a: [3.156, 9.3249]
+      jamb_b: [4.2383, 9.2199]
       hinge: a
       swing: right
       room: left
@@ -64,10 +64,10 @@ features:
       panel_angle_deg: 97.7
   - id: "d006"
     class: closed_room
-    position: [7.35445, 8.917449999999999]
+    position: [7.301550000000001, 8.92265]
     door:
-      jamb_a: [6.8954, 8.962]
-      jamb_b: [7.8135, 8.8729]
+      jamb_a: [6.8425, 8.9672]
+      jamb_b: [7.7606, 8.8781]
       hinge: b
       swing: right
       room: left
@@ -76,10 +76,10 @@ features:
       panel_angle_deg: 0
   - id: "d007"
     class: closed_room
-    position: [6.181850000000001, 11.8316]
+    position: [6.105, 11.838999999999999]
     door:
-      jamb_a: [6.1283, 11.2801]
-      jamb_b: [6.2354, 12.3831]
+      jamb_a: [6.0515, 11.2875]
+      jamb_b: [6.1585, 12.3905]
       hinge: b
       swing: right
       room: right
@@ -88,10 +88,10 @@ features:
       panel_angle_deg: 0
   - id: "d008"
     class: closed_room
-    position: [3.2817499999999997, 6.98405]
+    position: [3.2049, 6.99155]
     door:
-      jamb_a: [2.8133, 7.0295]
-      jamb_b: [3.7502, 6.9386]
+      jamb_a: [2.7365, 7.037]
+      jamb_b: [3.6733, 6.9461]
       hinge: b
       swing: left
       room: right
@@ -100,10 +100,10 @@ features:
       panel_angle_deg: 0
   - id: "d009"
     class: closed_room
-    position: [7.2282, 6.6011]
+    position: [7.1513, 6.60855]
     door:
-      jamb_a: [6.7927, 6.6434]
-      jamb_b: [7.6637, 6.5588]
+      jamb_a: [6.7158, 6.6508]
+      jamb_b: [7.5868, 6.5663]
       hinge: a
       swing: left
       room: right
@@ -112,10 +112,10 @@ features:
       panel_angle_deg: 0
   - id: "d010"
     class: closed_room
-    position: [-9.3797, 3.9583]
+    position: [-9.279, 3.9656000000000002]
     door:
-      jamb_a: [-8.953, 3.9895]
-      jamb_b: [-9.8064, 3.9271]
+      jamb_a: [-8.8523, 3.9968]
+      jamb_b: [-9.7057, 3.9344]
       hinge: a
       swing: right
       room: left
@@ -124,10 +124,10 @@ features:
       panel_angle_deg: 0
   - id: "d011"
     class: closed_room
-    position: [-10.14015, 6.21975]
+    position: [-10.03945, 6.22705]
     door:
-      jamb_a: [-9.5775, 6.2609]
-      jamb_b: [-10.7028, 6.1786]
+      jamb_a: [-9.4768, 6.2682]
+      jamb_b: [-10.6021, 6.1859]
       hinge: b
       swing: right
       room: right
@@ -358,24 +358,8 @@ features:
     class: corridor
     position: [-14.0841, 5.821]
     intersection: j003
-  - id: "c009"
-    class: corridor
-    position: [-4.337, -4.6368]
-    intersection: h001
-  - id: "c010"
-    class: corridor
-    position: [1.8259, 8.2897]
-    intersection: h001
-  - id: "c011"
-    class: corridor
-    position: [-6.6853, 5.3138]
-    intersection: h001
-  - id: "c012"
-    class: corridor
-    position: [-3.3354, 12.5063]
-    intersection: h001
 regions:
   - split: train
-    polygon: [[-22.4, -22.7], [-22.4, 7.637], [22.1, 7.637], [22.1, -22.7]]
+    polygon: [[-22.4, -22.7], [-22.4, 7.439], [22.1, 7.439], [22.1, -22.7]]
   - split: test
-    polygon: [[-22.4, 7.637], [-22.4, 25.35], [22.1, 25.35], [22.1, 7.637]]
+    polygon: [[-22.4, 7.439], [-22.4, 25.35], [22.1, 25.35], [22.1, 7.439]]

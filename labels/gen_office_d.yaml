@@ -872,7 +872,7 @@ features:
     intersection: j012
   - id: "c029"
     class: corridor
-    position: [0.4579, -11.0517]
+    position: [0.6232, -11.3793]
     intersection: j012
   - id: "c030"
     class: corridor
@@ -916,6 +916,6 @@ features:
     intersection: j016
 regions:
   - split: train
-    polygon: [[-2.88, -24.85], [29, -24.85], [29, 25], [-2.88, 25]]
+    polygon: [[-2.88, -24.85], [28.2, -24.85], [28.2, 25], [-2.88, 25]]
   - split: test
     polygon: [[-29, -24.85], [-2.88, -24.85], [-2.88, 25], [-29, 25]]

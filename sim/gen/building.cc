@@ -67,20 +67,13 @@ std::vector<Junction> FindJunctions(const Skeleton& sk, GenStats* st) {
     }
     out.push_back(j);
   }
-  // A hall that two or more corridors open into is a junction too: one label per corridor.
+  // Corridors that open into a hall get no label (docs/labels.md); count such halls.
   for (size_t h = 0; h < sk.halls.size(); ++h) {
-    Junction j;
-    j.id = Id("h", static_cast<int>(h) + 1);
+    int ends = 0;
     for (size_t n = 0; n < sk.nodes.size(); ++n) {
-      if (sk.nodes[n].hall != static_cast<int>(h) || sk.Kind(n) != NodeKind::kHallEnd) continue;
-      const int e = sk.EdgesAt(n)[0];
-      j.mouths.push_back(
-          MouthPoint(sk.nodes[n].p, sk.DirFrom(e, n), sk.edges[e].width_m, sk.halls[h].parts));
+      ends += sk.nodes[n].hall == static_cast<int>(h) && sk.Kind(n) == NodeKind::kHallEnd;
     }
-    if (j.mouths.size() >= 2) {
-      ++st->hall_junctions;
-      out.push_back(j);
-    }
+    st->hall_junctions += ends >= 2;
   }
   st->halls = static_cast<int>(sk.halls.size());
   return out;

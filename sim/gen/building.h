@@ -38,7 +38,8 @@ struct GenStats {
   Style style = Style::kOffice;
   double noise = 0, clutter = 0, yaw_deg = 0;
   int l_junctions = 0, t_junctions = 0, x_junctions = 0, other_junctions = 0;
-  int hall_junctions = 0, halls = 0, dead_ends = 0;
+  int hall_junctions = 0;  // halls two or more corridors open into (not labelled)
+  int halls = 0, dead_ends = 0;
   int rooms = 0, alcoves = 0, recesses = 0, pillars = 0;
   int closed_doors = 0, open_doors = 0, open_doors_without_panel = 0, corridor_labels = 0;
 };

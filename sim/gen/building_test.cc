@@ -150,6 +150,7 @@ TEST(GenerateTest, RequestedFeaturesPresentOverSeeds) {
   EXPECT_GT(sum.t_junctions, 0);
   EXPECT_GT(sum.x_junctions, 0);
   EXPECT_GT(sum.hall_junctions, 0);
+  EXPECT_GT(sum.halls, 0);
   EXPECT_GT(sum.dead_ends, 0);
   EXPECT_GT(sum.alcoves, 0);
   EXPECT_GT(sum.recesses, 0);

@@ -116,8 +116,9 @@ class Grower {
     double half = 1e9;
     for (int k = 0; k < 2; ++k) {
       if (std::abs(u[k]) > 1e-9) {
-        const double lim =
-            (u[k] > 0 ? p_.size_m[k] - kMargin_m - 2 - mid[k] : mid[k] - kMargin_m - 2);
+        // Keep the corners of a tilted spine on the canvas too.
+        const double keep = kMargin_m + 2 + p_.max_width_m;
+        const double lim = (u[k] > 0 ? p_.size_m[k] - keep - mid[k] : mid[k] - keep);
         half = std::min(half, std::abs(lim / u[k]));
       }
     }
@@ -356,8 +357,12 @@ Vec2 MouthPoint(const Vec2& node, const Vec2& dir, double width_m,
     }
     return false;
   };
-  double best = 0;
-  for (double side : {-1.0, 1.0}) {
+  // docs/labels.md: the mouth joins the two corners where the branch's walls stop; if one
+  // wall runs on (it is not inside the junction at all), the mouth is the perpendicular
+  // from the other corner. The label is where the centreline crosses the mouth.
+  double tau[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? -1.0 : 1.0;
     if (!inside(0, side)) continue;
     // March out of the connected inside run, then bisect its end.
     double lo = 0, hi = 0;
@@ -370,9 +375,10 @@ Vec2 MouthPoint(const Vec2& node, const Vec2& dir, double width_m,
       const double mid = 0.5 * (lo + hi);
       (inside(mid, side) ? lo : hi) = mid;
     }
-    best = std::max(best, hi);
+    tau[k] = hi;
   }
-  return node + dir * best;
+  const double t = (tau[0] > 0 && tau[1] > 0) ? 0.5 * (tau[0] + tau[1]) : std::max(tau[0], tau[1]);
+  return node + dir * t;
 }
 
 Skeleton GrowSkeleton(const SkeletonParams& params, common::Rng& rng) {

@@ -62,9 +62,11 @@ struct Skeleton {
   std::vector<Shape> AllShapes() const;
 };
 
-// Where corridor branch `e` leaves the junction at `node`: on the branch centreline, the
-// first point past which both of the branch's walls (lines at +-width/2) are outside the
-// other shapes of the junction (the other edges' boxes there, or the hall's parts).
+// Where corridor branch (node, dir, width) leaves a junction whose other shapes are
+// `others` (the other edges' boxes there): each of the branch's walls (lines at
+// +-width/2) stops where it leaves the others; the mouth joins those two corners, or is
+// the perpendicular from one corner when the other wall runs on (docs/labels.md). Returns
+// the point where the branch centreline crosses the mouth.
 Vec2 MouthPoint(const Vec2& node, const Vec2& dir, double width_m,
                 const std::vector<Shape>& others);
 
