@@ -1,0 +1,284 @@
+#include "infer/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+
+#include "sim/common/error.h"
+
+namespace navfeat::infer {
+
+using sim::common::Error;
+
+bool InFieldOfView(const FieldOfView& view, const Pose2& robot, const Eigen::Vector2d& p_m) {
+  const Eigen::Vector2d r = robot.Inverse().Apply(p_m);
+  if (std::abs(r.x()) > view.half_extent_m || std::abs(r.y()) > view.half_extent_m) return false;
+  if (r.norm() > view.max_range_m) return false;
+  return std::abs(std::atan2(r.y(), r.x())) <= view.fan_half_angle_rad;
+}
+
+Tracker::Tracker(const TrackerOptions& options) : options_(options) {
+  if (!(options_.cluster_radius_m > 0.0) || !std::isfinite(options_.cluster_radius_m)) {
+    throw Error("tracker: cluster_radius_m must be positive and finite, got " +
+                std::to_string(options_.cluster_radius_m));
+  }
+  if (!(options_.lifetime_s > 0.0)) {
+    throw Error("tracker: lifetime_s must be positive, got " + std::to_string(options_.lifetime_s));
+  }
+}
+
+namespace {
+
+// Union-find whose root is always the smallest index, so components come out the same
+// whatever order the links are found in.
+int Find(std::vector<int>& parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+void Union(std::vector<int>& parent, int a, int b) {
+  a = Find(parent, a);
+  b = Find(parent, b);
+  if (a == b) return;
+  if (a < b) std::swap(a, b);
+  parent[a] = b;
+}
+
+struct CellHash {
+  size_t operator()(const std::pair<int64_t, int64_t>& c) const {
+    return std::hash<int64_t>()(c.first * 73856093) ^ std::hash<int64_t>()(c.second * 19349663);
+  }
+};
+
+}  // namespace
+
+std::vector<std::vector<int>> Tracker::Cluster() const {
+  const int n = static_cast<int>(points_.size());
+  const double r = options_.cluster_radius_m;
+  const double r2 = r * r;
+  // Bucket points in r x r cells: a partner within r lies in the 3 x 3 block around a point.
+  std::unordered_map<std::pair<int64_t, int64_t>, std::vector<int>, CellHash> cells;
+  std::vector<std::pair<int64_t, int64_t>> cell_of(n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = points_[i].position_m;
+    cell_of[i] = {static_cast<int64_t>(std::floor(p.x() / r)),
+                  static_cast<int64_t>(std::floor(p.y() / r))};
+    cells[cell_of[i]].push_back(i);
+  }
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int i = 0; i < n; ++i) {
+    for (int64_t dx = -1; dx <= 1; ++dx) {
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find({cell_of[i].first + dx, cell_of[i].second + dy});
+        if (it == cells.end()) continue;
+        for (int j : it->second) {
+          if (j <= i) continue;
+          if ((points_[i].position_m - points_[j].position_m).squaredNorm() <= r2) {
+            Union(parent, i, j);
+          }
+        }
+      }
+    }
+  }
+  // Points are kept in arrival order, so a root's cluster index follows its earliest point.
+  std::vector<int> cluster_of_root(n, -1);
+  std::vector<std::vector<int>> clusters;
+  for (int i = 0; i < n; ++i) {
+    const int root = Find(parent, i);
+    if (cluster_of_root[root] < 0) {
+      cluster_of_root[root] = static_cast<int>(clusters.size());
+      clusters.emplace_back();
+    }
+    clusters[cluster_of_root[root]].push_back(i);
+  }
+  return clusters;
+}
+
+TrackedFeature Tracker::Summarise(const std::vector<int>& cluster) const {
+  TrackedFeature f;
+  f.num_points = static_cast<int>(cluster.size());
+  std::array<double, 3> sum{0.0, 0.0, 0.0};
+  std::vector<int64_t> frames;
+  f.last_seen_s = -INFINITY;
+  for (int i : cluster) {
+    const Point& p = points_[i];
+    for (int c = 0; c < 3; ++c) sum[c] += p.probability[c];
+    frames.push_back(p.frame);
+    f.last_seen_s = std::max(f.last_seen_s, p.time_s);
+  }
+  int best = 0;
+  for (int c = 0; c < 3; ++c) {
+    f.class_probability[c] = sum[c] / f.num_points;
+    if (f.class_probability[c] > f.class_probability[best]) best = c;
+  }
+  f.cls = static_cast<FeatureClass>(best);
+  std::sort(frames.begin(), frames.end());
+  f.num_frames = static_cast<int>(std::unique(frames.begin(), frames.end()) - frames.begin());
+
+  Eigen::Vector2d acc(0, 0);
+  int count = 0;
+  for (int i : cluster) {
+    if (points_[i].cls != f.cls) continue;
+    acc += points_[i].position_m;
+    ++count;
+  }
+  if (count > 0) {
+    f.position_m = acc / count;
+    return f;
+  }
+  // No point voted for the winner on its own: weight every point by its P(winner).
+  double weight = 0.0;
+  for (int i : cluster) {
+    const double w = points_[i].probability[best];
+    acc += w * points_[i].position_m;
+    weight += w;
+  }
+  if (weight > 0.0) {
+    f.position_m = acc / weight;
+  } else {
+    for (int i : cluster) acc += points_[i].position_m;
+    f.position_m = acc / f.num_points;
+  }
+  return f;
+}
+
+std::vector<int> Tracker::AssignIds(const std::vector<std::vector<int>>& clusters, double time_s) {
+  const int n = static_cast<int>(clusters.size());
+  std::vector<int> id(n, 0);
+  // (old id, -shared points, cluster): oldest id first, then the bigger share, then the
+  // cluster with the earlier first point.
+  std::vector<std::tuple<int, int, int>> pairs;
+  for (int c = 0; c < n; ++c) {
+    std::map<int, int> shared;
+    for (int i : clusters[c]) {
+      if (points_[i].id != 0) ++shared[points_[i].id];
+    }
+    for (const auto& [old_id, count] : shared) pairs.emplace_back(old_id, -count, c);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::set<int> taken;
+  for (const auto& [old_id, neg_count, c] : pairs) {
+    if (id[c] != 0 || taken.count(old_id)) continue;
+    id[c] = old_id;
+    taken.insert(old_id);
+  }
+
+  // Ids that found no cluster: merged into an older one (points remain) or expired.
+  std::set<int> with_points;
+  for (const Point& p : points_) {
+    if (p.id != 0) with_points.insert(p.id);
+  }
+  for (auto it = states_.begin(); it != states_.end();) {
+    if (taken.count(it->first)) {
+      ++it;
+      continue;
+    }
+    if (!with_points.count(it->first) && it->second.final) {
+      archive_[it->first] = it->second.frozen;
+    }
+    it = states_.erase(it);
+  }
+
+  for (int c = 0; c < n; ++c) {
+    if (id[c] != 0) continue;
+    // A revisit: the nearest archived final feature within the radius gives back its id.
+    const Eigen::Vector2d pos = Summarise(clusters[c]).position_m;
+    const TrackedFeature* best = nullptr;
+    double best_d2 = options_.cluster_radius_m * options_.cluster_radius_m;
+    for (const auto& [old_id, f] : archive_) {
+      const double d2 = (f.position_m - pos).squaredNorm();
+      if (d2 <= best_d2 && (best == nullptr || d2 < best_d2)) {
+        best = &f;
+        best_d2 = d2;
+      }
+    }
+    if (best != nullptr) {
+      id[c] = best->id;
+      State& s = states_[best->id];
+      s.created_s = best->first_seen_s;
+      s.cls = best->cls;
+      s.class_since_s = best->class_since_s;
+      archive_.erase(best->id);
+    } else {
+      id[c] = next_id_++;
+      State& s = states_[id[c]];
+      s.created_s = time_s;
+      s.cls = Summarise(clusters[c]).cls;
+      s.class_since_s = time_s;
+    }
+  }
+  return id;
+}
+
+const std::vector<TrackedFeature>& Tracker::Update(
+    double time_s, const Pose2& robot, const std::vector<dataset::Detection>& detections) {
+  if (!std::isfinite(time_s) || time_s < last_time_s_) {
+    throw Error("tracker: update time " + std::to_string(time_s) +
+                " s is not finite or earlier than the last one (" + std::to_string(last_time_s_) +
+                " s)");
+  }
+  last_time_s_ = time_s;
+  ++frame_;
+
+  // A point lives lifetime_s: it is gone once its age reaches it.
+  std::erase_if(points_, [&](const Point& p) { return time_s - p.time_s >= options_.lifetime_s; });
+  for (const dataset::Detection& d : detections) {
+    if (!d.position_m.allFinite()) throw Error("tracker: detection with a non-finite position");
+    points_.push_back(
+        {robot.Apply(d.position_m), d.class_probability, d.cls, time_s, frame_, next_seq_++, 0});
+  }
+
+  const std::vector<std::vector<int>> clusters = Cluster();
+  const std::vector<int> ids = AssignIds(clusters, time_s);
+  features_.clear();
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    for (int i : clusters[c]) points_[i].id = ids[c];
+    State& s = states_.at(ids[c]);
+    TrackedFeature f = Summarise(clusters[c]);
+    f.id = ids[c];
+    f.first_seen_s = s.created_s;
+    if (f.cls != s.cls) {
+      s.cls = f.cls;
+      s.class_since_s = time_s;
+    }
+    f.class_since_s = s.class_since_s;
+    f.in_view = InFieldOfView(options_.view, robot, f.position_m);
+    if (f.in_view) {
+      s.final = false;
+    } else if (!s.final) {
+      // It just left the view: freeze it as the paper's final estimate.
+      s.final = true;
+      f.final = true;
+      s.frozen = f;
+    }
+    features_.push_back(s.final ? s.frozen : f);
+  }
+  std::sort(features_.begin(), features_.end(),
+            [](const TrackedFeature& a, const TrackedFeature& b) { return a.id < b.id; });
+  return features_;
+}
+
+std::vector<TrackedFeature> Tracker::Map() const {
+  std::vector<TrackedFeature> all = features_;
+  for (const auto& [id, f] : archive_) all.push_back(f);
+  std::sort(all.begin(), all.end(),
+            [](const TrackedFeature& a, const TrackedFeature& b) { return a.id < b.id; });
+  return all;
+}
+
+void Tracker::ApplyCorrection(const Pose2& new_from_old) {
+  for (Point& p : points_) p.position_m = new_from_old.Apply(p.position_m);
+  for (auto& [id, s] : states_) s.frozen.position_m = new_from_old.Apply(s.frozen.position_m);
+  for (auto& [id, f] : archive_) f.position_m = new_from_old.Apply(f.position_m);
+  for (TrackedFeature& f : features_) f.position_m = new_from_old.Apply(f.position_m);
+}
+
+}  // namespace navfeat::infer

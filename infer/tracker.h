@@ -1,0 +1,137 @@
+// Tracker: the paper's tracking module ("Tracking Module", Nikdel & Vaughan). Detections of
+// every frame are stored as points in the global (SLAM map) frame; all live points are
+// clustered by single linkage — two points belong to one cluster iff a chain of points joins
+// them with every link at most `cluster_radius_m` (1 m) long, i.e. the connected components of
+// the 1 m nearest-neighbour graph, which does not depend on the order points arrived in. In
+// each cluster P(class) = P(class | object) * P(object) is averaged over the points for each
+// of the three classes, the most probable class wins (ties: the lower FeatureClass), and the
+// cluster sits at the mean of the points whose own (argmax) class is the winner (none: the
+// mean of all points weighted by their P(winner)). A point lives `lifetime_s` (30 s) after its
+// detection: it is dropped at the first update with time_s - detection time >= lifetime_s.
+//
+// Ids (deterministic): every point remembers the id of the cluster it was in. After
+// re-clustering, the (old id, new cluster) pairs are visited oldest id first (then most shared
+// points, then the cluster's earliest point) and an id goes to the first free cluster it
+// reaches. So on a merge the oldest id survives and the others end; on a split the id stays
+// with the part holding most of its points and the others get new ids. A cluster of new
+// points only takes the id of an archived final feature within cluster_radius_m (a revisit),
+// else a new id (1, 2, ...).
+//
+// Field of view: a feature is in view iff, in the robot frame, it lies in the detector's
+// robot-centred square crop (|x|, |y| <= half_extent_m) and inside the laser fan
+// (|bearing| <= fan_half_angle_rad, 135° for the 270° SICK LMS-111) and within max_range_m.
+// A feature is final while it is out of view: when it leaves, its state is frozen (the
+// paper evaluates a feature once it has left the field of view) and reported as is; if it
+// comes back into view it is live again. When all points of a final feature have expired it
+// moves to the archive (Map()); a non-final feature whose points expire is dropped.
+//
+// Frames: robot frame x forward, y left (REP 103); robot poses and all feature positions are
+// in the global map frame of sim/map/grid.h, Pose2 conventions (sim/slam/pose2.h).
+#ifndef NAVFEAT_INFER_TRACKER_H_
+#define NAVFEAT_INFER_TRACKER_H_
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "dataset/targets.h"
+#include "sim/map/labels.h"
+#include "sim/slam/pose2.h"
+
+namespace navfeat::infer {
+
+using sim::map::FeatureClass;
+using sim::slam::Pose2;
+
+struct FieldOfView {
+  double half_extent_m = 4.0;                        // the 8 x 8 m detector crop (GridOptions)
+  double fan_half_angle_rad = 135.0 * M_PI / 180.0;  // 270° laser fan
+  double max_range_m = INFINITY;                     // no extra range limit by default
+};
+
+// Whether a global-frame point is in the field of view of a robot at `robot` (boundaries
+// count as inside).
+bool InFieldOfView(const FieldOfView& view, const Pose2& robot, const Eigen::Vector2d& p_m);
+
+struct TrackerOptions {
+  double cluster_radius_m = 1.0;  // single-linkage link length; a link of exactly this joins
+  double lifetime_s = 30.0;       // a point's life after its detection
+  FieldOfView view;
+};
+
+struct TrackedFeature {
+  int id = 0;
+  FeatureClass cls = FeatureClass::kClosedRoom;
+  std::array<double, 3> class_probability{};  // mean P(class) over the cluster's points
+  Eigen::Vector2d position_m{0, 0};           // global frame
+  int num_points = 0;
+  int num_frames = 0;          // distinct updates that contributed a live point
+  double first_seen_s = 0.0;   // when the id was created
+  double last_seen_s = 0.0;    // the latest detection in the cluster
+  double class_since_s = 0.0;  // since when `cls` has been the cluster's class
+  bool in_view = true;
+  bool final = false;  // out of view; the values are those of the moment it left
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerOptions& options = {});
+
+  // One frame: `detections` (robot frame, dataset::DecodeTargets) seen at `time_s` by a
+  // robot at `robot` (global frame). time_s must not decrease. Returns features().
+  const std::vector<TrackedFeature>& Update(double time_s, const Pose2& robot,
+                                            const std::vector<dataset::Detection>& detections);
+
+  // The live features of the last update, by id.
+  const std::vector<TrackedFeature>& features() const { return features_; }
+  // Every feature known: the live ones and the archived final ones, by id.
+  std::vector<TrackedFeature> Map() const;
+
+  // A correction of the global frame (SLAM loop closure): every stored point and feature p
+  // becomes new_from_old.Apply(p). Takes effect in the clustering of the next update.
+  void ApplyCorrection(const Pose2& new_from_old);
+
+  const TrackerOptions& options() const { return options_; }
+  size_t num_points() const { return points_.size(); }
+
+ private:
+  struct Point {
+    Eigen::Vector2d position_m;
+    std::array<float, 3> probability;
+    FeatureClass cls;
+    double time_s;
+    int64_t frame;
+    int64_t seq;  // arrival order, for deterministic tie-breaks
+    int id;       // the feature the point belonged to at the last update, 0 if none
+  };
+  struct State {
+    double created_s = 0.0;
+    FeatureClass cls = FeatureClass::kClosedRoom;
+    double class_since_s = 0.0;
+    bool final = false;
+    TrackedFeature frozen;  // valid while final
+  };
+
+  // Connected components of the radius graph; each cluster lists point indices, clusters in
+  // the order of their earliest point.
+  std::vector<std::vector<int>> Cluster() const;
+  std::vector<int> AssignIds(const std::vector<std::vector<int>>& clusters, double time_s);
+  TrackedFeature Summarise(const std::vector<int>& cluster) const;
+
+  TrackerOptions options_;
+  std::vector<Point> points_;
+  std::map<int, State> states_;            // live ids
+  std::map<int, TrackedFeature> archive_;  // final features without live points
+  std::vector<TrackedFeature> features_;
+  int next_id_ = 1;
+  int64_t frame_ = 0;
+  int64_t next_seq_ = 0;
+  double last_time_s_ = -INFINITY;
+};
+
+}  // namespace navfeat::infer
+
+#endif  // NAVFEAT_INFER_TRACKER_H_

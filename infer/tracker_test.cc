@@ -1,0 +1,286 @@
+#include "infer/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "sim/common/error.h"
+
+namespace navfeat::infer {
+namespace {
+
+constexpr FeatureClass kClosed = FeatureClass::kClosedRoom;
+constexpr FeatureClass kOpen = FeatureClass::kOpenRoom;
+
+// A detection in the robot frame with P(class) = probs; its own class is the argmax.
+dataset::Detection Det(double x_m, double y_m, std::array<float, 3> probs = {0.9f, 0.05f, 0.05f}) {
+  dataset::Detection d;
+  d.class_probability = probs;
+  const int best = static_cast<int>(std::max_element(probs.begin(), probs.end()) - probs.begin());
+  d.cls = static_cast<FeatureClass>(best);
+  d.probability = probs[best];
+  d.position_m = {x_m, y_m};
+  return d;
+}
+
+const Pose2 kOrigin(0, 0, 0);
+
+TEST(FieldOfViewTest, CropSquareAndFanBoundaries) {
+  const FieldOfView view;
+  const Pose2 robot(10, 5, M_PI / 2);  // facing +y: robot x = world +y, robot y = world -x
+  auto at = [&](double x, double y) { return robot.Apply({x, y}); };
+  EXPECT_TRUE(InFieldOfView(view, robot, at(3.99, 0)));
+  EXPECT_FALSE(InFieldOfView(view, robot, at(4.01, 0)));
+  EXPECT_TRUE(InFieldOfView(view, robot, at(0, -3.99)));
+  EXPECT_FALSE(InFieldOfView(view, robot, at(0, -4.01)));
+  const double r = 2.0;
+  auto polar = [&](double deg) {
+    return at(r * std::cos(deg * M_PI / 180), r * std::sin(deg * M_PI / 180));
+  };
+  EXPECT_TRUE(InFieldOfView(view, robot, polar(134.9)));
+  EXPECT_FALSE(InFieldOfView(view, robot, polar(135.1)));
+  EXPECT_TRUE(InFieldOfView(view, robot, polar(-134.9)));
+  EXPECT_FALSE(InFieldOfView(view, robot, polar(180)));
+  FieldOfView short_view;
+  short_view.max_range_m = 1.5;
+  EXPECT_FALSE(InFieldOfView(short_view, robot, polar(0)));
+}
+
+TEST(TrackerTest, ClusterRadiusJoinsAt099AndSplitsAt101) {
+  Tracker join;
+  EXPECT_EQ(join.Update(0, kOrigin, {Det(1, 0), Det(1.99, 0)}).size(), 1u);
+  EXPECT_EQ(join.features()[0].num_points, 2);
+  Tracker apart;
+  EXPECT_EQ(apart.Update(0, kOrigin, {Det(1, 0), Det(2.01, 0)}).size(), 2u);
+  // Across frames too.
+  Tracker frames;
+  frames.Update(0, kOrigin, {Det(1, 0)});
+  EXPECT_EQ(frames.Update(1, kOrigin, {Det(1, 0.99)}).size(), 1u);
+  EXPECT_EQ(frames.Update(2, kOrigin, {Det(1, -1.01)}).size(), 2u);
+}
+
+TEST(TrackerTest, SingleLinkageChainsAndIgnoresOrder) {
+  // 0.9 m links chain three points 1.8 m apart end to end; a fourth point stays alone.
+  const std::vector<dataset::Detection> a = {Det(1, 0), Det(1.9, 0), Det(2.8, 0), Det(1, 3)};
+  const std::vector<dataset::Detection> b = {a[3], a[2], a[0], a[1]};
+  Tracker ta, tb;
+  const auto fa = ta.Update(0, kOrigin, a);
+  const auto fb = tb.Update(0, kOrigin, b);
+  ASSERT_EQ(fa.size(), 2u);
+  ASSERT_EQ(fb.size(), 2u);
+  auto sizes = [](std::vector<TrackedFeature> f) {
+    std::vector<int> n;
+    for (const auto& x : f) n.push_back(x.num_points);
+    std::sort(n.begin(), n.end());
+    return n;
+  };
+  EXPECT_EQ(sizes(fa), (std::vector<int>{1, 3}));
+  EXPECT_EQ(sizes(fb), (std::vector<int>{1, 3}));
+  // Ids follow the earliest point: the chain in `a`, the lone point in `b`.
+  EXPECT_EQ(fa[0].num_points, 3);
+  EXPECT_EQ(fb[0].num_points, 1);
+}
+
+TEST(TrackerTest, StoresDetectionsInTheGlobalFrame) {
+  Tracker t;
+  // Robot at (10, 5) facing +y: 2 m ahead is world (10, 7), 1 m left is world (9, 5).
+  const auto f = t.Update(0, Pose2(10, 5, M_PI / 2), {Det(2, 0), Det(0, 1)});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_NEAR(f[0].position_m.x(), 10.0, 1e-12);
+  EXPECT_NEAR(f[0].position_m.y(), 7.0, 1e-12);
+  EXPECT_NEAR(f[1].position_m.x(), 9.0, 1e-12);
+  EXPECT_NEAR(f[1].position_m.y(), 5.0, 1e-12);
+}
+
+TEST(TrackerTest, AveragesClassesOverFrames) {
+  Tracker t;
+  EXPECT_EQ(t.Update(0, kOrigin, {Det(1.0, 0.0, {0.6f, 0.3f, 0.1f})}).at(0).cls, kClosed);
+  // Means (0.35, 0.40, 0.15): the open-room wins, at its own point only.
+  const auto f = t.Update(1, kOrigin, {Det(1.4, 0.2, {0.1f, 0.5f, 0.2f})});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].cls, kOpen);
+  EXPECT_NEAR(f[0].class_probability[0], 0.35, 1e-6);
+  EXPECT_NEAR(f[0].class_probability[1], 0.40, 1e-6);
+  EXPECT_NEAR(f[0].class_probability[2], 0.15, 1e-6);
+  EXPECT_NEAR(f[0].position_m.x(), 1.4, 1e-12);
+  EXPECT_NEAR(f[0].position_m.y(), 0.2, 1e-12);
+  EXPECT_EQ(f[0].num_frames, 2);
+  EXPECT_EQ(f[0].class_since_s, 1.0);
+  // A third, corridor-leaning frame does not change the winner.
+  EXPECT_EQ(t.Update(2, kOrigin, {Det(1.2, 0.1, {0.1f, 0.3f, 0.6f})}).at(0).cls, kOpen);
+  EXPECT_EQ(t.features()[0].class_since_s, 1.0);
+}
+
+TEST(TrackerTest, ClassIsTheBestMeanProbabilityAndPositionTheMeanOfItsPoints) {
+  Tracker t;
+  const auto f = t.Update(0, kOrigin,
+                          {Det(1.0, 0.0, {0.6f, 0.3f, 0.1f}), Det(1.4, 0.2, {0.1f, 0.5f, 0.2f}),
+                           Det(1.6, 0.4, {0.2f, 0.6f, 0.1f})});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].cls, kOpen);  // means (0.3, 0.4667, 0.1333)
+  EXPECT_NEAR(f[0].class_probability[0], 0.3, 1e-6);
+  EXPECT_NEAR(f[0].class_probability[1], 1.4 / 3, 1e-6);
+  EXPECT_NEAR(f[0].class_probability[2], 0.4 / 3, 1e-6);
+  // The closed-room point at (1, 0) does not pull the position.
+  EXPECT_NEAR(f[0].position_m.x(), 1.5, 1e-12);
+  EXPECT_NEAR(f[0].position_m.y(), 0.3, 1e-12);
+  EXPECT_EQ(f[0].num_frames, 1);
+}
+
+TEST(TrackerTest, WinnerWithoutItsOwnPointsUsesProbabilityWeights) {
+  Tracker t;
+  // Means (0.275, 0.45, 0.275): open-room wins though neither point is an open-room.
+  const auto f = t.Update(
+      0, kOrigin, {Det(1.0, 0.0, {0.5f, 0.45f, 0.05f}), Det(1.5, 0.0, {0.05f, 0.45f, 0.5f})});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].cls, kOpen);
+  EXPECT_NEAR(f[0].position_m.x(), 1.25, 1e-6);
+}
+
+TEST(TrackerTest, PointsLiveThirtySeconds) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(1, 0, {0.9f, 0.05f, 0.05f})});
+  t.Update(10, kOrigin, {Det(1.2, 0, {0.05f, 0.9f, 0.05f}), Det(1.3, 0, {0.05f, 0.8f, 0.15f})});
+  EXPECT_EQ(t.Update(29.9, kOrigin, {}).at(0).num_points, 3);
+  // At 30 s the first point is gone; the two open-room points remain.
+  const auto f = t.Update(30.0, kOrigin, {});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].num_points, 2);
+  EXPECT_EQ(f[0].cls, kOpen);
+  EXPECT_EQ(f[0].class_since_s, 10.0);  // open since the second frame
+  EXPECT_EQ(t.Update(39.9, kOrigin, {}).size(), 1u);
+  EXPECT_TRUE(t.Update(40.0, kOrigin, {}).empty());
+  EXPECT_EQ(t.num_points(), 0u);
+  EXPECT_TRUE(t.Map().empty());  // never left the view: dropped, not archived
+}
+
+TEST(TrackerTest, LifetimeIsConfigurable) {
+  TrackerOptions o;
+  o.lifetime_s = 5;
+  Tracker t(o);
+  t.Update(0, kOrigin, {Det(1, 0)});
+  EXPECT_EQ(t.Update(4.9, kOrigin, {}).size(), 1u);
+  EXPECT_TRUE(t.Update(5.0, kOrigin, {}).empty());
+}
+
+TEST(TrackerTest, IdsAreStableAcrossFramesAndDetectionOrder) {
+  Tracker t;
+  const auto f1 = t.Update(0, kOrigin, {Det(1, 0), Det(1, 3)});
+  ASSERT_EQ(f1.size(), 2u);
+  EXPECT_EQ(f1[0].id, 1);
+  EXPECT_EQ(f1[1].id, 2);
+  // Next frame lists them the other way round and adds a third feature.
+  const auto f2 = t.Update(1, kOrigin, {Det(1, -2.5), Det(1.1, 3), Det(1.1, 0)});
+  ASSERT_EQ(f2.size(), 3u);
+  EXPECT_EQ(f2[0].id, 1);
+  EXPECT_NEAR(f2[0].position_m.y(), 0.0, 1e-12);
+  EXPECT_EQ(f2[0].num_frames, 2);
+  EXPECT_EQ(f2[1].id, 2);
+  EXPECT_NEAR(f2[1].position_m.y(), 3.0, 1e-12);
+  EXPECT_EQ(f2[2].id, 3);
+  EXPECT_NEAR(f2[2].position_m.y(), -2.5, 1e-12);
+  EXPECT_EQ(f2[2].first_seen_s, 1.0);
+}
+
+TEST(TrackerTest, MergeKeepsTheOldestId) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(1, 0), Det(1, 1.8)});
+  // A point 0.9 m from both bridges the two clusters.
+  const auto f = t.Update(1, kOrigin, {Det(1, 0.9)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].id, 1);
+  EXPECT_EQ(f[0].num_points, 3);
+  EXPECT_EQ(f[0].first_seen_s, 0.0);
+  ASSERT_EQ(t.Map().size(), 1u);
+}
+
+TEST(TrackerTest, SplitLeavesTheIdWithTheLargerPart) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(1, 0), Det(1, 0.9)});
+  t.Update(10, kOrigin, {Det(1, 1.8), Det(1, 1.85)});
+  EXPECT_EQ(t.Update(20, kOrigin, {Det(1.05, 0)}).size(), 1u);
+  // At 30 s the bridge (1, 0.9) expires: {(1, 1.8), (1, 1.85)} keeps id 1, (1.05, 0) gets 2.
+  const auto f = t.Update(30, kOrigin, {});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].id, 1);
+  EXPECT_EQ(f[0].num_points, 2);
+  EXPECT_NEAR(f[0].position_m.y(), 1.825, 1e-12);
+  EXPECT_EQ(f[0].first_seen_s, 0.0);
+  EXPECT_EQ(f[1].id, 2);
+  EXPECT_NEAR(f[1].position_m.x(), 1.05, 1e-12);
+  EXPECT_EQ(f[1].first_seen_s, 30.0);
+}
+
+TEST(TrackerTest, FinalOnceOutOfViewFrozenThenArchived) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(2, 0)});
+  auto f = t.Update(10, kOrigin, {Det(2, 0.5)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_TRUE(f[0].in_view);
+  EXPECT_FALSE(f[0].final);
+  // Driving on to x = 6: the feature is 4 m behind, out of the fan.
+  f = t.Update(11, Pose2(6, 0, 0), {});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_FALSE(f[0].in_view);
+  EXPECT_TRUE(f[0].final);
+  EXPECT_NEAR(f[0].position_m.y(), 0.25, 1e-12);
+  // The first point expires; the final estimate stays the one of the moment it left.
+  f = t.Update(30, Pose2(6, 0, 0), {});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].num_points, 2);
+  EXPECT_NEAR(f[0].position_m.y(), 0.25, 1e-12);
+  // All points gone: archived in the map.
+  EXPECT_TRUE(t.Update(40, Pose2(6, 0, 0), {}).empty());
+  const auto map = t.Map();
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_EQ(map[0].id, 1);
+  EXPECT_TRUE(map[0].final);
+  EXPECT_NEAR(map[0].position_m.x(), 2.0, 1e-12);
+  EXPECT_NEAR(map[0].position_m.y(), 0.25, 1e-12);
+  // A revisit near the archived feature gets its id back.
+  f = t.Update(50, kOrigin, {Det(2.1, 0.2)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].id, 1);
+  EXPECT_EQ(f[0].first_seen_s, 0.0);
+  EXPECT_FALSE(f[0].final);
+  EXPECT_EQ(t.Map().size(), 1u);
+}
+
+TEST(TrackerTest, BackInViewIsLiveAgain) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(2, 0)});
+  EXPECT_TRUE(t.Update(1, Pose2(0, 0, M_PI), {}).at(0).final);  // turned around
+  const auto f = t.Update(2, kOrigin, {Det(2, 0.4)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_FALSE(f[0].final);
+  EXPECT_EQ(f[0].num_points, 2);
+  EXPECT_NEAR(f[0].position_m.y(), 0.2, 1e-12);
+}
+
+TEST(TrackerTest, GlobalFrameCorrectionMovesEverything) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(2, 0)});
+  t.ApplyCorrection(Pose2(1, 0, M_PI / 2));  // new = R(90°) old + (1, 0)
+  EXPECT_NEAR(t.features()[0].position_m.x(), 1.0, 1e-12);
+  EXPECT_NEAR(t.features()[0].position_m.y(), 2.0, 1e-12);
+  // The stored point moved too: a detection at the corrected place joins it.
+  const auto f = t.Update(1, Pose2(1, 0, M_PI / 2), {Det(2.5, 0)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NEAR(f[0].position_m.y(), 2.25, 1e-12);
+}
+
+TEST(TrackerTest, RejectsBadInput) {
+  Tracker t;
+  t.Update(5, kOrigin, {});
+  EXPECT_THROW(t.Update(4.9, kOrigin, {}), sim::common::Error);
+  EXPECT_THROW(t.Update(6, kOrigin, {Det(NAN, 0)}), sim::common::Error);
+  TrackerOptions o;
+  o.cluster_radius_m = 0;
+  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  o = {};
+  o.lifetime_s = -1;
+  EXPECT_THROW(Tracker{o}, sim::common::Error);
+}
+
+}  // namespace
+}  // namespace navfeat::infer
