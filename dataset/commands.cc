@@ -1,10 +1,12 @@
 #include "dataset/commands.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
+#include "dataset/generate.h"
 #include "dataset/loader.h"
 #include "dataset/shard.h"
 #include "dataset/show.h"
@@ -98,6 +100,20 @@ void RunSynth(const SynthArgs& a) {
             << "\n";
 }
 
+void RunGenerate(const GenerateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const GenerateSummary s = Generate(o, [&](size_t done, size_t total, size_t frames) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = done > 0 ? el * (total - done) / done : 0.0;
+    std::fprintf(stderr, "\r[%-30s] %zu/%zu runs, %zu frames, %.1f frames/s, ETA %.0f s   ",
+                 std::string(30 * done / std::max<size_t>(total, 1), '#').c_str(), done, total,
+                 frames, frames / std::max(el, 1e-9), eta);
+  });
+  std::fprintf(stderr, "\n");
+  std::cout << "wrote " << s.frames << " frames from " << s.runs << " runs (" << s.resumed
+            << " resumed) to " << o.out_dir << " in " << s.seconds << " s\n";
+}
+
 void AddGridOptions(CLI::App* cmd, InputOptions* input, GridOptions* grid) {
   if (input) {
     cmd->add_option("--crop-m", input->crop_m, "side of the network crop, metres")
@@ -156,6 +172,27 @@ void RegisterCommands(CLI::App& app) {
   y->add_option("--length-m", synth->length_m, "corridor length")->capture_default_str();
   y->add_option("--step-m", synth->step_m, "distance between frames")->capture_default_str();
   y->callback([synth] { RunSynth(*synth); });
+
+  auto gen = std::make_shared<GenerateOptions>();
+  CLI::App* g = group->add_subcommand(
+      "generate",
+      "Record a dataset: for every labels file and run, simulate the robot along a planned\n"
+      "trajectory with that run's doors, run the SLAM online and record a frame at every SLAM\n"
+      "map update and every --interval-s (scan, 16 x 16 m local map, poses, labels in the\n"
+      "robot frame, split from the map's regions). One shard per run, runs in parallel\n"
+      "(OMP_NUM_THREADS); rerunning resumes, skipping complete shards, with the same bytes.");
+  g->add_option("--labels", gen->labels_dir, "folder of labels YAML files")->required();
+  g->add_option("--maps", gen->maps_dir, "folder of the maps (default: as the labels name them)");
+  g->add_option("--out", gen->out_dir, "output dataset folder")->required();
+  g->add_option("--seed", gen->seed, "random seed")->capture_default_str();
+  g->add_option("--runs", gen->runs_per_map, "runs (door variants) per map")->capture_default_str();
+  g->add_option("--interval-s", gen->record_interval_s, "record at least this often")
+      ->capture_default_str();
+  g->add_option("--trajectory", gen->trajectory, "auto | every-edge | coverage | waypoint file")
+      ->capture_default_str();
+  g->add_option("--max-frames", gen->max_frames_per_run, "frames per run at most (0: no cap)")
+      ->capture_default_str();
+  g->callback([gen] { RunGenerate(*gen); });
 }
 
 }  // namespace navfeat::dataset

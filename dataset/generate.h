@@ -1,0 +1,69 @@
+// Dataset generation (issue 5 §1, the paper's "Dataset"): for every labelled map and run,
+// the simulator (sim/run) drives the robot along a planned trajectory with this run's door
+// panels, the SLAM (sim/slam) builds its map online, and a Frame (dataset/frame.h) is
+// recorded at every SLAM map update and at least every record_interval_s: the raw scan,
+// the 16 x 16 m robot-centred, robot-aligned local map of the SLAM map around the estimated
+// pose (sim/slam/local_map.h already uses frame.h's image layout, so no conversion), the
+// true and estimated poses, and the run's labels (door classes follow its door states)
+// within the local map, relative to the TRUE pose, split by MapLabels::SplitAt.
+//
+// One shard per (map, run), named <map>-run<k>.nvfd; each run's randomness is
+// Rng::ForStream(seed, run index over all maps), so the bytes do not depend on the thread
+// count, and an interrupted generation resumes by skipping the shards already complete
+// (a shard exists only once fully written: atomic rename) and ends with the same bytes.
+#ifndef NAVFEAT_DATASET_GENERATE_H_
+#define NAVFEAT_DATASET_GENERATE_H_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dataset/frame.h"
+#include "sim/map/labels.h"
+#include "sim/run/simulator.h"
+
+namespace navfeat::dataset {
+
+struct GenerateOptions {
+  std::string labels_dir;  // *.yaml labels; each names its map relative to itself
+  std::string maps_dir;    // "" = the map each labels file names; else <maps_dir>/<its name>
+  std::string out_dir;
+  uint64_t seed = 1;
+  int runs_per_map = 1;             // door variants: each run draws its own door states
+  double record_interval_s = 1.0;   // besides every SLAM map update
+  std::string trajectory = "auto";  // see sim/run/trajectory.h
+  int max_frames_per_run = 0;       // 0 = the whole trajectory (small presets use a cap)
+  double local_map_m = 16.0;
+  sim::run::SimConfig sim;
+};
+
+struct RunJob {
+  std::string map_yaml;
+  std::string labels_path;
+  std::string name;  // map name (labels file stem)
+  uint32_t run_id = 0;
+  int run_in_map = 0;
+  std::string shard;  // file name in out_dir
+};
+
+// Every (labels file, run) in a stable order (labels files sorted by name).
+std::vector<RunJob> ListJobs(const GenerateOptions& options);
+
+// The frames of one run.
+std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& options);
+
+struct GenerateSummary {
+  size_t runs = 0, resumed = 0, frames = 0;
+  double seconds = 0.0;
+};
+
+// All runs in parallel (OpenMP), skipping complete shards, then the manifest. `progress`
+// (may be empty) is called from one thread at a time after each run.
+GenerateSummary Generate(
+    const GenerateOptions& options,
+    const std::function<void(size_t done, size_t total, size_t frames)>& progress = {});
+
+}  // namespace navfeat::dataset
+
+#endif  // NAVFEAT_DATASET_GENERATE_H_
