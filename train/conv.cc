@@ -283,7 +283,8 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
       }
     }
   }
-  // Scatter the phases back to the unpadded input gradient.
+  // Scatter the phases back to the unpadded input gradient, row by row and phase by
+  // phase (a strided walk instead of a division per element).
   const int h = g.h, wi = g.w, p = g.pad;
 #pragma omp parallel for schedule(static)
   for (int64_t idx = 0; idx < int64_t{batch} * g.cin; ++idx) {
@@ -291,13 +292,27 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
     float* dst = dx + idx * h * wi;
     for (int y = 0; y < h; ++y) {
       const int yy = y + p, py = yy % st;
-      for (int x = 0; x < wi; ++x) {
-        const int xx = x + p, px = xx % st;
-        const float v = (py < np && px < np)
-                            ? src[(py * np + px) * l.plane + int64_t{yy / st} * l.qw + xx / st]
-                            : 0.0f;
-        float& o = dst[int64_t{y} * wi + x];
-        o = accumulate ? o + v : v;
+      float* drow = dst + int64_t{y} * wi;
+      for (int px = 0; px < st; ++px) {
+        const int x0 = ((px - p) % st + st) % st;
+        if (py >= np || px >= np) {  // positions no tap reads: zero gradient
+          if (!accumulate)
+            for (int x = x0; x < wi; x += st) drow[x] = 0.0f;
+          continue;
+        }
+        const float* srow =
+            src + (py * np + px) * l.plane + int64_t{yy / st} * l.qw + (x0 + p) / st;
+        if (st == 1) {
+          if (accumulate) {
+            for (int x = 0; x < wi; ++x) drow[x] += srow[x];
+          } else {
+            for (int x = 0; x < wi; ++x) drow[x] = srow[x];
+          }
+        } else if (accumulate) {
+          for (int x = x0, k = 0; x < wi; x += st, ++k) drow[x] += srow[k];
+        } else {
+          for (int x = x0, k = 0; x < wi; x += st, ++k) drow[x] = srow[k];
+        }
       }
     }
   }
