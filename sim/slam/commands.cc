@@ -31,8 +31,63 @@ struct SlamArgs {
   double resolution_m = Options().resolution_m;
   bool every_scan = false;
   bool no_loop_closure = false;
+  bool odometry_only = false;
+  std::vector<std::string> sets;
   bool quiet = false;
 };
+
+// --set NAME=VALUE: the tuning knobs of Options (see slam.h for their meaning).
+void ApplySets(const std::vector<std::string>& sets, Options* o) {
+  const std::vector<std::pair<std::string, double*>> knobs = {
+      {"field_sigma_cells", &o->log_odds.field_sigma_cells},
+      {"front_window_xy_m", &o->front_end.window_xy_m},
+      {"front_window_yaw_rad", &o->front_end.window_yaw_rad},
+      {"front_prior_weight", &o->front_end.prior_weight},
+      {"front_min_score", &o->front_end.min_score},
+      {"degenerate_ratio", &o->front_end.degenerate_ratio},
+      {"loop_min_score", &o->loop_match.min_score},
+      {"loop_window_xy_m", &o->loop_match.window_xy_m},
+      {"loop_search_radius_m", &o->loop_search_radius_m},
+      {"match_sigma_xy_m", &o->match_sigma_xy_m},
+      {"match_sigma_yaw_rad", &o->match_sigma_yaw_rad},
+      {"loop_sigma_xy_m", &o->loop_sigma_xy_m},
+      {"loop_sigma_yaw_rad", &o->loop_sigma_yaw_rad},
+      {"kernel_width", &o->optimizer.kernel_width},
+      {"insert_range_m", &o->insert_range_m},
+      {"match_range_m", &o->match_range_m},
+      {"jump_distance_m", &o->jump_distance_m},
+      {"jump_angle_rad", &o->jump_angle_rad},
+  };
+  const std::vector<std::pair<std::string, int*>> int_knobs = {
+      {"submap_keyframes", &o->submap_keyframes},
+      {"optimize_interval_keyframes", &o->optimize_interval_keyframes},
+      {"loop_max_candidates", &o->loop_max_candidates},
+      {"front_candidates", &o->front_end.candidates},
+      {"front_search_stride", &o->front_end.search_stride},
+      {"loop_search_stride", &o->loop_match.search_stride},
+  };
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    const std::string name = s.substr(0, eq);
+    bool found = false;
+    try {
+      for (const auto& [n, p] : knobs) {
+        if (n == name && eq != std::string::npos) *p = std::stod(s.substr(eq + 1)), found = true;
+      }
+      for (const auto& [n, p] : int_knobs) {
+        if (n == name && eq != std::string::npos) *p = std::stoi(s.substr(eq + 1)), found = true;
+      }
+    } catch (const std::exception&) {
+      found = false;
+    }
+    if (!found) {
+      std::string all;
+      for (const auto& k : knobs) all += " " + k.first;
+      for (const auto& k : int_knobs) all += " " + k.first;
+      throw common::Error("--set " + s + ": expected NAME=NUMBER with NAME one of" + all);
+    }
+  }
+}
 
 // The map with the trajectory (blue) and keyframes (red) drawn on it.
 cv::Mat Picture(const map::OccupancyGrid& grid, const std::vector<TrajectoryPoint>& traj) {
@@ -64,9 +119,12 @@ void Run(const SlamArgs& a) {
   options.update_distance_m = a.every_scan ? 0.0 : a.update_distance_m;
   options.update_angle_rad = a.every_scan ? 0.0 : a.update_angle_rad;
   options.loop_closure = !a.no_loop_closure;
+  options.scan_matching = !a.odometry_only;
+  ApplySets(a.sets, &options);
   Slam slam(options);
   const auto t1 = std::chrono::steady_clock::now();
   for (const Scan& s : input.scans) slam.AddScan(s);
+  slam.Flush();
   const map::OccupancyGrid& grid = slam.Map();
   const auto t2 = std::chrono::steady_clock::now();
   const std::vector<TrajectoryPoint> traj = slam.Trajectory();
@@ -90,6 +148,7 @@ void Run(const SlamArgs& a) {
       << "failed_matches: " << st.failed_matches << "\n"
       << "degenerate_matches: " << st.degenerate_matches << "\n"
       << "odometry_jumps: " << st.odometry_jumps << "\n"
+      << "retried_matches: " << st.retried_matches << "\n"
       << "empty_scans: " << st.empty_scans << "\n"
       << "dropped_readings: " << st.dropped_readings << "\n"
       << "loop_attempts: " << st.loop_attempts << "\n"
@@ -144,10 +203,15 @@ void RegisterCommands(CLI::App& app) {
   cmd->add_option("--resolution", args->resolution_m, "map cell size in metres")
       ->capture_default_str();
   cmd->add_flag("--no-loop-closure", args->no_loop_closure, "front end and odometry only");
+  cmd->add_flag("--odometry-only", args->odometry_only,
+                "no scan matching, no loop closure: the map and trajectory of raw odometry");
   cmd->add_option("--relations", args->relations_path,
                   "Freiburg relations file (t1 t2 dx dy dz droll dpitch dyaw): adds the "
                   "Kuemmerle et al. 2009 errors to the summary")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--set", args->sets,
+                  "NAME=VALUE tuning of the SLAM options (repeatable; sim/slam/slam.h "
+                  "documents them; an unknown NAME lists the names)");
   cmd->add_flag("--quiet", args->quiet, "print nothing on success");
   cmd->callback([args]() { Run(*args); });
 }

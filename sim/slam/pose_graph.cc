@@ -107,6 +107,7 @@ OptimizeSummary PoseGraph::Optimize(const OptimizeOptions& options) {
     return total;
   };
   summary.initial_cost = cost_now();
+  cholmod_factor* l = nullptr;
   for (int it = 0; it < options.max_iterations; ++it) {
     // Upper-triangle triplets: per edge its 3 blocks, plus the gauge prior on node 0.
     const size_t max_nz = edges_.size() * 9 * 3 + 6 * static_cast<size_t>(n) + 6;
@@ -173,7 +174,8 @@ OptimizeSummary PoseGraph::Optimize(const OptimizeOptions& options) {
     t->nnz = nz;
     cholmod_sparse* h = cholmod_triplet_to_sparse(t, nz, cm.get());
     cholmod_free_triplet(&t, cm.get());
-    cholmod_factor* l = cholmod_analyze(h, cm.get());
+    // The sparsity pattern is the same in every iteration: analyse (order) once.
+    if (l == nullptr) l = cholmod_analyze(h, cm.get());
     cholmod_factorize(h, l, cm.get());
     const bool ok = cm.get()->status == CHOLMOD_OK;
     cholmod_dense* x = ok ? cholmod_solve(CHOLMOD_A, l, b, cm.get()) : nullptr;
@@ -192,7 +194,6 @@ OptimizeSummary PoseGraph::Optimize(const OptimizeOptions& options) {
       }
       cholmod_free_dense(&x, cm.get());
     }
-    cholmod_free_factor(&l, cm.get());
     cholmod_free_sparse(&h, cm.get());
     cholmod_free_dense(&b, cm.get());
     if (!finite)
@@ -200,6 +201,7 @@ OptimizeSummary PoseGraph::Optimize(const OptimizeOptions& options) {
     summary.iterations = it + 1;
     if (max_t < options.tolerance_m && max_r < options.tolerance_rad) break;
   }
+  if (l != nullptr) cholmod_free_factor(&l, cm.get());
   summary.final_cost = cost_now();
   // Weights at the solution, for callers that report rejected closures.
   for (size_t k = 0; k < edges_.size(); ++k) {

@@ -100,14 +100,20 @@ Pose2 Refine(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points
 }  // namespace
 
 Eigen::Matrix2d NormalHessian(const std::vector<Eigen::Vector2d>& points) {
+  // Normals from points at least 0.15 m apart along the scan: from adjacent beams
+  // (a centimetre apart near the robot) the range noise would randomise them.
+  std::vector<Eigen::Vector2d> spaced;
+  for (const Eigen::Vector2d& p : points) {
+    if (spaced.empty() || (p - spaced.back()).norm() >= 0.15) spaced.push_back(p);
+  }
   Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
-  for (size_t i = 1; i + 1 < points.size(); ++i) {
-    const Eigen::Vector2d t = points[i + 1] - points[i - 1];
+  for (size_t i = 1; i + 1 < spaced.size(); ++i) {
+    const Eigen::Vector2d t = spaced[i + 1] - spaced[i - 1];
     const double len = t.norm();
     // Neighbours on the same surface only: close compared with the range.
-    const double gap = std::max(0.3, 0.1 * points[i].norm());
-    if (len <= 1e-9 || (points[i + 1] - points[i]).norm() > gap ||
-        (points[i] - points[i - 1]).norm() > gap) {
+    const double gap = std::max(0.5, 0.1 * spaced[i].norm());
+    if (len <= 1e-9 || (spaced[i + 1] - spaced[i]).norm() > gap ||
+        (spaced[i] - spaced[i - 1]).norm() > gap) {
       continue;
     }
     const Eigen::Vector2d n(-t.y() / len, t.x() / len);
@@ -141,7 +147,10 @@ MatchResult MatchScan(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d
   const double res = grid.resolution_m(), inv_res = 1.0 / res;
   const int top = std::clamp(options.start_level, 0, grid.pyramid_levels() - 1);
   const Eigen::Vector2d base = (seed.translation() - grid.origin_m()) * inv_res;
-  const double n = static_cast<double>(points.size());
+  std::vector<Eigen::Vector2d> subset;
+  const int stride = std::max(1, options.search_stride);
+  for (size_t i = 0; i < points.size(); i += stride) subset.push_back(points[i]);
+  const double n = static_cast<double>(subset.size());
   std::vector<Eigen::Vector2d> rotated;
   const double wx = options.prior_weight * n / std::pow(options.window_xy_m * inv_res, 2);
   const double wa = options.prior_weight * n / std::pow(std::max(options.window_yaw_rad, 1e-6), 2);
@@ -158,7 +167,7 @@ MatchResult MatchScan(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d
     const int nxy = static_cast<int>(std::ceil(options.window_xy_m * inv_res / step_cells));
     const int nang = static_cast<int>(std::ceil(options.window_yaw_rad / astep - 1e-9));
     for (int a = -nang; a <= nang; ++a) {
-      Rotate(points, seed.yaw_rad + a * astep, inv_res, &rotated);
+      Rotate(subset, seed.yaw_rad + a * astep, inv_res, &rotated);
       for (int iy = -nxy; iy <= nxy; ++iy) {
         for (int ix = -nxy; ix <= nxy; ++ix) {
           const Eigen::Vector2d off(ix * step_cells, iy * step_cells);
@@ -176,7 +185,7 @@ MatchResult MatchScan(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d
     std::vector<Candidate> next;
     for (const Candidate& c : cands) {
       for (int a = -1; a <= 1; ++a) {
-        Rotate(points, seed.yaw_rad + c.dyaw_rad + a * astep, inv_res, &rotated);
+        Rotate(subset, seed.yaw_rad + c.dyaw_rad + a * astep, inv_res, &rotated);
         for (int iy = -1; iy <= 1; ++iy) {
           for (int ix = -1; ix <= 1; ++ix) {
             const Eigen::Vector2d off(c.dx_cells + ix * step_cells, c.dy_cells + iy * step_cells);

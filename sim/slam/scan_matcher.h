@@ -23,6 +23,7 @@ struct MatchOptions {
   double window_yaw_rad = 0.15;  // and +- this in heading
   int start_level = 3;           // coarsest pyramid level searched exhaustively
   int candidates = 4;            // best coarse candidates refined level by level
+  int search_stride = 2;         // the search scores every k-th point; LM uses all
   // The angular step at level k moves a point at this range by one level-k cell.
   double angle_step_range_m = 10.0;
   int lm_iterations = 15;
@@ -34,8 +35,9 @@ struct MatchOptions {
   // Mean field value over the points below which a match counts as failed.
   double min_score = 0.25;
   // A translation direction is degenerate when its curvature is below this fraction
-  // of the strongest one (straight corridors give about 0.001..0.03; rooms 0.2..1).
-  double degenerate_ratio = 0.05;
+  // of the strongest one (straight corridors give about 0.001..0.01; rooms 0.2..1; 0.05
+  // already flags cluttered real corridors that still constrain the match).
+  double degenerate_ratio = 0.02;
   bool refine = true;  // run LM after the search
 };
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -28,6 +29,19 @@ struct Slam::Submap {
 };
 
 namespace {
+
+// Adds the seconds since construction to *sink on destruction.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double* sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() {
+    *sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double* sink_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 Eigen::Matrix3d Information(double sigma_xy, double sigma_yaw) {
   return Eigen::Vector3d(1 / (sigma_xy * sigma_xy), 1 / (sigma_xy * sigma_xy),
@@ -126,12 +140,8 @@ AddScanResult Slam::AddScan(const Scan& scan) {
     result.odometry_jump = true;
     std::ostringstream msg;
     msg << where.str() << "odometry jumped by " << delta.translation().norm() << " m / "
-        << delta.yaw_rad << " rad; ignored, wider search";
+        << delta.yaw_rad << " rad; also trying the previous motion and no motion";
     Warn(msg.str());
-    delta = Pose2();
-    front.window_xy_m *= options_.jump_window_factor;
-    front.window_yaw_rad *= options_.jump_window_factor;
-    front.start_level = std::min(front.start_level + 1, options_.log_odds.pyramid_levels);
   }
   const Pose2 predicted = pose_ * delta;
   Submap* target = nullptr;
@@ -143,10 +153,27 @@ AddScanResult Slam::AddScan(const Scan& scan) {
   }
   MatchResult match;
   bool matched = false;
+  const Pose2 previous = pose_;
   pose_ = predicted;
-  if (target != nullptr && !points.empty()) {
+  if (target != nullptr && !points.empty() && options_.scan_matching) {
+    PhaseTimer timer(&stats_.match_s);
     const Pose2 corr = SubmapCorrection(*target);
-    match = MatchScan(target->grid, points, corr.Inverse() * predicted, front);
+    const Pose2 corr_inv = corr.Inverse();
+    match = MatchScan(target->grid, points, corr_inv * predicted, front);
+    // Odometry stalls and catches up in real logs: after a jump, constant velocity and
+    // standing still are tried too, wider, and the best-scoring result wins. (Retrying
+    // every poor match this way does harm: in clutter the wide window finds wrong poses.)
+    if (result.odometry_jump) {
+      MatchOptions wide = front;
+      wide.window_xy_m *= options_.jump_window_factor;
+      wide.window_yaw_rad *= options_.jump_window_factor;
+      wide.start_level = std::min(front.start_level + 1, options_.log_odds.pyramid_levels);
+      for (const Pose2& seed : {previous * last_motion_, previous, predicted}) {
+        const MatchResult m = MatchScan(target->grid, points, corr_inv * seed, wide);
+        if (m.score > match.score) match = m;
+      }
+      ++stats_.retried_matches;
+    }
     result.match_score = match.score;
     if (match.ok) {
       matched = true;
@@ -165,6 +192,7 @@ AddScanResult Slam::AddScan(const Scan& scan) {
     }
   }
   result.match_ok = matched;
+  last_motion_ = previous.Between(pose_);
   const Keyframe& last = *keyframes_.back();
   const Pose2 rel = graph_.node(last.node).Between(pose_);
   if (rel.translation().norm() >= options_.update_distance_m ||
@@ -222,6 +250,7 @@ void Slam::AddKeyframe(const Scan& scan, const MatchResult& match, bool matched,
   }
   for (auto& s : submaps_) {
     if (s->finished) continue;
+    PhaseTimer timer(&stats_.insert_s);
     InsertIntoSubmap(*s, *keyframes_.back());
     if (s->count >= options_.submap_keyframes) {
       s->finished = true;
@@ -230,25 +259,50 @@ void Slam::AddKeyframe(const Scan& scan, const MatchResult& match, bool matched,
   }
   result->map_updated = true;
   map_stale_ = true;
-  if (options_.loop_closure) {
-    const int found = DetectLoops(k);
-    if (found > 0) {
-      result->loop_closures = found;
-      graph_.Optimize(options_.optimizer);
-      ++stats_.optimizations;
-      int low = 0;
-      for (int i = 0; i < graph_.num_edges(); ++i) {
-        if (graph_.edge(i).robust && graph_.edge_weight(i) < 0.1) ++low;
-      }
-      if (low > stats_.closures_downweighted) {
-        Warn("keyframe " + std::to_string(k) + ": " + std::to_string(low) +
-             " loop closure(s) now down-weighted as inconsistent");
-      }
-      stats_.closures_downweighted = low;
-      pose_ = graph_.node(keyframes_.back()->node);
-      map_rebuild_ = true;
+  if (options_.loop_closure && options_.scan_matching) {
+    int found = 0;
+    {
+      PhaseTimer timer(&stats_.loop_s);
+      found = DetectLoops(k);
+    }
+    result->loop_closures = found;
+    pending_closures_ += found;
+    if (pending_closures_ > 0 &&
+        k - last_optimized_keyframe_ >= options_.optimize_interval_keyframes) {
+      OptimizeNow();
     }
   }
+}
+
+void Slam::Flush() {
+  if (pending_closures_ > 0) OptimizeNow();
+}
+
+void Slam::OptimizeNow() {
+  PhaseTimer timer(&stats_.optimize_s);
+  graph_.Optimize(options_.optimizer);
+  ++stats_.optimizations;
+  pending_closures_ = 0;
+  last_optimized_keyframe_ = static_cast<int>(keyframes_.size()) - 1;
+  int low = 0;
+  for (int i = 0; i < graph_.num_edges(); ++i) {
+    if (graph_.edge(i).robust && graph_.edge_weight(i) < 0.1) ++low;
+  }
+  if (low > stats_.closures_downweighted) {
+    Warn("keyframe " + std::to_string(last_optimized_keyframe_) + ": " + std::to_string(low) +
+         " loop closure(s) now down-weighted as inconsistent");
+  }
+  stats_.closures_downweighted = low;
+  // The current pose follows its keyframe (the scan just added is the keyframe, or the
+  // pose is expressed relative to the last one).
+  const ScanRecord* last = scans_.empty() ? nullptr : &scans_.back();
+  const int kf = static_cast<int>(keyframes_.size()) - 1;
+  if (last != nullptr && last->keyframe == kf) {
+    pose_ = graph_.node(keyframes_[kf]->node) * last->relative;
+  } else {
+    pose_ = graph_.node(keyframes_[kf]->node);
+  }
+  map_rebuild_ = true;
 }
 
 int Slam::DetectLoops(int k) {
@@ -285,6 +339,8 @@ int Slam::DetectLoops(int k) {
 }
 
 const map::OccupancyGrid& Slam::Map() {
+  Flush();
+  PhaseTimer timer(&stats_.map_s);
   if (map_rebuild_ || !map_grid_) {
     LogOddsOptions lo = options_.log_odds;
     lo.with_field = false;

@@ -51,12 +51,15 @@ struct Options {
   double update_distance_m = 1.0;
   double update_angle_rad = 0.5;
   // --- front end ---
+  bool scan_matching = true;  // false: dead reckoning (the odometry floor of benchmarks)
   MatchOptions front_end{};
-  // An odometry step beyond these between two scans is a jump: it is not trusted, the
-  // match starts from the previous pose with a window jump_window_factor times wider.
-  double jump_distance_m = 1.0;
-  double jump_angle_rad = 0.8;
-  double jump_window_factor = 4.0;
+  // An odometry step beyond these between two scans (0.2 s apart in the Freiburg logs)
+  // is a jump: the front end then also tries constant velocity and no motion as seeds,
+  // with a jump_window_factor times wider window, and keeps the best score (real
+  // odometry stalls, then catches up).
+  double jump_distance_m = 0.6;
+  double jump_angle_rad = 0.6;
+  double jump_window_factor = 3.0;
   // --- submaps ---
   int submap_keyframes = 20;
   // --- loop closure ---
@@ -65,6 +68,9 @@ struct Options {
   double loop_search_radius_m = 12.0;  // submap centre within this of the keyframe
   int loop_min_keyframe_gap = 10;      // only submaps ending this many keyframes back
   int loop_max_candidates = 3;         // nearest submaps tried per keyframe
+  // Closures found are optimised at most every this many keyframes (and by Flush()):
+  // a closure seen again a keyframe later changes little, the solve costs the same.
+  int optimize_interval_keyframes = 5;
   // --- pose graph ---
   double match_sigma_xy_m = 0.02, match_sigma_yaw_rad = 0.004;  // scan-matched edges
   double odom_sigma_xy_m = 0.1, odom_sigma_yaw_rad = 0.05;      // failed / degenerate axes
@@ -79,6 +85,7 @@ struct Options {
     m.candidates = 8;
     m.min_score = 0.5;
     m.prior_weight = 0.0;
+    m.search_stride = 3;
     return m;
   }
 };
@@ -104,10 +111,13 @@ struct AddScanResult {
 struct SlamStats {
   int scans = 0, keyframes = 0, submaps = 0;
   int failed_matches = 0, degenerate_matches = 0, odometry_jumps = 0;
+  int retried_matches = 0;    // matches that needed the fallback seeds
   int empty_scans = 0;        // no usable reading
   long dropped_readings = 0;  // NaN / inf / too short / no return
   int loop_closures = 0, loop_attempts = 0, closures_downweighted = 0, optimizations = 0;
   int map_rebuilds = 0;
+  // CPU seconds per phase (steady clock), for profiling.
+  double match_s = 0, insert_s = 0, loop_s = 0, optimize_s = 0, map_s = 0;
 };
 
 // The pose estimate of one scan in the trajectory.
@@ -126,6 +136,9 @@ class Slam {
 
   // Processes one scan; throws common::Error only on malformed input (sizes differ).
   AddScanResult AddScan(const Scan& scan);
+  // Optimises the graph if closures are waiting (Map() does this itself); call before
+  // Trajectory() at the end of a run.
+  void Flush();
 
   // The current robot pose estimate in the SLAM map frame.
   Pose2 pose() const { return pose_; }
@@ -155,6 +168,7 @@ class Slam {
                    std::vector<Eigen::Vector2d> points, std::vector<Beam> beams,
                    AddScanResult* result);
   int DetectLoops(int keyframe);
+  void OptimizeNow();
   void InsertIntoSubmap(Submap& s, const Keyframe& kf);
   Pose2 SubmapCorrection(const Submap& s) const;
 
@@ -171,8 +185,11 @@ class Slam {
   std::vector<ScanRecord> scans_;
   Pose2 pose_;
   Pose2 last_odometry_;
+  Pose2 last_motion_;  // estimated motion between the last two scans
   Pose2 first_pose_;
   bool have_scan_ = false;
+  int pending_closures_ = 0;
+  int last_optimized_keyframe_ = 0;
   SlamStats stats_;
   std::vector<std::string> warnings_;
   // The published map: rebuilt from all keyframes after an optimisation, extended

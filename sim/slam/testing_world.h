@@ -97,7 +97,7 @@ inline Scan MakeScan(const map::OccupancyGrid& g, const Pose2& truth, const Pose
 // The rectangular loop around the inner block through the corridor centres
 // (x 1.6..22.4, y 1.6..14.4), counter-clockwise from (4, 1.6), `step_m` apart, turning
 // on the spot at the corners in steps of at most 0.2 rad.
-inline std::vector<Pose2> LoopPath(double step_m, int laps = 1) {
+inline std::vector<Pose2> LoopPath(double step_m, int laps = 1, double overlap_m = 0.0) {
   const std::vector<Eigen::Vector2d> corners = {{22.4, 1.6}, {22.4, 14.4}, {1.6, 14.4}, {1.6, 1.6}};
   std::vector<Pose2> path;
   Eigen::Vector2d p(4.0, 1.6);
@@ -116,10 +116,11 @@ inline std::vector<Pose2> LoopPath(double step_m, int laps = 1) {
       yaw = next_yaw;
     }
   }
-  // Back to the start so the loop closes where it began.
-  const Eigen::Vector2d start(4.0, 1.6);
-  const int n = static_cast<int>(std::ceil((start - p).norm() / step_m));
-  for (int i = 0; i <= n; ++i) path.push_back(Pose2(p.x() + (start - p).x() * i / n, p.y(), yaw));
+  // Back to the start so the loop closes where it began, then on along the first side
+  // for `overlap_m` (several keyframes pass the first submaps again).
+  const Eigen::Vector2d end(4.0 + overlap_m, 1.6);
+  const int n = static_cast<int>(std::ceil((end - p).norm() / step_m));
+  for (int i = 0; i <= n; ++i) path.push_back(Pose2(p.x() + (end - p).x() * i / n, p.y(), yaw));
   return path;
 }
 

@@ -1,0 +1,67 @@
+// Benchmarks of the SLAM on the raw mit-csail log (../shared/real-logs/mit-csail): the
+// whole run per iteration, with the Kümmerle et al. relation errors as counters. Peer:
+// GMapping's figures in ../shared/reference/ANCHORS.md (55.7 s default, 4 min 43 s every scan).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "sim/log/carmen.h"
+#include "sim/slam/log_input.h"
+#include "sim/slam/slam.h"
+#include "sim/slam/trajectory_io.h"
+
+namespace navfeat::sim::slam {
+namespace {
+
+const std::string kDir = std::string(NAVFEAT_SHARED_DIR) + "/real-logs/mit-csail/";
+
+void RunMit(benchmark::State& state, double update_m, double update_rad, bool loops = true) {
+  if (!std::filesystem::exists(kDir + "mit-csail.clf")) {
+    state.SkipWithError("../shared/real-logs/mit-csail is absent");
+    return;
+  }
+  const LogScans input = ScansFromLog(log::ReadCarmenLog(kDir + "mit-csail.clf"));
+  const std::vector<Relation> rel = ReadRelations(kDir + "mit-csail.relations");
+  RelationStats r;
+  SlamStats st;
+  for (auto _ : state) {
+    Options o;
+    o.update_distance_m = update_m;
+    o.update_angle_rad = update_rad;
+    o.loop_closure = loops;
+    Slam slam(o);
+    for (const Scan& s : input.scans) slam.AddScan(s);
+    benchmark::DoNotOptimize(slam.Map().width());
+    r = EvaluateRelations(slam.Trajectory(), rel);
+    // NAVFEAT_SLAM_TRAJ=path: keep the trajectory for a closer look.
+    if (const char* out = std::getenv("NAVFEAT_SLAM_TRAJ")) WriteTrajectory(out, slam.Trajectory());
+    st = slam.stats();
+  }
+  state.counters["trans_m"] = r.trans_mean_m;
+  state.counters["trans_sd_m"] = r.trans_std_m;
+  state.counters["rot_deg"] = r.rot_mean_rad * 180 / M_PI;
+  state.counters["rot_sd_deg"] = r.rot_std_rad * 180 / M_PI;
+  state.counters["closures"] = st.loop_closures;
+  state.counters["failed"] = st.failed_matches;
+  state.counters["degenerate"] = st.degenerate_matches;
+  state.counters["keyframes"] = st.keyframes;
+  state.counters["match_s"] = st.match_s;
+  state.counters["insert_s"] = st.insert_s;
+  state.counters["loop_s"] = st.loop_s;
+  state.counters["opt_s"] = st.optimize_s;
+  state.counters["map_s"] = st.map_s;
+}
+
+void BM_MitCsailDefault(benchmark::State& state) { RunMit(state, 1.0, 0.5); }
+void BM_MitCsailFine(benchmark::State& state) { RunMit(state, 0.25, 0.15); }
+void BM_MitCsailNoLoop(benchmark::State& state) { RunMit(state, 1.0, 0.5, false); }
+BENCHMARK(BM_MitCsailNoLoop)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_MitCsailDefault)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_MitCsailFine)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace navfeat::sim::slam
+
+BENCHMARK_MAIN();
