@@ -254,7 +254,7 @@ CorridorGraph GraphFromSkeleton(const CellMask& skel, const map::OccupancyGrid& 
   for (int iy = 0; iy < h; ++iy) {
     for (int ix = 0; ix < w; ++ix) {
       const size_t i = index({ix, iy});
-      if (!skel.at(ix, iy) || node_of[i] != -1 || visited[i]) continue;
+      if (!skel.at(ix, iy) || degree[i] != 2 || node_of[i] != -1 || visited[i]) continue;
       add_node({{ix, iy}});
       const auto nbs = Neighbours(skel, ix, iy);
       trace({ix, iy}, nbs[0]);

@@ -50,7 +50,7 @@ PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const Plan
   const Route route = kind == RouteKind::kEveryEdgeTwice ? EveryEdgeTwiceRoute(graph, start)
                                                          : CoverageRoute(graph, start);
   PlannedPath path;
-  path.points_m = route.path_m;
+  path.points_m = RemoveShortExcursions(route.path_m, options.max_excursion_m);
   path.graph_nodes = static_cast<int>(graph.nodes.size());
   path.graph_edges = static_cast<int>(graph.edges.size());
   const std::vector<int> counts = EdgeTraversalCounts(graph, route);
@@ -113,6 +113,29 @@ PlannedPath PlanThroughWaypoints(const map::OccupancyGrid& grid, const Waypoints
   }
   Finish(&path, waypoints.start_yaw_rad);
   return path;
+}
+
+std::vector<Eigen::Vector2d> RemoveShortExcursions(const std::vector<Eigen::Vector2d>& p,
+                                                   double max_loop_m, double close_m) {
+  std::vector<Eigen::Vector2d> out;
+  for (size_t i = 0; i < p.size();) {
+    out.push_back(p[i]);
+    // The farthest return to p[i] within max_loop_m of path that made a real detour.
+    size_t skip_to = i + 1;
+    double arc = 0.0;
+    for (size_t j = i + 1; j < p.size(); ++j) {
+      arc += (p[j] - p[j - 1]).norm();
+      if (arc > max_loop_m) break;
+      if (arc > 2.0 * close_m && (p[j] - p[i]).norm() < close_m) skip_to = j + 1;
+    }
+    if (skip_to > i + 1 && skip_to - 1 < p.size()) {
+      // Resume from the returning point itself when it is not p[i]'s twin.
+      i = (p[skip_to - 1] - p[i]).norm() < 1e-12 ? skip_to : skip_to - 1;
+    } else {
+      i = skip_to;
+    }
+  }
+  return out;
 }
 
 std::vector<Eigen::Vector2d> Resample(const std::vector<Eigen::Vector2d>& points, double step_m) {

@@ -21,6 +21,9 @@ struct PlanOptions {
   double min_spur_m = 0.5;           // see GraphOptions
   double wall_penalty = 4.0;         // see AStarOptions
   double comfort_clearance_m = 1.0;
+  // Automatic routes: out-and-back stubs and loops shorter than this are cut out (the
+  // skeleton's leftovers around clutter; no corridor is that short).
+  double max_excursion_m = 2.0;
 };
 
 enum class RouteKind { kEveryEdgeTwice, kCoverage };
@@ -46,6 +49,11 @@ PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const Plan
 // space, too close to a wall for the footprint, or cannot be reached from the previous one.
 PlannedPath PlanThroughWaypoints(const map::OccupancyGrid& grid, const Waypoints& waypoints,
                                  const PlanOptions& options, const std::string& source);
+
+// Drops every stretch of the polyline that leaves a point and comes back within
+// `close_m` of it after at most `max_loop_m` of path (a spur or a small loop).
+std::vector<Eigen::Vector2d> RemoveShortExcursions(const std::vector<Eigen::Vector2d>& points,
+                                                   double max_loop_m, double close_m = 0.15);
 
 // Points every `step_m` along the polyline (its first and last points kept).
 std::vector<Eigen::Vector2d> Resample(const std::vector<Eigen::Vector2d>& points, double step_m);

@@ -88,6 +88,22 @@ TEST(PlannerTest, EveryEdgeRouteOnAPlusDrivesEachArmTwice) {
   }
 }
 
+TEST(PlannerTest, ShortExcursionsAreCutLongOnesKept) {
+  // Along x with a 0.3 m stub up at x = 1 and back.
+  const std::vector<Eigen::Vector2d> stub = {{0, 0},   {1, 0},   {1, 0.1}, {1, 0.2}, {1, 0.3},
+                                             {1, 0.2}, {1, 0.1}, {1, 0},   {2, 0}};
+  EXPECT_EQ(RemoveShortExcursions(stub, 2.0),
+            (std::vector<Eigen::Vector2d>{{0, 0}, {1, 0}, {2, 0}}));
+  // The same stub 1.5 m long (3 m out and back) stays.
+  std::vector<Eigen::Vector2d> spur = {{0, 0}, {1, 0}, {1, 1.5}, {1, 0}, {2, 0}};
+  EXPECT_EQ(RemoveShortExcursions(spur, 2.0), spur);
+  // A small loop: back near (not exactly at) its start.
+  const std::vector<Eigen::Vector2d> loop = {{0, 0},     {1, 0},       {1.3, 0.3},
+                                             {1.0, 0.5}, {1.05, 0.05}, {2, 0}};
+  EXPECT_EQ(RemoveShortExcursions(loop, 2.0),
+            (std::vector<Eigen::Vector2d>{{0, 0}, {1, 0}, {1.05, 0.05}, {2, 0}}));
+}
+
 TEST(PlannerTest, ResampleSpacesPointsEvenly) {
   const auto r = Resample({{0, 0}, {1, 0}, {1, 1.2}}, 0.5);
   // Samples at 0, 0.5, 1, 1.5 m; the one at 2 m is 0.2 m (< half a step) from the end,

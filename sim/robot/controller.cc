@@ -134,8 +134,14 @@ Command PathFollower::Update(const Eigen::Vector3d& pose) {
   if (done()) return {};
   const auto& leg = legs_[leg_];
   const double len = LegLength(leg);
-  Eigen::Vector2d target = At(leg, s_m_ + config_.lookahead_m);
-  // Near the leg's end the target is its last point; keep at least a little lookahead.
+  // The lookahead point, moved further on while it lies close to the robot (where the
+  // path doubles back on itself its direction says nothing); near the leg's end, the end.
+  double s_target = s_m_ + config_.lookahead_m;
+  Eigen::Vector2d target = At(leg, s_target);
+  while (s_target < len && (target - xy).norm() < 0.5 * config_.lookahead_m) {
+    s_target += kStepM;
+    target = At(leg, s_target);
+  }
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   const Eigen::Vector2d d = target - xy;
   const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());

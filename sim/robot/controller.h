@@ -45,6 +45,8 @@ class PathFollower {
   bool done() const { return leg_ >= legs_.size(); }
   int num_legs() const { return static_cast<int>(legs_.size()); }
   int leg() const { return static_cast<int>(leg_); }
+  // The legs: the path resampled every 0.1 m and cut at its cusps.
+  const std::vector<std::vector<Eigen::Vector2d>>& legs() const { return legs_; }
   // Path length driven so far along the legs (by projection), metres.
   double progress_m() const;
   double length_m() const { return total_m_; }

@@ -85,8 +85,10 @@ void RegisterCommands(CLI::App& app) {
   run->add_option("--footprint", run_args->footprint,
                   "Robot box LENGTH,WIDTH in m (default 0.99,0.67)")
       ->delimiter(',');
-  run->add_option("--clearance", o.plan.footprint_radius_m,
-                  "Planning clearance from walls in m (default: half the width + 0.1)");
+  run->add_option(
+      "--clearance", o.plan.footprint_radius_m,
+      "Planning clearance from walls in m (default: the footprint's circumradius + 0.05,\n"
+      "0.65 for the Husky, so it can turn on the spot anywhere on its path)");
   run->add_option("--beams", o.sim.lidar.num_beams, "LiDAR beams")->capture_default_str();
   run->add_option("--fov-deg", run_args->fov_deg, "LiDAR field of view, degrees")
       ->capture_default_str();

@@ -81,7 +81,8 @@ ordered_json ConfigJson(const RunOptions& o, const plan::PlanOptions& plan) {
 
 plan::PlanOptions EffectivePlanOptions(const RunOptions& options) {
   plan::PlanOptions p = options.plan;
-  if (p.footprint_radius_m <= 0.0) p.footprint_radius_m = 0.5 * options.sim.robot.width_m + 0.1;
+  // The footprint's circumradius plus a margin: the box can turn on the spot anywhere.
+  if (p.footprint_radius_m <= 0.0) p.footprint_radius_m = options.sim.robot.circumradius_m() + 0.05;
   return p;
 }
 

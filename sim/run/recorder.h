@@ -34,7 +34,7 @@ struct RunOptions {
   bool enter_rooms = false;  // plan through labelled doorways too
   SimConfig sim;
   world::WorldConfig world;
-  plan::PlanOptions plan;  // footprint_radius_m <= 0: half the robot's width + 0.1 m
+  plan::PlanOptions plan{0.0};  // footprint_radius_m <= 0: circumradius + 0.05 m
 };
 
 struct RunSummary {
