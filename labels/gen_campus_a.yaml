@@ -5,7 +5,7 @@ split: train
 features:
   - id: "d001"
     class: closed_room
-    position: [-16.67745, 1.7359]
+    position: [-16.6775, 1.7359]
     door:
       jamb_a: [-17.1313, 1.6233]
       jamb_b: [-16.2236, 1.8485]
@@ -29,7 +29,7 @@ features:
       panel_angle_deg: 0
   - id: "d003"
     class: open_room
-    position: [-15.43305, 0.022449999999999998]
+    position: [-15.4331, 0.0224]
     door:
       jamb_a: [-15.8407, -0.0787]
       jamb_b: [-15.0254, 0.1236]
@@ -41,7 +41,7 @@ features:
       panel_angle_deg: 82.4
   - id: "d004"
     class: closed_room
-    position: [-12.652149999999999, 0.7123999999999999]
+    position: [-12.6521, 0.7124]
     door:
       jamb_a: [-13.089, 0.604]
       jamb_b: [-12.2153, 0.8208]
@@ -53,7 +53,7 @@ features:
       panel_angle_deg: 0
   - id: "d005"
     class: open_room
-    position: [-5.36285, 4.542999999999999]
+    position: [-5.3629, 4.543]
     door:
       jamb_a: [-5.9059, 4.4083]
       jamb_b: [-4.8198, 4.6777]
@@ -65,7 +65,7 @@ features:
       panel_angle_deg: 100
   - id: "d006"
     class: closed_room
-    position: [-1.6829, 5.4559999999999995]
+    position: [-1.6829, 5.456]
     door:
       jamb_a: [-2.0956, 5.3536]
       jamb_b: [-1.2702, 5.5584]
@@ -77,7 +77,7 @@ features:
       panel_angle_deg: 0
   - id: "d007"
     class: open_room
-    position: [-5.9406, 2.3775000000000004]
+    position: [-5.9406, 2.3775]
     door:
       jamb_a: [-6.354, 2.2749]
       jamb_b: [-5.5272, 2.4801]
@@ -89,7 +89,7 @@ features:
       panel_angle_deg: 83.7
   - id: "d008"
     class: open_room
-    position: [-2.5776000000000003, 3.2119]
+    position: [-2.5776, 3.2119]
     door:
       jamb_a: [-3.0331, 3.0989]
       jamb_b: [-2.1221, 3.3249]
@@ -101,7 +101,7 @@ features:
       panel_angle_deg: 93.1
   - id: "d009"
     class: closed_room
-    position: [-0.43405, 3.7437]
+    position: [-0.4341, 3.7437]
     door:
       jamb_a: [-0.8511, 3.6402]
       jamb_b: [-0.017, 3.8472]
@@ -113,7 +113,7 @@ features:
       panel_angle_deg: 0
   - id: "d010"
     class: open_room
-    position: [-8.8812, -4.51385]
+    position: [-8.8812, -4.5139]
     door:
       jamb_a: [-8.9842, -4.0986]
       jamb_b: [-8.7782, -4.9291]
@@ -125,7 +125,7 @@ features:
       panel_angle_deg: 96.5
   - id: "d011"
     class: closed_room
-    position: [17.355449999999998, 6.4552499999999995]
+    position: [17.3554, 6.4552]
     door:
       jamb_a: [17.2517, 6.8736]
       jamb_b: [17.4592, 6.0369]
@@ -137,7 +137,7 @@ features:
       panel_angle_deg: 0
   - id: "d012"
     class: open_room
-    position: [18.0298, 3.7372000000000005]
+    position: [18.0298, 3.7372]
     door:
       jamb_a: [17.925, 4.1595]
       jamb_b: [18.1346, 3.3149]
@@ -149,7 +149,7 @@ features:
       panel_angle_deg: 0
   - id: "d013"
     class: open_room
-    position: [15.723749999999999, 5.2379999999999995]
+    position: [15.7238, 5.238]
     door:
       jamb_a: [15.6237, 5.6413]
       jamb_b: [15.8238, 4.8347]
@@ -161,7 +161,7 @@ features:
       panel_angle_deg: 52.2
   - id: "d014"
     class: closed_room
-    position: [16.896099999999997, 0.5127]
+    position: [16.8961, 0.5127]
     door:
       jamb_a: [16.7915, 0.9342]
       jamb_b: [17.0007, 0.0912]
@@ -173,7 +173,7 @@ features:
       panel_angle_deg: 0
   - id: "d015"
     class: closed_room
-    position: [14.70115, 1.7920500000000001]
+    position: [14.7012, 1.7921]
     door:
       jamb_a: [15.1394, 1.9008]
       jamb_b: [14.2629, 1.6833]
@@ -185,7 +185,7 @@ features:
       panel_angle_deg: 0
   - id: "d016"
     class: open_room
-    position: [14.137550000000001, 11.63155]
+    position: [14.1376, 11.6316]
     door:
       jamb_a: [14.2502, 11.1775]
       jamb_b: [14.0249, 12.0856]
@@ -197,7 +197,7 @@ features:
       panel_angle_deg: 168
   - id: "d017"
     class: closed_room
-    position: [13.40455, 14.58595]
+    position: [13.4046, 14.586]
     door:
       jamb_a: [13.5252, 14.0997]
       jamb_b: [13.2839, 15.0722]
@@ -209,7 +209,7 @@ features:
       panel_angle_deg: 0
   - id: "d018"
     class: closed_room
-    position: [15.64845, 13.335650000000001]
+    position: [15.6485, 13.3357]
     door:
       jamb_a: [15.7526, 12.9159]
       jamb_b: [15.5443, 13.7554]
@@ -221,7 +221,7 @@ features:
       panel_angle_deg: 0
   - id: "d019"
     class: open_room
-    position: [-5.6608, -9.65355]
+    position: [-5.6608, -9.6535]
     door:
       jamb_a: [-5.771, -9.2094]
       jamb_b: [-5.5506, -10.0977]
@@ -233,7 +233,7 @@ features:
       panel_angle_deg: 88.5
   - id: "d020"
     class: closed_room
-    position: [1.00455, -6.1438500000000005]
+    position: [1.0046, -6.1439]
     door:
       jamb_a: [0.5799, -6.2492]
       jamb_b: [1.4292, -6.0385]
@@ -245,7 +245,7 @@ features:
       panel_angle_deg: 0
   - id: "d021"
     class: closed_room
-    position: [-14.100000000000001, -9.89135]
+    position: [-14.1, -9.8913]
     door:
       jamb_a: [-13.6874, -9.789]
       jamb_b: [-14.5126, -9.9937]
@@ -257,7 +257,7 @@ features:
       panel_angle_deg: 0
   - id: "d022"
     class: closed_room
-    position: [-10.69815, -9.0473]
+    position: [-10.6982, -9.0473]
     door:
       jamb_a: [-10.2898, -8.946]
       jamb_b: [-11.1065, -9.1486]
@@ -269,7 +269,7 @@ features:
       panel_angle_deg: 0
   - id: "d023"
     class: open_room
-    position: [-19.10585, -11.13325]
+    position: [-19.1059, -11.1333]
     door:
       jamb_a: [-18.6763, -11.0267]
       jamb_b: [-19.5354, -11.2398]
@@ -281,7 +281,7 @@ features:
       panel_angle_deg: 112.9
   - id: "d024"
     class: open_room
-    position: [-17.7768, -8.921800000000001]
+    position: [-17.7768, -8.9218]
     door:
       jamb_a: [-17.3476, -8.8153]
       jamb_b: [-18.206, -9.0283]
@@ -293,7 +293,7 @@ features:
       panel_angle_deg: 89.9
   - id: "d025"
     class: closed_room
-    position: [-4.1114, -15.89865]
+    position: [-4.1114, -15.8987]
     door:
       jamb_a: [-4.2306, -15.4181]
       jamb_b: [-3.9922, -16.3792]
@@ -317,7 +317,7 @@ features:
       panel_angle_deg: 0
   - id: "d027"
     class: closed_room
-    position: [-6.315849999999999, -14.854]
+    position: [-6.3158, -14.854]
     door:
       jamb_a: [-6.4506, -14.3109]
       jamb_b: [-6.1811, -15.3971]
@@ -329,7 +329,7 @@ features:
       panel_angle_deg: 0
   - id: "d028"
     class: closed_room
-    position: [-5.13385, -19.6181]
+    position: [-5.1339, -19.6181]
     door:
       jamb_a: [-5.2375, -19.2004]
       jamb_b: [-5.0302, -20.0358]
@@ -341,7 +341,7 @@ features:
       panel_angle_deg: 0
   - id: "d029"
     class: open_room
-    position: [-7.91905, -17.60695]
+    position: [-7.9191, -17.607]
     door:
       jamb_a: [-7.4372, -17.4874]
       jamb_b: [-8.4009, -17.7265]
@@ -365,7 +365,7 @@ features:
       panel_angle_deg: 0
   - id: "d031"
     class: open_room
-    position: [-14.248850000000001, -15.2477]
+    position: [-14.2489, -15.2477]
     door:
       jamb_a: [-13.7979, -15.1358]
       jamb_b: [-14.6998, -15.3596]
@@ -377,7 +377,7 @@ features:
       panel_angle_deg: 0
   - id: "d032"
     class: closed_room
-    position: [21.537399999999998, -2.26775]
+    position: [21.5374, -2.2678]
     door:
       jamb_a: [21.1626, -2.0065]
       jamb_b: [21.9122, -2.529]
@@ -389,7 +389,7 @@ features:
       panel_angle_deg: 0
   - id: "d033"
     class: closed_room
-    position: [21.16885, -6.1188]
+    position: [21.1689, -6.1188]
     door:
       jamb_a: [20.8116, -5.8697]
       jamb_b: [21.5261, -6.3679]
@@ -425,7 +425,7 @@ features:
       panel_angle_deg: 0
   - id: "d036"
     class: closed_room
-    position: [-22.706, -4.21655]
+    position: [-22.706, -4.2166]
     door:
       jamb_a: [-22.525, -3.659]
       jamb_b: [-22.887, -4.7741]
@@ -449,7 +449,7 @@ features:
       panel_angle_deg: 87.7
   - id: "d038"
     class: closed_room
-    position: [5.0066, 5.093500000000001]
+    position: [5.0066, 5.0935]
     door:
       jamb_a: [4.5924, 4.9907]
       jamb_b: [5.4208, 5.1963]
@@ -461,7 +461,7 @@ features:
       panel_angle_deg: 0
   - id: "d039"
     class: closed_room
-    position: [-1.3394499999999998, 16.4092]
+    position: [-1.3394, 16.4092]
     door:
       jamb_a: [-1.2347, 15.987]
       jamb_b: [-1.4442, 16.8314]
@@ -473,7 +473,7 @@ features:
       panel_angle_deg: 0
   - id: "d040"
     class: open_room
-    position: [-0.47225, 12.9139]
+    position: [-0.4723, 12.9139]
     door:
       jamb_a: [-0.3661, 12.4861]
       jamb_b: [-0.5784, 13.3417]
@@ -485,7 +485,7 @@ features:
       panel_angle_deg: 101.6
   - id: "d041"
     class: closed_room
-    position: [1.6632, 12.079799999999999]
+    position: [1.6632, 12.0798]
     door:
       jamb_a: [1.7721, 11.641]
       jamb_b: [1.5543, 12.5186]
@@ -497,7 +497,7 @@ features:
       panel_angle_deg: 0
   - id: "d042"
     class: open_room
-    position: [9.4939, 18.89425]
+    position: [9.4939, 18.8943]
     door:
       jamb_a: [9.9427, 19.0056]
       jamb_b: [9.0451, 18.7829]

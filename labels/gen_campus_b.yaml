@@ -4,7 +4,7 @@ map: ../maps/gen_campus_b.yaml
 features:
   - id: "d001"
     class: closed_room
-    position: [-1.97495, -6.3595500000000005]
+    position: [-1.975, -6.3596]
     door:
       jamb_a: [-2.3217, -6.6196]
       jamb_b: [-1.6282, -6.0995]
@@ -16,7 +16,7 @@ features:
       panel_angle_deg: 0
   - id: "d002"
     class: open_room
-    position: [-3.63245, -7.602399999999999]
+    position: [-3.6325, -7.6024]
     door:
       jamb_a: [-3.992, -7.872]
       jamb_b: [-3.2729, -7.3328]
@@ -28,7 +28,7 @@ features:
       panel_angle_deg: 32.1
   - id: "d003"
     class: closed_room
-    position: [2.2393, -3.19935]
+    position: [2.2393, -3.1994]
     door:
       jamb_a: [1.842, -3.4973]
       jamb_b: [2.6366, -2.9014]
@@ -40,7 +40,7 @@ features:
       panel_angle_deg: 0
   - id: "d004"
     class: closed_room
-    position: [4.6065000000000005, -1.4242]
+    position: [4.6065, -1.4242]
     door:
       jamb_a: [4.2267, -1.709]
       jamb_b: [4.9863, -1.1394]
@@ -52,7 +52,7 @@ features:
       panel_angle_deg: 0
   - id: "d005"
     class: closed_room
-    position: [7.53245, 0.7699]
+    position: [7.5325, 0.7699]
     door:
       jamb_a: [7.1822, 0.5073]
       jamb_b: [7.8827, 1.0325]
@@ -64,7 +64,7 @@ features:
       panel_angle_deg: 0
   - id: "d006"
     class: closed_room
-    position: [5.56245, 1.62555]
+    position: [5.5625, 1.6256]
     door:
       jamb_a: [5.8216, 1.28]
       jamb_b: [5.3033, 1.9711]
@@ -76,7 +76,7 @@ features:
       panel_angle_deg: 0
   - id: "d007"
     class: closed_room
-    position: [-1.3925, -8.75915]
+    position: [-1.3925, -8.7592]
     door:
       jamb_a: [-1.745, -9.0235]
       jamb_b: [-1.04, -8.4948]
@@ -88,7 +88,7 @@ features:
       panel_angle_deg: 0
   - id: "d008"
     class: open_room
-    position: [0.6377, -7.236750000000001]
+    position: [0.6377, -7.2368]
     door:
       jamb_a: [0.2009, -7.5643]
       jamb_b: [1.0745, -6.9092]
@@ -100,7 +100,7 @@ features:
       panel_angle_deg: 0
   - id: "d009"
     class: closed_room
-    position: [3.2586500000000003, -5.27135]
+    position: [3.2587, -5.2714]
     door:
       jamb_a: [2.9176, -5.5271]
       jamb_b: [3.5997, -5.0156]
@@ -136,7 +136,7 @@ features:
       panel_angle_deg: 0
   - id: "d012"
     class: open_room
-    position: [7.9285000000000005, -1.76955]
+    position: [7.9285, -1.7696]
     door:
       jamb_a: [7.5662, -2.0412]
       jamb_b: [8.2908, -1.4979]
@@ -148,7 +148,7 @@ features:
       panel_angle_deg: 92.8
   - id: "d013"
     class: closed_room
-    position: [10.57575, 0.21555000000000002]
+    position: [10.5758, 0.2156]
     door:
       jamb_a: [10.1064, -0.1364]
       jamb_b: [11.0451, 0.5675]
@@ -160,7 +160,7 @@ features:
       panel_angle_deg: 0
   - id: "d014"
     class: closed_room
-    position: [-8.2418, -9.27095]
+    position: [-8.2418, -9.2709]
     door:
       jamb_a: [-7.9806, -9.6193]
       jamb_b: [-8.503, -8.9226]
@@ -184,7 +184,7 @@ features:
       panel_angle_deg: 161.3
   - id: "d016"
     class: closed_room
-    position: [-9.57995, 2.91235]
+    position: [-9.58, 2.9124]
     door:
       jamb_a: [-9.9277, 2.6516]
       jamb_b: [-9.2322, 3.1731]
@@ -196,7 +196,7 @@ features:
       panel_angle_deg: 0
   - id: "d017"
     class: closed_room
-    position: [-3.53195, 11.762799999999999]
+    position: [-3.532, 11.7628]
     door:
       jamb_a: [-3.2052, 11.3271]
       jamb_b: [-3.8587, 12.1985]
@@ -208,7 +208,7 @@ features:
       panel_angle_deg: 0
   - id: "d018"
     class: open_room
-    position: [-1.04635, 14.20015]
+    position: [-1.0463, 14.2002]
     door:
       jamb_a: [-0.7656, 13.8258]
       jamb_b: [-1.3271, 14.5745]
@@ -220,7 +220,7 @@ features:
       panel_angle_deg: 95.5
   - id: "d019"
     class: closed_room
-    position: [11.09445, 5.58395]
+    position: [11.0945, 5.584]
     door:
       jamb_a: [11.3856, 5.1957]
       jamb_b: [10.8033, 5.9722]
@@ -232,7 +232,7 @@ features:
       panel_angle_deg: 0
   - id: "d020"
     class: closed_room
-    position: [14.57675, 0.9401]
+    position: [14.5768, 0.9401]
     door:
       jamb_a: [14.2933, 1.3181]
       jamb_b: [14.8602, 0.5621]
@@ -244,7 +244,7 @@ features:
       panel_angle_deg: 0
   - id: "d021"
     class: closed_room
-    position: [-12.040849999999999, -4.20475]
+    position: [-12.0408, -4.2048]
     door:
       jamb_a: [-11.7853, -4.5455]
       jamb_b: [-12.2964, -3.864]
@@ -256,7 +256,7 @@ features:
       panel_angle_deg: 0
   - id: "d022"
     class: closed_room
-    position: [-4.14935, 6.9846]
+    position: [-4.1494, 6.9846]
     door:
       jamb_a: [-4.4784, 6.7379]
       jamb_b: [-3.8203, 7.2313]
@@ -268,7 +268,7 @@ features:
       panel_angle_deg: 0
   - id: "d023"
     class: open_room
-    position: [-3.92745, -0.2228]
+    position: [-3.9275, -0.2228]
     door:
       jamb_a: [-4.21, 0.154]
       jamb_b: [-3.6449, -0.5996]
@@ -280,7 +280,7 @@ features:
       panel_angle_deg: 87.5
   - id: "d024"
     class: closed_room
-    position: [-9.29805, -14.64555]
+    position: [-9.2981, -14.6456]
     door:
       jamb_a: [-9.6567, -14.1672]
       jamb_b: [-8.9394, -15.1239]
@@ -292,7 +292,7 @@ features:
       panel_angle_deg: 0
   - id: "d025"
     class: closed_room
-    position: [-7.860799999999999, -16.5622]
+    position: [-7.8608, -16.5622]
     door:
       jamb_a: [-8.1182, -16.2189]
       jamb_b: [-7.6034, -16.9055]
@@ -304,7 +304,7 @@ features:
       panel_angle_deg: 0
   - id: "d026"
     class: open_room
-    position: [-12.26035, -14.01775]
+    position: [-12.2604, -14.0178]
     door:
       jamb_a: [-12.5424, -13.6416]
       jamb_b: [-11.9783, -14.3939]
@@ -316,7 +316,7 @@ features:
       panel_angle_deg: 79.9
   - id: "d027"
     class: closed_room
-    position: [-9.5959, -17.57095]
+    position: [-9.5959, -17.571]
     door:
       jamb_a: [-9.9219, -17.1362]
       jamb_b: [-9.2699, -18.0057]
@@ -328,7 +328,7 @@ features:
       panel_angle_deg: 0
   - id: "d028"
     class: closed_room
-    position: [12.752749999999999, -7.43765]
+    position: [12.7527, -7.4377]
     door:
       jamb_a: [13.1114, -7.1687]
       jamb_b: [12.3941, -7.7066]
@@ -340,7 +340,7 @@ features:
       panel_angle_deg: 0
   - id: "d029"
     class: closed_room
-    position: [11.55355, 13.2543]
+    position: [11.5536, 13.2543]
     door:
       jamb_a: [11.148, 12.9502]
       jamb_b: [11.9591, 13.5584]
@@ -352,7 +352,7 @@ features:
       panel_angle_deg: 0
   - id: "d030"
     class: closed_room
-    position: [14.72645, 15.633600000000001]
+    position: [14.7265, 15.6336]
     door:
       jamb_a: [14.3201, 15.3289]
       jamb_b: [15.1328, 15.9383]
@@ -364,7 +364,7 @@ features:
       panel_angle_deg: 0
   - id: "d031"
     class: open_room
-    position: [14.947, 13.58575]
+    position: [14.947, 13.5858]
     door:
       jamb_a: [14.5721, 13.3046]
       jamb_b: [15.3219, 13.8669]
@@ -376,7 +376,7 @@ features:
       panel_angle_deg: 129.2
   - id: "d032"
     class: closed_room
-    position: [1.95705, 6.0581]
+    position: [1.9571, 6.0581]
     door:
       jamb_a: [2.4181, 6.4038]
       jamb_b: [1.496, 5.7124]
@@ -388,7 +388,7 @@ features:
       panel_angle_deg: 0
   - id: "d033"
     class: open_room
-    position: [4.46615, 7.9396]
+    position: [4.4662, 7.9396]
     door:
       jamb_a: [4.8854, 8.254]
       jamb_b: [4.0469, 7.6252]
@@ -400,7 +400,7 @@ features:
       panel_angle_deg: 0
   - id: "d034"
     class: closed_room
-    position: [-14.11355, 12.28265]
+    position: [-14.1136, 12.2827]
     door:
       jamb_a: [-13.6447, 12.2141]
       jamb_b: [-14.5824, 12.3512]
@@ -412,7 +412,7 @@ features:
       panel_angle_deg: 0
   - id: "d035"
     class: open_room
-    position: [6.9807500000000005, -11.76595]
+    position: [6.9808, -11.766]
     door:
       jamb_a: [7.3421, -11.495]
       jamb_b: [6.6194, -12.0369]
@@ -424,7 +424,7 @@ features:
       panel_angle_deg: 89.7
   - id: "d036"
     class: open_room
-    position: [4.28975, -13.783850000000001]
+    position: [4.2898, -13.7839]
     door:
       jamb_a: [4.72, -13.4612]
       jamb_b: [3.8595, -14.1065]
@@ -436,7 +436,7 @@ features:
       panel_angle_deg: 84.7
   - id: "d037"
     class: closed_room
-    position: [6.32395, -14.558399999999999]
+    position: [6.324, -14.5584]
     door:
       jamb_a: [6.0672, -14.216]
       jamb_b: [6.5807, -14.9008]
@@ -568,6 +568,6 @@ features:
     intersection: j012
 regions:
   - split: train
-    polygon: [[-24.25, -22.25], [6.745, -22.25], [6.745, 21.55], [-24.25, 21.55]]
+    polygon: [[-24.25, -22.25], [1.297, -22.25], [1.297, 21.55], [-24.25, 21.55]]
   - split: test
-    polygon: [[6.745, -22.25], [21.5, -22.25], [21.5, 21.55], [6.745, 21.55]]
+    polygon: [[1.297, -22.25], [21.5, -22.25], [21.5, 21.55], [1.297, 21.55]]

@@ -5,7 +5,7 @@ split: test
 features:
   - id: "d001"
     class: closed_room
-    position: [-6.37125, 3.1009]
+    position: [-6.3713, 3.1009]
     door:
       jamb_a: [-5.9378, 3.1009]
       jamb_b: [-6.8047, 3.1009]
@@ -29,7 +29,7 @@ features:
       panel_angle_deg: 95
   - id: "d003"
     class: closed_room
-    position: [-11.04225, 3.1009]
+    position: [-11.0422, 3.1009]
     door:
       jamb_a: [-10.5802, 3.1009]
       jamb_b: [-11.5043, 3.1009]
@@ -41,7 +41,7 @@ features:
       panel_angle_deg: 0
   - id: "d004"
     class: closed_room
-    position: [-19.45005, 3.1009]
+    position: [-19.4501, 3.1009]
     door:
       jamb_a: [-19.0212, 3.1009]
       jamb_b: [-19.8789, 3.1009]
@@ -53,7 +53,7 @@ features:
       panel_angle_deg: 0
   - id: "d005"
     class: open_room
-    position: [-9.9552, 0.52315]
+    position: [-9.9552, 0.5232]
     door:
       jamb_a: [-9.9552, 0.9919]
       jamb_b: [-9.9552, 0.0544]
@@ -77,7 +77,7 @@ features:
       panel_angle_deg: 0
   - id: "d007"
     class: open_room
-    position: [-10.532599999999999, 5.1408]
+    position: [-10.5326, 5.1408]
     door:
       jamb_a: [-10.0795, 5.1408]
       jamb_b: [-10.9857, 5.1408]
@@ -113,7 +113,7 @@ features:
       panel_angle_deg: 0
   - id: "d010"
     class: closed_room
-    position: [18.550199999999997, 5.1055]
+    position: [18.5502, 5.1055]
     door:
       jamb_a: [18.0021, 5.1055]
       jamb_b: [19.0983, 5.1055]
@@ -125,7 +125,7 @@ features:
       panel_angle_deg: 0
   - id: "d011"
     class: open_room
-    position: [16.44025, 1.1651]
+    position: [16.4403, 1.1651]
     door:
       jamb_a: [16.0146, 1.1651]
       jamb_b: [16.8659, 1.1651]
@@ -149,7 +149,7 @@ features:
       panel_angle_deg: 0
   - id: "d013"
     class: open_room
-    position: [5.9754, -6.66895]
+    position: [5.9754, -6.669]
     door:
       jamb_a: [5.9754, -6.2029]
       jamb_b: [5.9754, -7.135]
@@ -161,7 +161,7 @@ features:
       panel_angle_deg: 85.3
   - id: "d014"
     class: closed_room
-    position: [1.7691, -2.28795]
+    position: [1.7691, -2.288]
     door:
       jamb_a: [1.7691, -1.6929]
       jamb_b: [1.7691, -2.883]
@@ -173,7 +173,7 @@ features:
       panel_angle_deg: 0
   - id: "d015"
     class: closed_room
-    position: [1.7691, -5.2528500000000005]
+    position: [1.7691, -5.2529]
     door:
       jamb_a: [1.7691, -4.8328]
       jamb_b: [1.7691, -5.6729]
@@ -185,7 +185,7 @@ features:
       panel_angle_deg: 0
   - id: "d016"
     class: closed_room
-    position: [0.061200000000000004, -4.2078]
+    position: [0.0612, -4.2078]
     door:
       jamb_a: [0.6018, -4.2078]
       jamb_b: [-0.4794, -4.2078]
@@ -197,7 +197,7 @@ features:
       panel_angle_deg: 0
   - id: "d017"
     class: open_room
-    position: [6.0386, 11.360199999999999]
+    position: [6.0386, 11.3602]
     door:
       jamb_a: [6.0386, 10.7647]
       jamb_b: [6.0386, 11.9557]
@@ -209,7 +209,7 @@ features:
       panel_angle_deg: 117.3
   - id: "d018"
     class: open_room
-    position: [6.0386, 15.184149999999999]
+    position: [6.0386, 15.1842]
     door:
       jamb_a: [6.0386, 14.7224]
       jamb_b: [6.0386, 15.6459]
@@ -221,7 +221,7 @@ features:
       panel_angle_deg: 32.2
   - id: "d019"
     class: open_room
-    position: [3.8317499999999995, 14.0974]
+    position: [3.8317, 14.0974]
     door:
       jamb_a: [4.281, 14.0974]
       jamb_b: [3.3825, 14.0974]
@@ -233,7 +233,7 @@ features:
       panel_angle_deg: 96
   - id: "d020"
     class: closed_room
-    position: [9.1202, 11.18065]
+    position: [9.1202, 11.1807]
     door:
       jamb_a: [9.1202, 10.6954]
       jamb_b: [9.1202, 11.6659]
@@ -245,7 +245,7 @@ features:
       panel_angle_deg: 0
   - id: "d021"
     class: closed_room
-    position: [9.1202, 16.787599999999998]
+    position: [9.1202, 16.7876]
     door:
       jamb_a: [9.1202, 16.2838]
       jamb_b: [9.1202, 17.2914]
@@ -257,7 +257,7 @@ features:
       panel_angle_deg: 0
   - id: "d022"
     class: closed_room
-    position: [-0.64205, 18.2164]
+    position: [-0.6421, 18.2164]
     door:
       jamb_a: [-0.1959, 18.2164]
       jamb_b: [-1.0882, 18.2164]
@@ -269,7 +269,7 @@ features:
       panel_angle_deg: 0
   - id: "d023"
     class: open_room
-    position: [-4.251250000000001, 18.2164]
+    position: [-4.2513, 18.2164]
     door:
       jamb_a: [-3.7919, 18.2164]
       jamb_b: [-4.7106, 18.2164]
@@ -281,7 +281,7 @@ features:
       panel_angle_deg: 111.4
   - id: "d024"
     class: closed_room
-    position: [4.21455, 20.3585]
+    position: [4.2146, 20.3585]
     door:
       jamb_a: [4.7445, 20.3585]
       jamb_b: [3.6846, 20.3585]
@@ -293,7 +293,7 @@ features:
       panel_angle_deg: 0
   - id: "d025"
     class: closed_room
-    position: [-4.974349999999999, 20.3585]
+    position: [-4.9743, 20.3585]
     door:
       jamb_a: [-4.5404, 20.3585]
       jamb_b: [-5.4083, 20.3585]
@@ -305,7 +305,7 @@ features:
       panel_angle_deg: 0
   - id: "d026"
     class: open_room
-    position: [-7.088699999999999, 20.3585]
+    position: [-7.0887, 20.3585]
     door:
       jamb_a: [-6.6583, 20.3585]
       jamb_b: [-7.5191, 20.3585]
@@ -317,7 +317,7 @@ features:
       panel_angle_deg: 98.4
   - id: "d027"
     class: open_room
-    position: [-21.2569, -5.96295]
+    position: [-21.2569, -5.963]
     door:
       jamb_a: [-21.2569, -5.4901]
       jamb_b: [-21.2569, -6.4358]
@@ -353,7 +353,7 @@ features:
       panel_angle_deg: 0
   - id: "d030"
     class: closed_room
-    position: [-23.2035, -3.01815]
+    position: [-23.2035, -3.0182]
     door:
       jamb_a: [-23.2035, -2.5833]
       jamb_b: [-23.2035, -3.453]
@@ -365,7 +365,7 @@ features:
       panel_angle_deg: 0
   - id: "d031"
     class: closed_room
-    position: [-23.2035, -6.84765]
+    position: [-23.2035, -6.8477]
     door:
       jamb_a: [-23.2035, -6.3808]
       jamb_b: [-23.2035, -7.3145]
@@ -377,7 +377,7 @@ features:
       panel_angle_deg: 0
   - id: "d032"
     class: closed_room
-    position: [-23.2035, -9.65485]
+    position: [-23.2035, -9.6549]
     door:
       jamb_a: [-23.2035, -9.2148]
       jamb_b: [-23.2035, -10.0949]
@@ -401,7 +401,7 @@ features:
       panel_angle_deg: 0
   - id: "d034"
     class: closed_room
-    position: [0.21915, -12.5169]
+    position: [0.2192, -12.5169]
     door:
       jamb_a: [0.7568, -12.5169]
       jamb_b: [-0.3185, -12.5169]
@@ -425,7 +425,7 @@ features:
       panel_angle_deg: 0
   - id: "d036"
     class: open_room
-    position: [-23.2035, 12.66115]
+    position: [-23.2035, 12.6611]
     door:
       jamb_a: [-23.2035, 12.1079]
       jamb_b: [-23.2035, 13.2144]
@@ -437,7 +437,7 @@ features:
       panel_angle_deg: 118.7
   - id: "d037"
     class: closed_room
-    position: [-21.2569, 14.632249999999999]
+    position: [-21.2569, 14.6323]
     door:
       jamb_a: [-21.2569, 14.1829]
       jamb_b: [-21.2569, 15.0816]
@@ -449,7 +449,7 @@ features:
       panel_angle_deg: 0
   - id: "d038"
     class: closed_room
-    position: [-13.76775, 10.9742]
+    position: [-13.7678, 10.9742]
     door:
       jamb_a: [-14.2196, 10.9742]
       jamb_b: [-13.3159, 10.9742]
@@ -461,7 +461,7 @@ features:
       panel_angle_deg: 0
   - id: "d039"
     class: closed_room
-    position: [22.9943, -0.40065]
+    position: [22.9943, -0.4007]
     door:
       jamb_a: [22.9943, 0.0734]
       jamb_b: [22.9943, -0.8747]
@@ -473,7 +473,7 @@ features:
       panel_angle_deg: 0
   - id: "d040"
     class: closed_room
-    position: [22.9943, 6.98595]
+    position: [22.9943, 6.986]
     door:
       jamb_a: [22.9943, 6.5773]
       jamb_b: [22.9943, 7.3946]
@@ -485,7 +485,7 @@ features:
       panel_angle_deg: 0
   - id: "d041"
     class: open_room
-    position: [20.42175, -11.03995]
+    position: [20.4218, -11.0399]
     door:
       jamb_a: [20.7278, -10.7778]
       jamb_b: [20.1157, -11.3021]
@@ -509,7 +509,7 @@ features:
       panel_angle_deg: 128.1
   - id: "d043"
     class: closed_room
-    position: [18.62175, -7.9857]
+    position: [18.6218, -7.9857]
     door:
       jamb_a: [18.9912, -7.6692]
       jamb_b: [18.2523, -8.3022]
@@ -521,7 +521,7 @@ features:
       panel_angle_deg: 0
   - id: "d044"
     class: closed_room
-    position: [17.0147, -9.362200000000001]
+    position: [17.0147, -9.3622]
     door:
       jamb_a: [17.4583, -8.9822]
       jamb_b: [16.5711, -9.7422]
@@ -533,7 +533,7 @@ features:
       panel_angle_deg: 0
   - id: "d045"
     class: closed_room
-    position: [-14.013300000000001, -6.6277]
+    position: [-14.0133, -6.6277]
     door:
       jamb_a: [-13.5391, -6.6277]
       jamb_b: [-14.4875, -6.6277]
@@ -557,7 +557,7 @@ features:
       panel_angle_deg: 0
   - id: "d047"
     class: closed_room
-    position: [-15.754750000000001, -15.4115]
+    position: [-15.7548, -15.4115]
     door:
       jamb_a: [-16.202, -15.4115]
       jamb_b: [-15.3075, -15.4115]
@@ -593,7 +593,7 @@ features:
       panel_angle_deg: 0
   - id: "d050"
     class: closed_room
-    position: [-4.90415, -15.4115]
+    position: [-4.9041, -15.4115]
     door:
       jamb_a: [-5.3292, -15.4115]
       jamb_b: [-4.4791, -15.4115]

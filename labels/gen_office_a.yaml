@@ -4,60 +4,60 @@ map: ../maps/gen_office_a.yaml
 split: train
 features:
   - id: "d001"
-    class: closed_room
-    position: [-13.3849, -17.0271]
-    door:
-      jamb_a: [-13.8204, -17.0271]
-      jamb_b: [-12.9494, -17.0271]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d002"
     class: open_room
-    position: [-7.8896500000000005, -17.0271]
+    position: [-26.8666, -6.1491]
     door:
-      jamb_a: [-8.3259, -17.0271]
-      jamb_b: [-7.4534, -17.0271]
-      hinge: a
+      jamb_a: [-27.3697, -6.1491]
+      jamb_b: [-26.3634, -6.1491]
+      hinge: b
       swing: left
       room: left
       room_mapped: true
       panel_in_map: false
       panel_angle_deg: 0
-  - id: "d003"
+  - id: "d002"
     class: closed_room
-    position: [-4.4558, -17.0271]
+    position: [-22.431, -6.1491]
     door:
-      jamb_a: [-4.9264, -17.0271]
-      jamb_b: [-3.9852, -17.0271]
+      jamb_a: [-22.8865, -6.1491]
+      jamb_b: [-21.9754, -6.1491]
       hinge: b
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
-  - id: "d004"
-    class: open_room
-    position: [-0.5941000000000001, -17.0271]
+  - id: "d003"
+    class: closed_room
+    position: [-26.544, -8.3412]
     door:
-      jamb_a: [-1.1442, -17.0271]
-      jamb_b: [-0.044, -17.0271]
-      hinge: a
+      jamb_a: [-26.9816, -8.3412]
+      jamb_b: [-26.1063, -8.3412]
+      hinge: b
       swing: left
-      room: left
+      room: right
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 65.9
+      panel_angle_deg: 0
+  - id: "d004"
+    class: closed_room
+    position: [-23.4064, -8.3412]
+    door:
+      jamb_a: [-23.8486, -8.3412]
+      jamb_b: [-22.9641, -8.3412]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
   - id: "d005"
     class: closed_room
-    position: [4.84175, -17.0271]
+    position: [-2.9214, -6.1491]
     door:
-      jamb_a: [4.3905, -17.0271]
-      jamb_b: [5.293, -17.0271]
-      hinge: b
+      jamb_a: [-3.3539, -6.1491]
+      jamb_b: [-2.4888, -6.1491]
+      hinge: a
       swing: left
       room: left
       room_mapped: true
@@ -65,11 +65,11 @@ features:
       panel_angle_deg: 0
   - id: "d006"
     class: closed_room
-    position: [1.7568, -14.4773]
+    position: [-2.6961, -8.3412]
     door:
-      jamb_a: [1.7568, -15.0199]
-      jamb_b: [1.7568, -13.9347]
-      hinge: b
+      jamb_a: [-3.1515, -8.3412]
+      jamb_b: [-2.2407, -8.3412]
+      hinge: a
       swing: right
       room: right
       room_mapped: true
@@ -77,46 +77,46 @@ features:
       panel_angle_deg: 0
   - id: "d007"
     class: closed_room
-    position: [6.965199999999999, -17.0271]
+    position: [-4.9396, -15.6066]
     door:
-      jamb_a: [6.503, -17.0271]
-      jamb_b: [7.4274, -17.0271]
-      hinge: b
+      jamb_a: [-4.9396, -15.1454]
+      jamb_b: [-4.9396, -16.0677]
+      hinge: a
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d008"
-    class: open_room
-    position: [10.329049999999999, -17.0271]
-    door:
-      jamb_a: [9.8987, -17.0271]
-      jamb_b: [10.7594, -17.0271]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: false
-      panel_angle_deg: 0
-  - id: "d009"
     class: closed_room
-    position: [13.706900000000001, -17.0271]
+    position: [-6.5558, -9.8631]
     door:
-      jamb_a: [13.2508, -17.0271]
-      jamb_b: [14.163, -17.0271]
-      hinge: b
-      swing: left
-      room: left
+      jamb_a: [-6.5558, -9.2855]
+      jamb_b: [-6.5558, -10.4407]
+      hinge: a
+      swing: right
+      room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
+  - id: "d009"
+    class: open_room
+    position: [-6.5558, -13.8764]
+    door:
+      jamb_a: [-6.5558, -13.4072]
+      jamb_b: [-6.5558, -14.3455]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 109.9
   - id: "d010"
     class: closed_room
-    position: [18.891550000000002, -17.0271]
+    position: [14.2653, -10.6621]
     door:
-      jamb_a: [18.4585, -17.0271]
-      jamb_b: [19.3246, -17.0271]
+      jamb_a: [14.2653, -10.1587]
+      jamb_b: [14.2653, -11.1655]
       hinge: a
       swing: left
       room: left
@@ -124,72 +124,72 @@ features:
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d011"
-    class: open_room
-    position: [12.0985, -15.633700000000001]
+    class: closed_room
+    position: [12.1472, -10.2439]
     door:
-      jamb_a: [12.0985, -16.113]
-      jamb_b: [12.0985, -15.1544]
+      jamb_a: [12.1472, -9.7739]
+      jamb_b: [12.1472, -10.7139]
       hinge: b
       swing: right
       room: right
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 61.9
+      panel_angle_deg: 0
   - id: "d012"
     class: closed_room
-    position: [-17.44315, -18.9097]
+    position: [12.1472, -4.4579]
     door:
-      jamb_a: [-17.9101, -18.9097]
-      jamb_b: [-16.9762, -18.9097]
+      jamb_a: [12.1472, -5.0026]
+      jamb_b: [12.1472, -3.9132]
       hinge: b
       swing: right
-      room: right
+      room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d013"
-    class: open_room
-    position: [-11.35065, -18.9097]
-    door:
-      jamb_a: [-11.807, -18.9097]
-      jamb_b: [-10.8943, -18.9097]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 83
-  - id: "d014"
     class: closed_room
-    position: [-6.225149999999999, -18.9097]
+    position: [14.2653, -3.5411]
     door:
-      jamb_a: [-6.7917, -18.9097]
-      jamb_b: [-5.6586, -18.9097]
+      jamb_a: [14.2653, -4.0825]
+      jamb_b: [14.2653, -2.9996]
       hinge: b
       swing: right
       room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
-  - id: "d015"
-    class: open_room
-    position: [0.5953, -18.9097]
+  - id: "d014"
+    class: closed_room
+    position: [14.2653, -16.0819]
     door:
-      jamb_a: [0.1324, -18.9097]
-      jamb_b: [1.0582, -18.9097]
-      hinge: b
-      swing: right
-      room: right
+      jamb_a: [14.2653, -15.6492]
+      jamb_b: [14.2653, -16.5146]
+      hinge: a
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 90
+      panel_angle_deg: 0
+  - id: "d015"
+    class: closed_room
+    position: [14.2653, -19.0074]
+    door:
+      jamb_a: [14.2653, -18.5655]
+      jamb_b: [14.2653, -19.4492]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
   - id: "d016"
     class: closed_room
-    position: [3.7065, -18.9097]
+    position: [12.1472, -17.2708]
     door:
-      jamb_a: [3.2656, -18.9097]
-      jamb_b: [4.1474, -18.9097]
-      hinge: a
+      jamb_a: [12.1472, -16.8058]
+      jamb_b: [12.1472, -17.7357]
+      hinge: b
       swing: right
       room: right
       room_mapped: true
@@ -197,334 +197,334 @@ features:
       panel_angle_deg: 0
   - id: "d017"
     class: closed_room
-    position: [9.00355, -18.9097]
+    position: [9.5446, 2.046]
     door:
-      jamb_a: [8.5736, -18.9097]
-      jamb_b: [9.4335, -18.9097]
+      jamb_a: [9.9947, 2.046]
+      jamb_b: [9.0945, 2.046]
       hinge: a
-      swing: right
+      swing: left
       room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d018"
     class: open_room
-    position: [12.67375, -18.9097]
+    position: [-8.2767, -6.1491]
     door:
-      jamb_a: [12.2129, -18.9097]
-      jamb_b: [13.1346, -18.9097]
+      jamb_a: [-8.8097, -6.1491]
+      jamb_b: [-7.7437, -6.1491]
       hinge: b
-      swing: right
-      room: right
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: false
       panel_angle_deg: 0
   - id: "d019"
     class: open_room
-    position: [15.25225, -18.9097]
+    position: [-12.7755, -4.4407]
     door:
-      jamb_a: [14.7338, -18.9097]
-      jamb_b: [15.7707, -18.9097]
+      jamb_a: [-12.7755, -4.9361]
+      jamb_b: [-12.7755, -3.9454]
       hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 90.1
-  - id: "d020"
-    class: closed_room
-    position: [13.7396, -21.011699999999998]
-    door:
-      jamb_a: [13.7396, -20.5533]
-      jamb_b: [13.7396, -21.4701]
-      hinge: a
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
+      panel_angle_deg: 97.5
+  - id: "d020"
+    class: open_room
+    position: [-12.7755, -0.3136]
+    door:
+      jamb_a: [-12.7755, -0.7426]
+      jamb_b: [-12.7755, 0.1154]
+      hinge: b
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: false
       panel_angle_deg: 0
   - id: "d021"
-    class: closed_room
-    position: [17.72385, -18.9097]
+    class: open_room
+    position: [-12.7755, 4.8959]
     door:
-      jamb_a: [17.2698, -18.9097]
-      jamb_b: [18.1779, -18.9097]
+      jamb_a: [-12.7755, 4.4618]
+      jamb_b: [-12.7755, 5.33]
       hinge: a
-      swing: right
-      room: right
+      swing: left
+      room: left
       room_mapped: true
-      panel_in_map: true
+      panel_in_map: false
       panel_angle_deg: 0
   - id: "d022"
     class: open_room
-    position: [21.2772, -8.636]
+    position: [-10.9378, 2.7744]
     door:
-      jamb_a: [21.2772, -9.0909]
-      jamb_b: [21.2772, -8.1811]
-      hinge: a
-      swing: left
-      room: left
+      jamb_a: [-10.9378, 2.3049]
+      jamb_b: [-10.9378, 3.2439]
+      hinge: b
+      swing: right
+      room: right
       room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 97.6
-  - id: "d023"
-    class: closed_room
-    position: [21.2772, 0.006249999999999978]
-    door:
-      jamb_a: [21.2772, -0.4383]
-      jamb_b: [21.2772, 0.4508]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
+      panel_in_map: false
       panel_angle_deg: 0
-  - id: "d024"
-    class: closed_room
-    position: [21.2772, 2.26185]
+  - id: "d023"
+    class: open_room
+    position: [-10.9378, 7.0327]
     door:
-      jamb_a: [21.2772, 1.788]
-      jamb_b: [21.2772, 2.7357]
+      jamb_a: [-10.9378, 6.5801]
+      jamb_b: [-10.9378, 7.4853]
+      hinge: b
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 82.4
+  - id: "d024"
+    class: open_room
+    position: [-15.5869, -8.3412]
+    door:
+      jamb_a: [-16.0016, -8.3412]
+      jamb_b: [-15.1721, -8.3412]
+      hinge: b
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 170.2
+  - id: "d025"
+    class: open_room
+    position: [-19.338, 1.1456]
+    door:
+      jamb_a: [-19.338, 0.5588]
+      jamb_b: [-19.338, 1.7324]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: false
+      panel_angle_deg: 0
+  - id: "d026"
+    class: open_room
+    position: [25.6941, -12.1404]
+    door:
+      jamb_a: [25.1769, -12.1404]
+      jamb_b: [26.2113, -12.1404]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 146.3
+  - id: "d027"
+    class: closed_room
+    position: [22.3668, -12.1404]
+    door:
+      jamb_a: [21.9392, -12.1404]
+      jamb_b: [22.7943, -12.1404]
       hinge: b
       swing: left
       room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d025"
-    class: open_room
-    position: [19.2984, 1.0558]
-    door:
-      jamb_a: [19.746, 1.0558]
-      jamb_b: [18.8508, 1.0558]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 84.7
-  - id: "d026"
-    class: open_room
-    position: [21.2772, 5.8636]
-    door:
-      jamb_a: [21.2772, 5.4229]
-      jamb_b: [21.2772, 6.3043]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 146.9
-  - id: "d027"
-    class: closed_room
-    position: [23.1598, -13.6668]
-    door:
-      jamb_a: [23.1598, -14.2307]
-      jamb_b: [23.1598, -13.1029]
-      hinge: a
-      swing: right
-      room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d028"
-    class: closed_room
-    position: [23.1598, -11.0329]
-    door:
-      jamb_a: [23.1598, -11.5075]
-      jamb_b: [23.1598, -10.5583]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d029"
-    class: closed_room
-    position: [23.1598, -3.78885]
-    door:
-      jamb_a: [23.1598, -4.2335]
-      jamb_b: [23.1598, -3.3442]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d030"
     class: open_room
-    position: [23.1598, -1.5018]
+    position: [23.0095, -14.1086]
     door:
-      jamb_a: [23.1598, -1.9412]
-      jamb_b: [23.1598, -1.0624]
+      jamb_a: [22.552, -14.1086]
+      jamb_b: [23.4669, -14.1086]
       hinge: b
       swing: right
       room: right
       room_mapped: true
       panel_in_map: false
       panel_angle_deg: 0
-  - id: "d031"
-    class: closed_room
-    position: [23.1598, 4.58015]
+  - id: "d029"
+    class: open_room
+    position: [20.4171, -2.2268]
     door:
-      jamb_a: [23.1598, 4.0589]
-      jamb_b: [23.1598, 5.1014]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d032"
-    class: closed_room
-    position: [23.1598, 8.1088]
-    door:
-      jamb_a: [23.1598, 7.5316]
-      jamb_b: [23.1598, 8.686]
+      jamb_a: [20.4171, -2.689]
+      jamb_b: [20.4171, -1.7647]
       hinge: a
       swing: right
       room: right
       room_mapped: true
-      panel_in_map: true
+      panel_in_map: false
       panel_angle_deg: 0
-  - id: "d033"
+  - id: "d030"
     class: closed_room
-    position: [18.03885, 16.1791]
+    position: [22.8459, 10.4618]
     door:
-      jamb_a: [18.6221, 16.1791]
-      jamb_b: [17.4556, 16.1791]
+      jamb_a: [22.4138, 10.4618]
+      jamb_b: [23.278, 10.4618]
       hinge: b
       swing: left
       room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d031"
+    class: open_room
+    position: [24.628, 17.2727]
+    door:
+      jamb_a: [24.628, 16.816]
+      jamb_b: [24.628, 17.7293]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: false
+      panel_angle_deg: 0
+  - id: "d032"
+    class: open_room
+    position: [26.6528, 12.8371]
+    door:
+      jamb_a: [26.6528, 12.3906]
+      jamb_b: [26.6528, 13.2835]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: false
+      panel_angle_deg: 0
+  - id: "d033"
+    class: closed_room
+    position: [26.6528, 16.5549]
+    door:
+      jamb_a: [26.6528, 16.0649]
+      jamb_b: [26.6528, 17.0449]
+      hinge: a
+      swing: right
+      room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d034"
-    class: open_room
-    position: [15.4089, 16.1791]
+    class: closed_room
+    position: [13.5527, 12.4903]
     door:
-      jamb_a: [15.8499, 16.1791]
-      jamb_b: [14.9679, 16.1791]
+      jamb_a: [13.5527, 11.9033]
+      jamb_b: [13.5527, 13.0773]
+      hinge: a
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d035"
+    class: closed_room
+    position: [15.3458, 13.405]
+    door:
+      jamb_a: [15.3458, 12.971]
+      jamb_b: [15.3458, 13.8389]
       hinge: b
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 0
+  - id: "d036"
+    class: open_room
+    position: [15.3458, 15.7642]
+    door:
+      jamb_a: [15.3458, 15.2994]
+      jamb_b: [15.3458, 16.2289]
+      hinge: a
+      swing: right
+      room: right
+      room_mapped: true
+      panel_in_map: false
+      panel_angle_deg: 0
+  - id: "d037"
+    class: open_room
+    position: [-19.1711, 8.3853]
+    door:
+      jamb_a: [-18.7313, 8.3853]
+      jamb_b: [-19.6109, 8.3853]
+      hinge: a
       swing: left
       room: left
       room_mapped: true
       panel_in_map: false
       panel_angle_deg: 0
-  - id: "d035"
-    class: closed_room
-    position: [5.4297, 16.1791]
-    door:
-      jamb_a: [5.9992, 16.1791]
-      jamb_b: [4.8602, 16.1791]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d036"
-    class: closed_room
-    position: [1.6699, 16.1791]
-    door:
-      jamb_a: [2.1271, 16.1791]
-      jamb_b: [1.2127, 16.1791]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d037"
-    class: closed_room
-    position: [-1.18275, 16.1791]
-    door:
-      jamb_a: [-0.5855, 16.1791]
-      jamb_b: [-1.78, 16.1791]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
   - id: "d038"
-    class: closed_room
-    position: [-4.28495, 16.1791]
+    class: open_room
+    position: [-15.5927, 10.1248]
     door:
-      jamb_a: [-3.8349, 16.1791]
-      jamb_b: [-4.735, 16.1791]
-      hinge: b
-      swing: left
-      room: left
+      jamb_a: [-15.0961, 10.1248]
+      jamb_b: [-16.0893, 10.1248]
+      hinge: a
+      swing: right
+      room: right
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 0
+      panel_angle_deg: 144.9
   - id: "d039"
     class: closed_room
-    position: [-8.38465, 16.1791]
+    position: [-17.6701, 12.2393]
     door:
-      jamb_a: [-7.946, 16.1791]
-      jamb_b: [-8.8233, 16.1791]
-      hinge: b
+      jamb_a: [-17.6701, 11.7722]
+      jamb_b: [-17.6701, 12.7064]
+      hinge: a
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d040"
-    class: closed_room
-    position: [-12.88795, 16.1791]
+    class: open_room
+    position: [-22.0528, 10.1248]
     door:
-      jamb_a: [-12.3192, 16.1791]
-      jamb_b: [-13.4567, 16.1791]
+      jamb_a: [-21.566, 10.1248]
+      jamb_b: [-22.5395, 10.1248]
       hinge: a
-      swing: left
-      room: left
+      swing: right
+      room: right
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 0
+      panel_angle_deg: 173.1
   - id: "d041"
-    class: closed_room
-    position: [-16.381999999999998, 16.1791]
+    class: open_room
+    position: [-9.0788, 10.1248]
     door:
-      jamb_a: [-15.9769, 16.1791]
-      jamb_b: [-16.7871, 16.1791]
-      hinge: a
+      jamb_a: [-9.6403, 10.1248]
+      jamb_b: [-8.5173, 10.1248]
+      hinge: b
+      swing: left
+      room: left
+      room_mapped: true
+      panel_in_map: true
+      panel_angle_deg: 175
+  - id: "d042"
+    class: closed_room
+    position: [-5.4186, 10.1248]
+    door:
+      jamb_a: [-5.8841, 10.1248]
+      jamb_b: [-4.9531, 10.1248]
+      hinge: b
       swing: left
       room: left
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
-  - id: "d042"
-    class: open_room
-    position: [-15.0538, 13.856000000000002]
+  - id: "d043"
+    class: closed_room
+    position: [18.5982, 4.6879]
     door:
-      jamb_a: [-15.0538, 14.4273]
-      jamb_b: [-15.0538, 13.2847]
-      hinge: b
-      swing: right
-      room: right
+      jamb_a: [18.5982, 4.1565]
+      jamb_b: [18.5982, 5.2193]
+      hinge: a
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 118.9
-  - id: "d043"
-    class: open_room
-    position: [19.52025, 18.0617]
-    door:
-      jamb_a: [19.9765, 18.0617]
-      jamb_b: [19.064, 18.0617]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: false
       panel_angle_deg: 0
   - id: "d044"
     class: closed_room
-    position: [14.39595, 18.0617]
+    position: [20.4171, 3.584]
     door:
-      jamb_a: [14.9507, 18.0617]
-      jamb_b: [13.8412, 18.0617]
+      jamb_a: [20.4171, 2.9927]
+      jamb_b: [20.4171, 4.1753]
       hinge: b
       swing: right
       room: right
@@ -533,561 +533,193 @@ features:
       panel_angle_deg: 0
   - id: "d045"
     class: closed_room
-    position: [16.3156, 19.90875]
+    position: [20.4171, 6.9447]
     door:
-      jamb_a: [16.3156, 19.4764]
-      jamb_b: [16.3156, 20.3411]
+      jamb_a: [20.4171, 6.4877]
+      jamb_b: [20.4171, 7.4017]
       hinge: b
-      swing: left
-      room: left
+      swing: right
+      room: right
       room_mapped: true
       panel_in_map: true
       panel_angle_deg: 0
   - id: "d046"
-    class: closed_room
-    position: [11.733450000000001, 18.0617]
+    class: open_room
+    position: [1.3646, -1.8563]
     door:
-      jamb_a: [12.1895, 18.0617]
-      jamb_b: [11.2774, 18.0617]
+      jamb_a: [1.3646, -2.3885]
+      jamb_b: [1.3646, -1.324]
       hinge: a
-      swing: right
-      room: right
+      swing: left
+      room: left
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 0
+      panel_angle_deg: 140.1
   - id: "d047"
     class: open_room
-    position: [6.5459, 18.0617]
+    position: [3.2537, -3.091]
     door:
-      jamb_a: [7.0728, 18.0617]
-      jamb_b: [6.019, 18.0617]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 155.2
-  - id: "d048"
-    class: open_room
-    position: [8.86065, 18.0617]
-    door:
-      jamb_a: [9.3341, 18.0617]
-      jamb_b: [8.3872, 18.0617]
+      jamb_a: [3.2537, -3.5307]
+      jamb_b: [3.2537, -2.6512]
       hinge: b
       swing: right
       room: right
       room_mapped: true
       panel_in_map: true
-      panel_angle_deg: 34.3
-  - id: "d049"
-    class: closed_room
-    position: [0.12369999999999998, 18.0617]
-    door:
-      jamb_a: [0.568, 18.0617]
-      jamb_b: [-0.3206, 18.0617]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d050"
-    class: closed_room
-    position: [-2.9337999999999997, 18.0617]
-    door:
-      jamb_a: [-2.4762, 18.0617]
-      jamb_b: [-3.3914, 18.0617]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d051"
-    class: closed_room
-    position: [-6.7729, 18.0617]
-    door:
-      jamb_a: [-6.3396, 18.0617]
-      jamb_b: [-7.2062, 18.0617]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d052"
-    class: closed_room
-    position: [-10.27845, 18.0617]
-    door:
-      jamb_a: [-9.8174, 18.0617]
-      jamb_b: [-10.7395, 18.0617]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d053"
-    class: closed_room
-    position: [-14.1602, 18.0617]
-    door:
-      jamb_a: [-13.631, 18.0617]
-      jamb_b: [-14.6894, 18.0617]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d054"
-    class: closed_room
-    position: [-17.351599999999998, 18.0617]
-    door:
-      jamb_a: [-16.9024, 18.0617]
-      jamb_b: [-17.8008, 18.0617]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d055"
-    class: open_room
-    position: [-19.0063, 9.49285]
-    door:
-      jamb_a: [-19.0063, 9.9863]
-      jamb_b: [-19.0063, 8.9994]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: false
-      panel_angle_deg: 0
-  - id: "d056"
-    class: closed_room
-    position: [-19.0063, 3.3597]
-    door:
-      jamb_a: [-19.0063, 3.8423]
-      jamb_b: [-19.0063, 2.8771]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d057"
-    class: closed_room
-    position: [-19.0063, -1.7111]
-    door:
-      jamb_a: [-19.0063, -1.2633]
-      jamb_b: [-19.0063, -2.1589]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d058"
-    class: closed_room
-    position: [-19.0063, -7.450799999999999]
-    door:
-      jamb_a: [-19.0063, -7.0116]
-      jamb_b: [-19.0063, -7.89]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d059"
-    class: closed_room
-    position: [-19.0063, -11.64375]
-    door:
-      jamb_a: [-19.0063, -11.2077]
-      jamb_b: [-19.0063, -12.0798]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d060"
-    class: closed_room
-    position: [-20.8889, 13.84605]
-    door:
-      jamb_a: [-20.8889, 14.3704]
-      jamb_b: [-20.8889, 13.3217]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d061"
-    class: closed_room
-    position: [-20.8889, 8.700949999999999]
-    door:
-      jamb_a: [-20.8889, 9.1314]
-      jamb_b: [-20.8889, 8.2705]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d062"
-    class: closed_room
-    position: [-20.8889, 2.4078]
-    door:
-      jamb_a: [-20.8889, 2.8235]
-      jamb_b: [-20.8889, 1.9921]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d063"
-    class: closed_room
-    position: [-20.8889, -0.062450000000000006]
-    door:
-      jamb_a: [-20.8889, 0.3931]
-      jamb_b: [-20.8889, -0.518]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d064"
-    class: closed_room
-    position: [-20.8889, -3.72755]
-    door:
-      jamb_a: [-20.8889, -3.2693]
-      jamb_b: [-20.8889, -4.1858]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d065"
-    class: open_room
-    position: [-22.22765, -2.1102]
-    door:
-      jamb_a: [-21.7818, -2.1102]
-      jamb_b: [-22.6735, -2.1102]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 106.7
-  - id: "d066"
-    class: closed_room
-    position: [-20.8889, -6.028499999999999]
-    door:
-      jamb_a: [-20.8889, -5.4303]
-      jamb_b: [-20.8889, -6.6267]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d067"
-    class: open_room
-    position: [-20.8889, -10.13035]
-    door:
-      jamb_a: [-20.8889, -9.6392]
-      jamb_b: [-20.8889, -10.6215]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 72.2
-  - id: "d068"
-    class: closed_room
-    position: [-20.8889, -14.10705]
-    door:
-      jamb_a: [-20.8889, -13.6566]
-      jamb_b: [-20.8889, -14.5575]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d069"
-    class: closed_room
-    position: [23.1598, 13.34]
-    door:
-      jamb_a: [23.1598, 12.7902]
-      jamb_b: [23.1598, 13.8898]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d070"
-    class: closed_room
-    position: [4.3154, 8.03105]
-    door:
-      jamb_a: [4.3154, 8.4719]
-      jamb_b: [4.3154, 7.5902]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d071"
-    class: closed_room
-    position: [4.3154, 2.10485]
-    door:
-      jamb_a: [4.3154, 2.6034]
-      jamb_b: [4.3154, 1.6063]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d072"
-    class: closed_room
-    position: [1.263, 4.7415]
-    door:
-      jamb_a: [1.263, 5.2102]
-      jamb_b: [1.263, 4.2728]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d073"
-    class: closed_room
-    position: [4.3154, -5.414899999999999]
-    door:
-      jamb_a: [4.3154, -4.9166]
-      jamb_b: [4.3154, -5.9132]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d074"
-    class: closed_room
-    position: [1.263, -5.45475]
-    door:
-      jamb_a: [1.263, -5.0275]
-      jamb_b: [1.263, -5.882]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d075"
-    class: open_room
-    position: [-5.67595, -2.4502]
-    door:
-      jamb_a: [-5.2169, -2.4502]
-      jamb_b: [-6.135, -2.4502]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: false
-      panel_angle_deg: 0
-  - id: "d076"
-    class: closed_room
-    position: [-7.2811, -0.076]
-    door:
-      jamb_a: [-6.8198, -0.076]
-      jamb_b: [-7.7424, -0.076]
-      hinge: b
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d077"
-    class: open_room
-    position: [10.22005, -0.076]
-    door:
-      jamb_a: [9.7725, -0.076]
-      jamb_b: [10.6676, -0.076]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 99.3
-  - id: "d078"
-    class: open_room
-    position: [13.6875, -8.2085]
-    door:
-      jamb_a: [13.6875, -7.7479]
-      jamb_b: [13.6875, -8.6691]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 73
-  - id: "d079"
-    class: closed_room
-    position: [13.6875, -4.0557]
-    door:
-      jamb_a: [13.6875, -3.5915]
-      jamb_b: [13.6875, -4.5199]
-      hinge: a
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d080"
-    class: closed_room
-    position: [9.5374, -10.1048]
-    door:
-      jamb_a: [10.0031, -10.1048]
-      jamb_b: [9.0717, -10.1048]
-      hinge: a
-      swing: right
-      room: right
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 0
-  - id: "d081"
-    class: open_room
-    position: [-9.7432, -8.31615]
-    door:
-      jamb_a: [-9.7432, -7.8427]
-      jamb_b: [-9.7432, -8.7896]
-      hinge: b
-      swing: left
-      room: left
-      room_mapped: true
-      panel_in_map: true
-      panel_angle_deg: 81
+      panel_angle_deg: 76.2
   - id: "c001"
     class: corridor
-    position: [-19.1113, -17.9684]
+    position: [13.2062, -8.2412]
     intersection: j001
   - id: "c002"
     class: corridor
-    position: [-19.9476, -17.1321]
+    position: [13.2062, -6.2491]
     intersection: j001
   - id: "c003"
     class: corridor
-    position: [21.3822, -17.9684]
-    intersection: j002
+    position: [12.2472, -7.2452]
+    intersection: j001
   - id: "c004"
     class: corridor
-    position: [22.2185, -17.1321]
+    position: [-5.0396, -7.2452]
     intersection: j002
   - id: "c005"
     class: corridor
-    position: [21.3822, 17.1204]
-    intersection: j003
+    position: [-5.7477, -8.2412]
+    intersection: j002
   - id: "c006"
     class: corridor
-    position: [22.2185, 16.2841]
-    intersection: j003
+    position: [-6.4558, -7.2452]
+    intersection: j002
   - id: "c007"
     class: corridor
-    position: [-19.1113, 17.1204]
-    intersection: j004
+    position: [13.2062, -0.9798]
+    intersection: j003
   - id: "c008"
     class: corridor
-    position: [-19.9476, 16.2841]
-    intersection: j004
+    position: [12.2472, 0.4831]
+    intersection: j003
   - id: "c009"
     class: corridor
-    position: [22.2185, 9.7386]
-    intersection: j005
+    position: [13.2062, -12.2404]
+    intersection: j004
   - id: "c010"
     class: corridor
-    position: [22.2185, 11.3261]
-    intersection: j005
+    position: [13.2062, -14.0086]
+    intersection: j004
   - id: "c011"
     class: corridor
-    position: [21.3822, 10.5323]
-    intersection: j005
+    position: [14.1653, -13.1245]
+    intersection: j004
   - id: "c012"
     class: corridor
-    position: [2.7892, 9.7386]
-    intersection: j006
+    position: [-11.0378, -7.2452]
+    intersection: j005
   - id: "c013"
     class: corridor
-    position: [4.2104, 10.5323]
-    intersection: j006
+    position: [-11.8566, -6.2491]
+    intersection: j005
   - id: "c014"
     class: corridor
-    position: [2.7892, -0.181]
-    intersection: j007
+    position: [-12.6755, -7.2452]
+    intersection: j005
   - id: "c015"
     class: corridor
-    position: [2.7892, -2.3452]
-    intersection: j007
+    position: [-11.8566, 8.4853]
+    intersection: j006
   - id: "c016"
     class: corridor
-    position: [1.368, -1.2631]
-    intersection: j007
+    position: [-12.6755, 9.2551]
+    intersection: j006
   - id: "c017"
     class: corridor
-    position: [4.2104, -1.2631]
-    intersection: j007
+    position: [-11.0378, 9.2551]
+    intersection: j006
   - id: "c018"
     class: corridor
-    position: [-9.8482, -1.2631]
-    intersection: j008
+    position: [-19.238, -7.2452]
+    intersection: j007
   - id: "c019"
     class: corridor
-    position: [-11.0384, -2.3452]
-    intersection: j008
+    position: [-17.5248, -7.2452]
+    intersection: j007
   - id: "c020"
     class: corridor
-    position: [12.0909, -1.2631]
-    intersection: j009
+    position: [-18.3814, -6.2491]
+    intersection: j007
   - id: "c021"
     class: corridor
-    position: [12.8367, -2.3452]
-    intersection: j009
+    position: [18.6982, -13.1245]
+    intersection: j008
   - id: "c022"
     class: corridor
-    position: [12.8367, -10.2098]
-    intersection: j010
+    position: [20.3171, -13.1245]
+    intersection: j008
   - id: "c023"
     class: corridor
-    position: [12.0909, -10.9398]
-    intersection: j010
+    position: [19.5076, -12.2404]
+    intersection: j008
   - id: "c024"
     class: corridor
-    position: [13.5825, -10.9398]
-    intersection: j010
+    position: [20.3171, 9.6606]
+    intersection: j009
   - id: "c025"
     class: corridor
-    position: [-11.0384, -9.7996]
-    intersection: j011
+    position: [18.6982, 9.6606]
+    intersection: j009
   - id: "c026"
     class: corridor
-    position: [-9.8482, -10.9647]
-    intersection: j011
+    position: [19.5076, 8.9593]
+    intersection: j009
   - id: "c027"
     class: corridor
-    position: [13.4359, 10.5323]
-    intersection: j012
+    position: [19.5076, -5.2531]
+    intersection: j010
   - id: "c028"
     class: corridor
-    position: [11.8999, 10.5323]
-    intersection: j012
+    position: [19.5076, -3.8314]
+    intersection: j010
   - id: "c029"
     class: corridor
-    position: [12.6679, 9.7386]
+    position: [20.3171, -4.5423]
+    intersection: j010
+  - id: "c030"
+    class: corridor
+    position: [24.728, 9.6606]
+    intersection: j011
+  - id: "c031"
+    class: corridor
+    position: [25.6404, 10.3618]
+    intersection: j011
+  - id: "c032"
+    class: corridor
+    position: [15.2458, 9.6606]
     intersection: j012
+  - id: "c033"
+    class: corridor
+    position: [14.4493, 10.3618]
+    intersection: j012
+  - id: "c034"
+    class: corridor
+    position: [19.5076, 0.0217]
+    intersection: j013
+  - id: "c035"
+    class: corridor
+    position: [19.5076, 1.4894]
+    intersection: j013
+  - id: "c036"
+    class: corridor
+    position: [20.3171, 0.7555]
+    intersection: j013
+  - id: "c037"
+    class: corridor
+    position: [1.4646, -7.2452]
+    intersection: j014
+  - id: "c038"
+    class: corridor
+    position: [3.1537, -7.2452]
+    intersection: j014
+  - id: "c039"
+    class: corridor
+    position: [2.3092, -6.2491]
+    intersection: j014

@@ -4,7 +4,7 @@ map: ../maps/gen_office_b.yaml
 features:
   - id: "d001"
     class: open_room
-    position: [13.302, -14.64995]
+    position: [13.302, -14.65]
     door:
       jamb_a: [13.302, -15.216]
       jamb_b: [13.302, -14.0839]
@@ -16,7 +16,7 @@ features:
       panel_angle_deg: 164.3
   - id: "d002"
     class: closed_room
-    position: [13.302, -11.77835]
+    position: [13.302, -11.7784]
     door:
       jamb_a: [13.302, -12.2462]
       jamb_b: [13.302, -11.3105]
@@ -28,7 +28,7 @@ features:
       panel_angle_deg: 0
   - id: "d003"
     class: closed_room
-    position: [15.416, -14.778749999999999]
+    position: [15.416, -14.7788]
     door:
       jamb_a: [15.416, -15.2309]
       jamb_b: [15.416, -14.3266]
@@ -40,7 +40,7 @@ features:
       panel_angle_deg: 0
   - id: "d004"
     class: closed_room
-    position: [15.416, -9.670649999999998]
+    position: [15.416, -9.6706]
     door:
       jamb_a: [15.416, -10.1489]
       jamb_b: [15.416, -9.1924]
@@ -52,7 +52,7 @@ features:
       panel_angle_deg: 0
   - id: "d005"
     class: closed_room
-    position: [11.76115, 20.9212]
+    position: [11.7612, 20.9212]
     door:
       jamb_a: [12.3113, 20.9212]
       jamb_b: [11.211, 20.9212]
@@ -88,7 +88,7 @@ features:
       panel_angle_deg: 0
   - id: "d008"
     class: closed_room
-    position: [-18.0033, 13.546949999999999]
+    position: [-18.0033, 13.547]
     door:
       jamb_a: [-18.0033, 14.0879]
       jamb_b: [-18.0033, 13.006]
@@ -100,7 +100,7 @@ features:
       panel_angle_deg: 0
   - id: "d009"
     class: open_room
-    position: [-18.0033, 6.394500000000001]
+    position: [-18.0033, 6.3945]
     door:
       jamb_a: [-18.0033, 6.8703]
       jamb_b: [-18.0033, 5.9187]
@@ -112,7 +112,7 @@ features:
       panel_angle_deg: 88.5
   - id: "d010"
     class: closed_room
-    position: [-18.0033, 10.59435]
+    position: [-18.0033, 10.5944]
     door:
       jamb_a: [-18.0033, 11.0907]
       jamb_b: [-18.0033, 10.098]
@@ -148,7 +148,7 @@ features:
       panel_angle_deg: 84.4
   - id: "d013"
     class: open_room
-    position: [-18.0033, -0.38055]
+    position: [-18.0033, -0.3806]
     door:
       jamb_a: [-18.0033, 0.0881]
       jamb_b: [-18.0033, -0.8492]
@@ -160,7 +160,7 @@ features:
       panel_angle_deg: 137.2
   - id: "d014"
     class: closed_room
-    position: [-18.0033, -7.090249999999999]
+    position: [-18.0033, -7.0903]
     door:
       jamb_a: [-18.0033, -6.5348]
       jamb_b: [-18.0033, -7.6457]
@@ -184,7 +184,7 @@ features:
       panel_angle_deg: 85.1
   - id: "d016"
     class: closed_room
-    position: [-18.0033, -13.82315]
+    position: [-18.0033, -13.8232]
     door:
       jamb_a: [-18.0033, -13.3677]
       jamb_b: [-18.0033, -14.2786]
@@ -196,7 +196,7 @@ features:
       panel_angle_deg: 0
   - id: "d017"
     class: closed_room
-    position: [-18.0033, -9.33325]
+    position: [-18.0033, -9.3333]
     door:
       jamb_a: [-18.0033, -8.8957]
       jamb_b: [-18.0033, -9.7708]
@@ -208,7 +208,7 @@ features:
       panel_angle_deg: 0
   - id: "d018"
     class: open_room
-    position: [-20.1172, 17.787550000000003]
+    position: [-20.1172, 17.7876]
     door:
       jamb_a: [-20.1172, 18.2235]
       jamb_b: [-20.1172, 17.3516]
@@ -244,7 +244,7 @@ features:
       panel_angle_deg: 0
   - id: "d021"
     class: closed_room
-    position: [-20.1172, 7.2795000000000005]
+    position: [-20.1172, 7.2795]
     door:
       jamb_a: [-20.1172, 7.7092]
       jamb_b: [-20.1172, 6.8498]
@@ -268,7 +268,7 @@ features:
       panel_angle_deg: 0
   - id: "d023"
     class: closed_room
-    position: [-20.1172, -1.06375]
+    position: [-20.1172, -1.0638]
     door:
       jamb_a: [-20.1172, -0.5921]
       jamb_b: [-20.1172, -1.5354]
@@ -292,7 +292,7 @@ features:
       panel_angle_deg: 0
   - id: "d025"
     class: closed_room
-    position: [-20.1172, -9.339849999999998]
+    position: [-20.1172, -9.3398]
     door:
       jamb_a: [-20.1172, -8.9249]
       jamb_b: [-20.1172, -9.7548]
@@ -316,7 +316,7 @@ features:
       panel_angle_deg: 0
   - id: "d027"
     class: closed_room
-    position: [-20.1172, -15.33365]
+    position: [-20.1172, -15.3337]
     door:
       jamb_a: [-20.1172, -14.9295]
       jamb_b: [-20.1172, -15.7378]
@@ -340,7 +340,7 @@ features:
       panel_angle_deg: 0
   - id: "d029"
     class: closed_room
-    position: [-13.73275, -19.2125]
+    position: [-13.7328, -19.2125]
     door:
       jamb_a: [-14.171, -19.2125]
       jamb_b: [-13.2945, -19.2125]
@@ -376,7 +376,7 @@ features:
       panel_angle_deg: 0
   - id: "d032"
     class: closed_room
-    position: [6.28165, -19.2125]
+    position: [6.2817, -19.2125]
     door:
       jamb_a: [5.8539, -19.2125]
       jamb_b: [6.7094, -19.2125]
@@ -400,7 +400,7 @@ features:
       panel_angle_deg: 0
   - id: "d034"
     class: open_room
-    position: [-2.0157499999999997, -17.0986]
+    position: [-2.0157, -17.0986]
     door:
       jamb_a: [-2.4545, -17.0986]
       jamb_b: [-1.577, -17.0986]
@@ -436,7 +436,7 @@ features:
       panel_angle_deg: 95.5
   - id: "d037"
     class: closed_room
-    position: [-9.00165, -6.6607]
+    position: [-9.0017, -6.6607]
     door:
       jamb_a: [-8.4049, -6.6607]
       jamb_b: [-9.5984, -6.6607]
@@ -472,7 +472,7 @@ features:
       panel_angle_deg: 128.3
   - id: "d040"
     class: open_room
-    position: [13.302, 10.31605]
+    position: [13.302, 10.3161]
     door:
       jamb_a: [13.302, 9.8907]
       jamb_b: [13.302, 10.7414]
@@ -496,7 +496,7 @@ features:
       panel_angle_deg: 160.4
   - id: "d042"
     class: closed_room
-    position: [15.416, 5.7620000000000005]
+    position: [15.416, 5.762]
     door:
       jamb_a: [15.416, 5.3013]
       jamb_b: [15.416, 6.2227]
@@ -520,7 +520,7 @@ features:
       panel_angle_deg: 0
   - id: "d044"
     class: closed_room
-    position: [15.416, 11.570350000000001]
+    position: [15.416, 11.5704]
     door:
       jamb_a: [15.416, 11.1257]
       jamb_b: [15.416, 12.015]
@@ -532,7 +532,7 @@ features:
       panel_angle_deg: 0
   - id: "d045"
     class: closed_room
-    position: [15.416, 15.571900000000001]
+    position: [15.416, 15.5719]
     door:
       jamb_a: [15.416, 15.1323]
       jamb_b: [15.416, 16.0115]
@@ -544,7 +544,7 @@ features:
       panel_angle_deg: 0
   - id: "d046"
     class: closed_room
-    position: [15.416, 19.46225]
+    position: [15.416, 19.4623]
     door:
       jamb_a: [15.416, 19.0145]
       jamb_b: [15.416, 19.91]
@@ -556,7 +556,7 @@ features:
       panel_angle_deg: 0
   - id: "d047"
     class: open_room
-    position: [17.273400000000002, -8e-04]
+    position: [17.2734, -8e-04]
     door:
       jamb_a: [16.8278, -8e-04]
       jamb_b: [17.719, -8e-04]
@@ -580,7 +580,7 @@ features:
       panel_angle_deg: 0
   - id: "d049"
     class: open_room
-    position: [21.4515, -2.6929499999999997]
+    position: [21.4515, -2.6929]
     door:
       jamb_a: [21.4515, -2.223]
       jamb_b: [21.4515, -3.1629]
@@ -604,7 +604,7 @@ features:
       panel_angle_deg: 74.7
   - id: "d051"
     class: closed_room
-    position: [21.4515, -5.04645]
+    position: [21.4515, -5.0465]
     door:
       jamb_a: [21.4515, -4.5373]
       jamb_b: [21.4515, -5.5556]
@@ -616,7 +616,7 @@ features:
       panel_angle_deg: 0
   - id: "d052"
     class: closed_room
-    position: [21.4515, -12.084900000000001]
+    position: [21.4515, -12.0849]
     door:
       jamb_a: [21.4515, -11.5073]
       jamb_b: [21.4515, -12.6625]
@@ -640,7 +640,7 @@ features:
       panel_angle_deg: 0
   - id: "d054"
     class: closed_room
-    position: [21.4515, 10.86685]
+    position: [21.4515, 10.8669]
     door:
       jamb_a: [21.4515, 10.28]
       jamb_b: [21.4515, 11.4537]
@@ -652,7 +652,7 @@ features:
       panel_angle_deg: 0
   - id: "d055"
     class: closed_room
-    position: [21.4515, 7.88515]
+    position: [21.4515, 7.8852]
     door:
       jamb_a: [21.4515, 7.3347]
       jamb_b: [21.4515, 8.4356]
@@ -664,7 +664,7 @@ features:
       panel_angle_deg: 0
   - id: "d056"
     class: closed_room
-    position: [22.73375, 6.1481]
+    position: [22.7338, 6.1481]
     door:
       jamb_a: [22.2783, 6.1481]
       jamb_b: [23.1892, 6.1481]
@@ -676,7 +676,7 @@ features:
       panel_angle_deg: 0
   - id: "d057"
     class: open_room
-    position: [7.944749999999999, -7.7721]
+    position: [7.9447, -7.7721]
     door:
       jamb_a: [8.383, -7.7721]
       jamb_b: [7.5065, -7.7721]
@@ -688,7 +688,7 @@ features:
       panel_angle_deg: 89.6
   - id: "d058"
     class: closed_room
-    position: [3.92745, -7.7721]
+    position: [3.9275, -7.7721]
     door:
       jamb_a: [4.42, -7.7721]
       jamb_b: [3.4349, -7.7721]
@@ -712,7 +712,7 @@ features:
       panel_angle_deg: 0
   - id: "d060"
     class: closed_room
-    position: [11.651250000000001, -19.2125]
+    position: [11.6513, -19.2125]
     door:
       jamb_a: [11.2025, -19.2125]
       jamb_b: [12.1, -19.2125]
@@ -724,7 +724,7 @@ features:
       panel_angle_deg: 0
   - id: "d061"
     class: open_room
-    position: [-12.5141, 2.98745]
+    position: [-12.5141, 2.9875]
     door:
       jamb_a: [-12.5141, 2.4656]
       jamb_b: [-12.5141, 3.5093]
@@ -736,7 +736,7 @@ features:
       panel_angle_deg: 125.2
   - id: "d062"
     class: open_room
-    position: [-1.88615, -0.115]
+    position: [-1.8862, -0.115]
     door:
       jamb_a: [-2.3148, -0.115]
       jamb_b: [-1.4575, -0.115]
@@ -796,7 +796,7 @@ features:
       panel_angle_deg: 83.9
   - id: "d067"
     class: closed_room
-    position: [-3.5929, 8.37045]
+    position: [-3.5929, 8.3705]
     door:
       jamb_a: [-3.5929, 7.9008]
       jamb_b: [-3.5929, 8.8401]
@@ -808,7 +808,7 @@ features:
       panel_angle_deg: 0
   - id: "d068"
     class: closed_room
-    position: [-3.5929, 12.99335]
+    position: [-3.5929, 12.9934]
     door:
       jamb_a: [-3.5929, 12.5682]
       jamb_b: [-3.5929, 13.4185]
@@ -820,7 +820,7 @@ features:
       panel_angle_deg: 0
   - id: "d069"
     class: closed_room
-    position: [1.25105, 20.9212]
+    position: [1.2511, 20.9212]
     door:
       jamb_a: [1.6962, 20.9212]
       jamb_b: [0.8059, 20.9212]
@@ -856,7 +856,7 @@ features:
       panel_angle_deg: 0
   - id: "d072"
     class: closed_room
-    position: [-2.2788500000000003, 23.0352]
+    position: [-2.2789, 23.0352]
     door:
       jamb_a: [-1.8274, 23.0352]
       jamb_b: [-2.7303, 23.0352]
@@ -868,7 +868,7 @@ features:
       panel_angle_deg: 0
   - id: "d073"
     class: open_room
-    position: [2.47375, 23.0352]
+    position: [2.4738, 23.0352]
     door:
       jamb_a: [2.9024, 23.0352]
       jamb_b: [2.0451, 23.0352]
@@ -892,7 +892,7 @@ features:
       panel_angle_deg: 0
   - id: "d075"
     class: closed_room
-    position: [-4.7112, 24.991149999999998]
+    position: [-4.7112, 24.9911]
     door:
       jamb_a: [-4.7112, 24.4256]
       jamb_b: [-4.7112, 25.5567]
@@ -904,7 +904,7 @@ features:
       panel_angle_deg: 0
   - id: "d076"
     class: closed_room
-    position: [-15.931799999999999, 23.0352]
+    position: [-15.9318, 23.0352]
     door:
       jamb_a: [-15.4015, 23.0352]
       jamb_b: [-16.4621, 23.0352]
@@ -916,7 +916,7 @@ features:
       panel_angle_deg: 0
   - id: "d077"
     class: closed_room
-    position: [7.3429, 11.16165]
+    position: [7.3429, 11.1617]
     door:
       jamb_a: [7.3429, 11.5872]
       jamb_b: [7.3429, 10.7361]
@@ -928,7 +928,7 @@ features:
       panel_angle_deg: 0
   - id: "d078"
     class: closed_room
-    position: [7.3429, 14.305250000000001]
+    position: [7.3429, 14.3053]
     door:
       jamb_a: [7.3429, 14.8343]
       jamb_b: [7.3429, 13.7762]
@@ -1104,6 +1104,6 @@ features:
     intersection: j015
 regions:
   - split: train
-    polygon: [[-25, -26.7], [-25, 6.436], [25, 6.436], [25, -26.7]]
+    polygon: [[-25, -26.7], [-25, 9.343], [25, 9.343], [25, -26.7]]
   - split: test
-    polygon: [[-25, 6.436], [-25, 29], [25, 29], [25, 6.436]]
+    polygon: [[-25, 9.343], [-25, 29], [25, 29], [25, 9.343]]

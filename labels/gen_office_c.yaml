@@ -4,7 +4,7 @@ map: ../maps/gen_office_c.yaml
 features:
   - id: "d001"
     class: closed_room
-    position: [-3.8777, -18.05225]
+    position: [-3.8777, -18.0523]
     door:
       jamb_a: [-4.2768, -18.3317]
       jamb_b: [-3.4786, -17.7728]
@@ -16,7 +16,7 @@ features:
       panel_angle_deg: 0
   - id: "d002"
     class: closed_room
-    position: [17.04605, -1.4361000000000002]
+    position: [17.0461, -1.4361]
     door:
       jamb_a: [17.318, -1.8245]
       jamb_b: [16.7741, -1.0477]
@@ -28,7 +28,7 @@ features:
       panel_angle_deg: 0
   - id: "d003"
     class: closed_room
-    position: [14.26595, 2.53425]
+    position: [14.266, 2.5343]
     door:
       jamb_a: [14.5319, 2.1544]
       jamb_b: [14, 2.9141]
@@ -40,7 +40,7 @@ features:
       panel_angle_deg: 0
   - id: "d004"
     class: closed_room
-    position: [17.46395, 2.698]
+    position: [17.464, 2.698]
     door:
       jamb_a: [17.7479, 2.2925]
       jamb_b: [17.18, 3.1035]
@@ -52,7 +52,7 @@ features:
       panel_angle_deg: 0
   - id: "d005"
     class: closed_room
-    position: [0.40590000000000004, 17.76225]
+    position: [0.4059, 17.7623]
     door:
       jamb_a: [0.7729, 18.0192]
       jamb_b: [0.0389, 17.5053]
@@ -64,7 +64,7 @@ features:
       panel_angle_deg: 0
   - id: "d006"
     class: open_room
-    position: [-5.14755, 13.873750000000001]
+    position: [-5.1476, 13.8738]
     door:
       jamb_a: [-4.6869, 14.1963]
       jamb_b: [-5.6082, 13.5512]
@@ -76,7 +76,7 @@ features:
       panel_angle_deg: 0
   - id: "d007"
     class: closed_room
-    position: [-1.3299, 16.54685]
+    position: [-1.3299, 16.5469]
     door:
       jamb_a: [-1.0014, 16.7769]
       jamb_b: [-1.6584, 16.3168]
@@ -88,7 +88,7 @@ features:
       panel_angle_deg: 0
   - id: "d008"
     class: closed_room
-    position: [-8.737649999999999, 11.3599]
+    position: [-8.7376, 11.3599]
     door:
       jamb_a: [-8.3837, 11.6077]
       jamb_b: [-9.0916, 11.1121]
@@ -112,7 +112,7 @@ features:
       panel_angle_deg: 0
   - id: "d010"
     class: open_room
-    position: [-14.42515, 7.37745]
+    position: [-14.4252, 7.3775]
     door:
       jamb_a: [-14.0957, 7.6081]
       jamb_b: [-14.7546, 7.1468]
@@ -124,7 +124,7 @@ features:
       panel_angle_deg: 98.5
   - id: "d011"
     class: open_room
-    position: [-18.26145, 4.69125]
+    position: [-18.2615, 4.6913]
     door:
       jamb_a: [-17.8556, 4.9754]
       jamb_b: [-18.6673, 4.4071]
@@ -136,7 +136,7 @@ features:
       panel_angle_deg: 156.5
   - id: "d012"
     class: closed_room
-    position: [-2.5469999999999997, 19.00725]
+    position: [-2.547, 19.0073]
     door:
       jamb_a: [-2.2034, 19.2478]
       jamb_b: [-2.8906, 18.7667]
@@ -148,7 +148,7 @@ features:
       panel_angle_deg: 0
   - id: "d013"
     class: open_room
-    position: [-4.36135, 17.736800000000002]
+    position: [-4.3614, 17.7368]
     door:
       jamb_a: [-3.9309, 18.0382]
       jamb_b: [-4.7918, 17.4354]
@@ -160,7 +160,7 @@ features:
       panel_angle_deg: 161.9
   - id: "d014"
     class: closed_room
-    position: [-13.8188, 11.11465]
+    position: [-13.8188, 11.1146]
     door:
       jamb_a: [-13.342, 11.4485]
       jamb_b: [-14.2956, 10.7808]
@@ -184,7 +184,7 @@ features:
       panel_angle_deg: 0
   - id: "d016"
     class: open_room
-    position: [-19.954050000000002, 6.8187]
+    position: [-19.9541, 6.8187]
     door:
       jamb_a: [-19.5534, 7.0993]
       jamb_b: [-20.3547, 6.5381]
@@ -196,7 +196,7 @@ features:
       panel_angle_deg: 0
   - id: "d017"
     class: closed_room
-    position: [-21.5875, 0.01075000000000001]
+    position: [-21.5875, 0.0108]
     door:
       jamb_a: [-21.8333, 0.3618]
       jamb_b: [-21.3417, -0.3403]
@@ -208,7 +208,7 @@ features:
       panel_angle_deg: 0
   - id: "d018"
     class: closed_room
-    position: [7.6967, -9.947849999999999]
+    position: [7.6967, -9.9478]
     door:
       jamb_a: [7.3246, -10.2084]
       jamb_b: [8.0688, -9.6873]
@@ -220,7 +220,7 @@ features:
       panel_angle_deg: 0
   - id: "d019"
     class: closed_room
-    position: [9.475449999999999, -8.702300000000001]
+    position: [9.4754, -8.7023]
     door:
       jamb_a: [9.1091, -8.9588]
       jamb_b: [9.8418, -8.4458]
@@ -232,7 +232,7 @@ features:
       panel_angle_deg: 0
   - id: "d020"
     class: closed_room
-    position: [8.786000000000001, -12.4977]
+    position: [8.786, -12.4977]
     door:
       jamb_a: [8.4357, -12.743]
       jamb_b: [9.1363, -12.2524]
@@ -244,7 +244,7 @@ features:
       panel_angle_deg: 0
   - id: "d021"
     class: closed_room
-    position: [11.975349999999999, -10.2645]
+    position: [11.9753, -10.2645]
     door:
       jamb_a: [11.6028, -10.5254]
       jamb_b: [12.3479, -10.0036]
@@ -256,7 +256,7 @@ features:
       panel_angle_deg: 0
   - id: "d022"
     class: open_room
-    position: [11.75295, -13.8468]
+    position: [11.753, -13.8468]
     door:
       jamb_a: [11.4825, -13.4606]
       jamb_b: [12.0234, -14.233]
@@ -268,7 +268,7 @@ features:
       panel_angle_deg: 124.3
   - id: "d023"
     class: open_room
-    position: [2.5648999999999997, -11.37805]
+    position: [2.5649, -11.3781]
     door:
       jamb_a: [2.8121, -11.7311]
       jamb_b: [2.3177, -11.025]
@@ -280,7 +280,7 @@ features:
       panel_angle_deg: 41.2
   - id: "d024"
     class: closed_room
-    position: [-2.42945, -4.24545]
+    position: [-2.4295, -4.2455]
     door:
       jamb_a: [-2.1777, -4.605]
       jamb_b: [-2.6812, -3.8859]
@@ -292,7 +292,7 @@ features:
       panel_angle_deg: 0
   - id: "d025"
     class: closed_room
-    position: [-4.55635, -1.2079]
+    position: [-4.5564, -1.2079]
     door:
       jamb_a: [-4.2878, -1.5914]
       jamb_b: [-4.8249, -0.8244]
@@ -304,7 +304,7 @@ features:
       panel_angle_deg: 0
   - id: "d026"
     class: closed_room
-    position: [-6.2072, 1.14975]
+    position: [-6.2072, 1.1498]
     door:
       jamb_a: [-5.9182, 0.7371]
       jamb_b: [-6.4962, 1.5624]
@@ -316,7 +316,7 @@ features:
       panel_angle_deg: 0
   - id: "d027"
     class: closed_room
-    position: [2.55815, -7.3992]
+    position: [2.5582, -7.3992]
     door:
       jamb_a: [2.8108, -7.76]
       jamb_b: [2.3055, -7.0384]
@@ -328,7 +328,7 @@ features:
       panel_angle_deg: 0
   - id: "d028"
     class: closed_room
-    position: [1.1111499999999999, -5.33265]
+    position: [1.1111, -5.3327]
     door:
       jamb_a: [1.3471, -5.6696]
       jamb_b: [0.8752, -4.9957]
@@ -352,7 +352,7 @@ features:
       panel_angle_deg: 0
   - id: "d030"
     class: open_room
-    position: [-4.2628, 2.34205]
+    position: [-4.2628, 2.3421]
     door:
       jamb_a: [-3.9914, 1.9544]
       jamb_b: [-4.5342, 2.7297]
@@ -364,7 +364,7 @@ features:
       panel_angle_deg: 109.1
   - id: "d031"
     class: closed_room
-    position: [-5.5142500000000005, 4.12935]
+    position: [-5.5143, 4.1293]
     door:
       jamb_a: [-5.2626, 3.77]
       jamb_b: [-5.7659, 4.4887]
@@ -376,7 +376,7 @@ features:
       panel_angle_deg: 0
   - id: "d032"
     class: open_room
-    position: [4.842700000000001, 5.420999999999999]
+    position: [4.8427, 5.421]
     door:
       jamb_a: [4.5865, 5.787]
       jamb_b: [5.0989, 5.055]
@@ -388,7 +388,7 @@ features:
       panel_angle_deg: 37.1
   - id: "d033"
     class: closed_room
-    position: [18.30115, -5.8351]
+    position: [18.3012, -5.8351]
     door:
       jamb_a: [17.8424, -6.1563]
       jamb_b: [18.7599, -5.5139]
@@ -400,7 +400,7 @@ features:
       panel_angle_deg: 0
   - id: "d034"
     class: closed_room
-    position: [3.8417000000000003, -15.95975]
+    position: [3.8417, -15.9598]
     door:
       jamb_a: [3.4906, -16.2056]
       jamb_b: [4.1928, -15.7139]
@@ -424,7 +424,7 @@ features:
       panel_angle_deg: 0
   - id: "d036"
     class: closed_room
-    position: [6.64545, -2.2805999999999997]
+    position: [6.6455, -2.2806]
     door:
       jamb_a: [6.9864, -2.0419]
       jamb_b: [6.3045, -2.5193]
@@ -436,7 +436,7 @@ features:
       panel_angle_deg: 0
   - id: "d037"
     class: open_room
-    position: [12.89545, 9.22255]
+    position: [12.8955, 9.2226]
     door:
       jamb_a: [13.1663, 8.8357]
       jamb_b: [12.6246, 9.6094]
@@ -448,7 +448,7 @@ features:
       panel_angle_deg: 0
   - id: "d038"
     class: closed_room
-    position: [10.94035, 12.0147]
+    position: [10.9404, 12.0147]
     door:
       jamb_a: [11.2482, 11.575]
       jamb_b: [10.6325, 12.4544]
@@ -460,7 +460,7 @@ features:
       panel_angle_deg: 0
   - id: "d039"
     class: closed_room
-    position: [8.75965, 15.12905]
+    position: [8.7597, 15.1291]
     door:
       jamb_a: [9.0086, 14.7735]
       jamb_b: [8.5107, 15.4846]
@@ -472,7 +472,7 @@ features:
       panel_angle_deg: 0
   - id: "d040"
     class: closed_room
-    position: [6.85155, 17.854100000000003]
+    position: [6.8516, 17.8541]
     door:
       jamb_a: [7.102, 17.4964]
       jamb_b: [6.6011, 18.2118]
@@ -484,7 +484,7 @@ features:
       panel_angle_deg: 0
   - id: "d041"
     class: closed_room
-    position: [-14.74185, -5.0348500000000005]
+    position: [-14.7419, -5.0349]
     door:
       jamb_a: [-14.9981, -4.6689]
       jamb_b: [-14.4856, -5.4008]
@@ -496,7 +496,7 @@ features:
       panel_angle_deg: 0
   - id: "d042"
     class: open_room
-    position: [-12.51775, -8.2112]
+    position: [-12.5178, -8.2112]
     door:
       jamb_a: [-12.7531, -7.8751]
       jamb_b: [-12.2824, -8.5473]
@@ -508,7 +508,7 @@ features:
       panel_angle_deg: 0
   - id: "d043"
     class: open_room
-    position: [-17.442149999999998, -5.90935]
+    position: [-17.4421, -5.9094]
     door:
       jamb_a: [-17.6906, -5.5546]
       jamb_b: [-17.1937, -6.2641]
@@ -532,7 +532,7 @@ features:
       panel_angle_deg: 0
   - id: "d045"
     class: open_room
-    position: [-12.83395, -12.4906]
+    position: [-12.834, -12.4906]
     door:
       jamb_a: [-13.1238, -12.0766]
       jamb_b: [-12.5441, -12.9046]
@@ -544,7 +544,7 @@ features:
       panel_angle_deg: 89
   - id: "d046"
     class: open_room
-    position: [-15.471, -12.944949999999999]
+    position: [-15.471, -12.9449]
     door:
       jamb_a: [-15.1013, -12.6861]
       jamb_b: [-15.8407, -13.2038]
@@ -556,7 +556,7 @@ features:
       panel_angle_deg: 0
   - id: "d047"
     class: open_room
-    position: [-8.703050000000001, -18.3901]
+    position: [-8.7031, -18.3901]
     door:
       jamb_a: [-8.962, -18.0202]
       jamb_b: [-8.4441, -18.76]
@@ -688,6 +688,6 @@ features:
     intersection: j012
 regions:
   - split: train
-    polygon: [[-4.07, -23.9], [29.5, -23.9], [29.5, 26.45], [-4.07, 26.45]]
+    polygon: [[-3.212, -23.9], [29.5, -23.9], [29.5, 26.45], [-3.212, 26.45]]
   - split: test
-    polygon: [[-29.1, -23.9], [-4.07, -23.9], [-4.07, 26.45], [-29.1, 26.45]]
+    polygon: [[-29.1, -23.9], [-3.212, -23.9], [-3.212, 26.45], [-29.1, 26.45]]

@@ -135,12 +135,19 @@ void AddSplit(SplitMode mode, const map::OccupancyGrid& g, Rng& rng, map::MapLab
   for (const map::Feature& f : labels->features) coords.push_back(f.position_m[axis]);
   std::sort(coords.begin(), coords.end());
   const bool train_low = rng.Bernoulli(0.5);
-  const double f = rng.Uniform(0.6, 0.72);
   double cut = 0.5 * (lo[axis] + hi[axis]);
-  if (coords.size() >= 2) {
-    const size_t k =
-        std::min(coords.size() - 2, static_cast<size_t>((train_low ? f : 1 - f) * coords.size()));
-    cut = 0.5 * (coords[k] + coords[k + 1]);  // between two labels, not through one
+  if (coords.size() >= 4) {
+    // Between the two labels with the widest gap while 55..75 % of the labels train, so
+    // the cut runs through little (not along a corridor full of labels).
+    const size_t n = coords.size();
+    size_t best = n / 2;
+    double best_gap = -1;
+    for (size_t k = static_cast<size_t>(0.55 * n); k <= static_cast<size_t>(0.75 * n); ++k) {
+      const size_t i = train_low ? k - 1 : n - 1 - k;  // labels below the cut: i + 1
+      if (i + 1 >= n) continue;
+      if (coords[i + 1] - coords[i] > best_gap) best_gap = coords[i + 1] - coords[i], best = i;
+    }
+    cut = 0.5 * (coords[best] + coords[best + 1]);
   }
   cut = Round(cut, 1e-3);
   auto rect = [&](double a0, double a1) {
@@ -258,7 +265,7 @@ GeneratedMap Generate(const GenOptions& o) {
     w.panel_in_map = d.panel;
     w.panel_angle_deg = Round(d.angle_deg, 0.1);
     f.cls = d.Closed() ? map::FeatureClass::kClosedRoom : map::FeatureClass::kOpenRoom;
-    f.position_m = 0.5 * (w.jamb_a_m + w.jamb_b_m);
+    f.position_m = Round(0.5 * (w.jamb_a_m + w.jamb_b_m), 1e-4);
     f.door = w;
     f.id = Id("d", static_cast<int>(labels.features.size()) + 1);
     labels.features.push_back(f);

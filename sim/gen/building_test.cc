@@ -91,7 +91,7 @@ TEST(GenerateTest, EveryLabelConsistentWithTheMap) {
       }
       ASSERT_TRUE(f.door.has_value());
       const map::Doorway& d = *f.door;
-      EXPECT_NEAR((f.position_m - 0.5 * (d.jamb_a_m + d.jamb_b_m)).norm(), 0, 1e-9);
+      EXPECT_NEAR((f.position_m - 0.5 * (d.jamb_a_m + d.jamb_b_m)).norm(), 0, 1e-4);  // 0.1 mm
       EXPECT_GE(d.width_m(), 0.8 - 1e-3);
       EXPECT_LE(d.width_m(), 1.2 + 1e-3);
       EXPECT_TRUE(d.room_mapped);

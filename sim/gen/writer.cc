@@ -41,14 +41,14 @@ std::vector<DefaultMap> DefaultMaps() {
   };
   using enum SplitMode;
   return {
-      make("gen_office_a", 11, "office", 54, 46, 0, kTrain),
+      make("gen_office_a", 25, "office", 58, 44, 0, kTrain),
       make("gen_campus_a", 21, "campus", 54, 46, 0, kTrain),
       make("gen_hall_a", 15, "hall", 54, 46, 0, kTest),
       make("gen_office_b", 13, "office", 54, 46, 90, kRegions),
       make("gen_office_c", 22, "office", 44, 40, 35, kRegions),
       make("gen_hall_b", 12, "hall", 46, 40, 340, kRegions),
       make("gen_campus_b", 15, "campus", 44, 40, 15, kRegions),
-      make("gen_office_d", 19, "office", 54, 46, 0, kRegions),
+      make("gen_office_d", 21, "office", 58, 44, 0, kRegions),
   };
 }
 
