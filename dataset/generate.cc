@@ -69,7 +69,7 @@ std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o) {
   lm.size_m = o.local_map_m;
   std::vector<Frame> frames;
   double last_record_s = -1e9;
-  Eigen::Vector3d first_true;
+  Eigen::Vector3d first_true(0, 0, 0);  // set by frame 0
   do {
     const sim::run::Frame f = simulator.Step();
     if (f.index == 0) first_true = f.true_pose;

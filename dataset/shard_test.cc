@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "dataset/crc32.h"
@@ -141,6 +142,32 @@ TEST(ShardTest, DatasetNumbersFramesAcrossShards) {
   WriteManifest(dir.path(), {{"s0.nvfd", 2}});
   EXPECT_THAT([&] { Dataset{dir.path()}; },
               ::testing::ThrowsMessage<sim::common::Error>(HasSubstr("s0.nvfd")));
+}
+
+}  // namespace
+}  // namespace navfeat::dataset
+
+namespace navfeat::dataset {
+namespace {
+
+// The documented numpy reader (read_shard_example.py, the same lines as docs/dataset.md)
+// must parse what we write: CRC, poses, the run-length decoded map and the features.
+TEST(ShardTest, PythonReadsShards) {
+  if (std::system("/usr/bin/python3 -c 'import numpy' 2>/dev/null") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 with numpy not installed (scripts/setup installs it)";
+  }
+  TempDir dir;
+  WriteShard(dir.File("p.nvfd"), {TinyFrame(0), TinyFrame(1)});
+  const std::string out = dir.File("out.txt");
+  ASSERT_EQ(
+      std::system(
+          ("/usr/bin/python3 read_shard_example.py " + dir.File("p.nvfd") + " > " + out).c_str()),
+      0);
+  // Frame 1: true pose (1, 2, 0.5), 4 x 6 map with 3 occupied cells, classes open_room and
+  // corridor, the first feature at (1.5, -0.25).
+  EXPECT_EQ(sim::common::ReadFile(out),
+            "0 tiny_map [1.  2.  0.5] (4, 6) 3 [1 2] [[ 1.5  -0.25]]\n"
+            "1 tiny_map [1.  2.  0.5] (4, 6) 3 [1 2] [[ 1.5  -0.25]]\n");
 }
 
 }  // namespace
