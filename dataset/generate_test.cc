@@ -51,7 +51,9 @@ TEST(GenerateTest, RecordsFramesWithSplitsAndLabels) {
     const Eigen::Vector2d door = WorldToRobot(f.true_pose, {10.0, 3.1});
     const bool inside = std::abs(door.x()) < 8 && std::abs(door.y()) < 8;
     ASSERT_EQ(f.features.size(), inside ? 1u : 0u);
-    if (inside) EXPECT_LT((f.features[0].position_m - door).norm(), 1e-9);
+    if (inside) {
+      EXPECT_LT((f.features[0].position_m - door).norm(), 1e-9);
+    }
   }
   // The SLAM map has been updated: occupied cells in the last local map.
   EXPECT_GT(std::count(frames.back().gmap.cells.begin(), frames.back().gmap.cells.end(), 100), 100);
