@@ -37,10 +37,13 @@ Eigen::Vector2d At(const std::vector<Eigen::Vector2d>& leg, double s) {
   return leg[i] + t * (leg[i + 1] - leg[i]);
 }
 
+// Arc length in the resampling's own measure (point i at i * kStepM, the last one at its
+// distance from the one before), which At() and the projection use: the chords between
+// samples are shorter than kStepM where the path bends, so summing them would put the
+// leg's end short of its last point.
 double LegLength(const std::vector<Eigen::Vector2d>& leg) {
-  double len = 0.0;
-  for (size_t i = 1; i < leg.size(); ++i) len += (leg[i] - leg[i - 1]).norm();
-  return len;
+  if (leg.size() < 2) return 0.0;
+  return (leg.size() - 2) * kStepM + (leg.back() - leg[leg.size() - 2]).norm();
 }
 
 }  // namespace
