@@ -63,26 +63,40 @@ std::vector<std::vector<int>> Tracker::Cluster() const {
   const int n = static_cast<int>(points_.size());
   const double r = options_.cluster_radius_m;
   const double r2 = r * r;
-  // Bucket points in r x r cells: a partner within r lies in the 3 x 3 block around a point.
-  std::unordered_map<std::pair<int64_t, int64_t>, std::vector<int>, CellHash> cells;
-  std::vector<std::pair<int64_t, int64_t>> cell_of(n);
+  // Cells of side a hair under r / sqrt(2): any two points of one cell are closer than r, so
+  // a cell is joined without distance checks (a feature gathers hundreds of points in 30 s;
+  // pairwise checks would be quadratic). A partner within r lies at most 2 cells away.
+  const double side = r / std::sqrt(2.0) * (1.0 - 1e-12);
+  using Cell = std::pair<int64_t, int64_t>;
+  std::unordered_map<Cell, std::vector<int>, CellHash> cells;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d& p = points_[i].position_m;
-    cell_of[i] = {static_cast<int64_t>(std::floor(p.x() / r)),
-                  static_cast<int64_t>(std::floor(p.y() / r))};
-    cells[cell_of[i]].push_back(i);
+    cells[{static_cast<int64_t>(std::floor(p.x() / side)),
+           static_cast<int64_t>(std::floor(p.y() / side))}]
+        .push_back(i);
   }
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  for (int i = 0; i < n; ++i) {
-    for (int64_t dx = -1; dx <= 1; ++dx) {
-      for (int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find({cell_of[i].first + dx, cell_of[i].second + dy});
+  for (const auto& [cell, members] : cells) {
+    for (int j : members) Union(parent, members[0], j);
+  }
+  for (const auto& [cell, members] : cells) {
+    for (int64_t dx = -2; dx <= 2; ++dx) {
+      for (int64_t dy = -2; dy <= 2; ++dy) {
+        // Each pair of cells once: the neighbours after this one in (dx, dy) order.
+        if (dx < 0 || (dx == 0 && dy <= 0)) continue;
+        const auto it = cells.find({cell.first + dx, cell.second + dy});
         if (it == cells.end()) continue;
-        for (int j : it->second) {
-          if (j <= i) continue;
-          if ((points_[i].position_m - points_[j].position_m).squaredNorm() <= r2) {
-            Union(parent, i, j);
+        const std::vector<int>& others = it->second;
+        // One link suffices to join two cells; skip cells already in one component.
+        bool linked = Find(parent, members[0]) == Find(parent, others[0]);
+        for (size_t a = 0; a < members.size() && !linked; ++a) {
+          for (int j : others) {
+            if ((points_[members[a]].position_m - points_[j].position_m).squaredNorm() <= r2) {
+              Union(parent, members[a], j);
+              linked = true;
+              break;
+            }
           }
         }
       }
@@ -172,16 +186,14 @@ std::vector<int> Tracker::AssignIds(const std::vector<std::vector<int>>& cluster
   }
 
   // Ids that found no cluster: merged into an older one (points remain) or expired.
-  std::set<int> with_points;
-  for (const Point& p : points_) {
-    if (p.id != 0) with_points.insert(p.id);
-  }
+  std::vector<char> with_points(next_id_, 0);
+  for (const Point& p : points_) with_points[p.id] = 1;
   for (auto it = states_.begin(); it != states_.end();) {
     if (taken.count(it->first)) {
       ++it;
       continue;
     }
-    if (!with_points.count(it->first) && it->second.final) {
+    if (!with_points[it->first] && it->second.final) {
       archive_[it->first] = it->second.frozen;
     }
     it = states_.erase(it);

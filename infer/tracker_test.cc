@@ -52,6 +52,11 @@ TEST(TrackerTest, ClusterRadiusJoinsAt099AndSplitsAt101) {
   EXPECT_EQ(join.features()[0].num_points, 2);
   Tracker apart;
   EXPECT_EQ(apart.Update(0, kOrigin, {Det(1, 0), Det(2.01, 0)}).size(), 2u);
+  // Diagonal links: 0.99 m joins, 1.018 m does not.
+  Tracker diagonal;
+  EXPECT_EQ(diagonal.Update(0, kOrigin, {Det(1, 0), Det(1.7, 0.7)}).size(), 1u);
+  Tracker diagonal_apart;
+  EXPECT_EQ(diagonal_apart.Update(0, kOrigin, {Det(1, 0), Det(1.72, 0.72)}).size(), 2u);
   // Across frames too.
   Tracker frames;
   frames.Update(0, kOrigin, {Det(1, 0)});
