@@ -126,6 +126,7 @@ AddScanResult Slam::AddScan(const Scan& scan) {
     pose_ = scan.odometry;
     first_pose_ = pose_;
     last_odometry_ = scan.odometry;
+    last_time_s_ = scan.time_s;
     AddKeyframe(scan, MatchResult{}, true, std::move(points), std::move(beams), &result);
     scans_.push_back({scan.time_s, 0, Pose2(), true});
     result.match_ok = true;
@@ -134,8 +135,13 @@ AddScanResult Slam::AddScan(const Scan& scan) {
   Pose2 delta = last_odometry_.Between(scan.odometry);
   last_odometry_ = scan.odometry;
   MatchOptions front = options_.front_end;
-  if (delta.translation().norm() > options_.jump_distance_m ||
-      std::abs(delta.yaw_rad) > options_.jump_angle_rad) {
+  // Timestamps that do not advance (truncated to 6 digits in some logs) count as 1 s.
+  const double dt = scan.time_s > last_time_s_ ? scan.time_s - last_time_s_ : 1.0;
+  last_time_s_ = scan.time_s;
+  if (delta.translation().norm() >
+          std::max(options_.jump_distance_m, options_.jump_speed_mps * dt) ||
+      std::abs(delta.yaw_rad) >
+          std::max(options_.jump_angle_rad, options_.jump_turn_rate_radps * dt)) {
     ++stats_.odometry_jumps;
     result.odometry_jump = true;
     std::ostringstream msg;

@@ -57,8 +57,12 @@ struct Options {
   // is a jump: the front end then also tries constant velocity and no motion as seeds,
   // with a jump_window_factor times wider window, and keeps the best score (real
   // odometry stalls, then catches up).
+  // The thresholds grow with the time between scans (the *-corrected logs keep one scan
+  // per metre): max(jump_distance_m, jump_speed_mps * dt), likewise for the angle.
   double jump_distance_m = 0.6;
   double jump_angle_rad = 0.6;
+  double jump_speed_mps = 2.5;
+  double jump_turn_rate_radps = 2.5;
   double jump_window_factor = 3.0;
   // --- submaps ---
   int submap_keyframes = 20;
@@ -186,6 +190,7 @@ class Slam {
   Pose2 pose_;
   Pose2 last_odometry_;
   Pose2 last_motion_;  // estimated motion between the last two scans
+  double last_time_s_ = 0.0;
   Pose2 first_pose_;
   bool have_scan_ = false;
   int pending_closures_ = 0;
