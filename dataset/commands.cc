@@ -8,6 +8,7 @@
 
 #include "dataset/generate.h"
 #include "dataset/loader.h"
+#include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/show.h"
 #include "dataset/stats.h"

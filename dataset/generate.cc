@@ -6,6 +6,7 @@
 #include <mutex>
 #include <opencv2/core.hpp>
 
+#include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "sim/common/error.h"
 #include "sim/common/random.h"

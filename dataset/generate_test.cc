@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/test_frames.h"
 #include "sim/common/atomic_file.h"

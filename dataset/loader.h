@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "dataset/augment.h"
+#include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/targets.h"
 

@@ -1,7 +1,7 @@
 // The on-disk dataset format, version 1 (specified byte by byte in docs/dataset.md).
 //
-// A dataset is a folder: `manifest.json` (format name, version, the shard files in order
-// and their frame counts) and shard files `*.nvfd`. A shard is little-endian binary:
+// A dataset is a folder of shard files `*.nvfd` and a manifest (dataset/manifest.h). A shard is
+// little-endian binary:
 //   header (32 bytes) | index (16 bytes per frame: offset, size, CRC-32) | frame records.
 // Each frame record is a fixed 160-byte header (counts, section offsets, poses) followed by
 // its sections: ranges f32, angles f32, the GMap run-length encoded (values i8, lengths
@@ -27,7 +27,6 @@ inline constexpr size_t kShardHeaderBytes = 32;
 inline constexpr size_t kIndexEntryBytes = 16;
 inline constexpr size_t kFrameHeaderBytes = 160;
 inline constexpr size_t kFeatureBytes = 64;
-inline constexpr const char* kManifestName = "manifest.json";
 
 // One frame <-> its record bytes. Decode checks every count and offset against the record;
 // errors name `file` and `frame` (the index in its shard).
@@ -77,33 +76,6 @@ class ShardReader {
   std::string path_;
   int fd_ = -1;
   std::vector<Entry> index_;
-};
-
-struct ShardInfo {
-  std::string file;  // relative to the dataset folder
-  size_t frames = 0;
-};
-
-// Writes `dir/manifest.json` atomically.
-void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards);
-
-// A dataset folder: the shards of its manifest, frames numbered globally in manifest order.
-class Dataset {
- public:
-  explicit Dataset(const std::string& dir);
-  const std::string& dir() const { return dir_; }
-  size_t size() const { return offsets_.empty() ? 0 : offsets_.back(); }
-  Frame Read(size_t i) const;
-  FrameInfo ReadInfo(size_t i) const;
-  size_t num_shards() const { return shards_.size(); }
-  const ShardReader& shard(size_t s) const { return shards_[s]; }
-  // Shard and frame-within-shard of global frame i.
-  std::pair<size_t, size_t> Locate(size_t i) const;
-
- private:
-  std::string dir_;
-  std::vector<ShardReader> shards_;
-  std::vector<size_t> offsets_;  // offsets_[s] = frames before shard s + its frames
 };
 
 }  // namespace navfeat::dataset

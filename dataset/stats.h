@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 
+#include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/targets.h"
 
