@@ -184,11 +184,12 @@ void Run(const SlamArgs& a) {
 void RegisterCommands(CLI::App& app) {
   auto args = std::make_shared<SlamArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "slam",
-      "Run our graph SLAM (the 'GMap') on a CARMEN log: writes DIR/map.yaml + map.pgm (ROS\n"
-      "map_server), DIR/trajectory.txt (time_s x_m y_m yaw_rad keyframe per scan, SLAM map\n"
-      "frame = the log's odometry frame at the first scan), DIR/map.png (map, trajectory in\n"
-      "blue, keyframes in red) and DIR/summary.txt (counters, timings, relation errors).");
+      "slam", "Run our graph SLAM (the 'GMap') on a CARMEN log: ROS map, trajectory, PNG");
+  cmd->footer(
+      "Writes DIR/map.yaml + map.pgm (ROS map_server), DIR/trajectory.txt (time_s x_m y_m\n"
+      "yaw_rad keyframe per scan; SLAM map frame = the log's odometry frame at the first scan),\n"
+      "DIR/map.png (map, trajectory in blue, keyframes in red) and DIR/summary.txt (counters,\n"
+      "timings, relation errors). Formats and figures: docs/slam.md.");
   cmd->add_option("log", args->log_path, "CARMEN log (FLASER or ROBOTLASER1 lines)")
       ->required()
       ->check(CLI::ExistingFile);
