@@ -33,7 +33,7 @@ std::pair<bool, bool> ReachSides(const OccupancyGrid& g, const Vec2& c, const Ve
     const double s = (g.CellCenterWorld(q.x(), q.y()) - c).dot(normal);
     plus = plus || s >= depth_m;
     minus = minus || s <= -depth_m;
-    for (const Eigen::Vector2i d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
+    for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
                                     Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
       const Eigen::Vector2i n = q + d;
       if (!g.Contains(n.x(), n.y()) || g.at(n.x(), n.y()) != map::kFree) continue;
@@ -120,7 +120,9 @@ TEST(GenerateTest, EveryLabelConsistentWithTheMap) {
       const auto [to_room, unused] =
           ReachSides(g.grid, f.position_m + room_n * 0.0, room_n, 1.3, 0.5);
       (void)unused;
-      if (f.cls == FeatureClass::kOpenRoom) EXPECT_TRUE(to_room);
+      if (f.cls == FeatureClass::kOpenRoom) {
+        EXPECT_TRUE(to_room);
+      }
     }
     for (const auto& [id, n] : per_intersection) EXPECT_GE(n, 2) << id;
   }

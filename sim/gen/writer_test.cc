@@ -58,7 +58,7 @@ TEST(DefaultMapsTest, CommittedFilesEqualAFreshRegeneration) {
     const GeneratedMap g = Generate(m.options);
     for (const map::Feature& f : g.labels.features) ++counts[static_cast<int>(f.cls)];
     WriteGenerated(g, m.name, root + "/maps", root + "/labels");
-    for (const std::string rel :
+    for (const std::string& rel :
          {"maps/" + m.name + ".yaml", "maps/" + m.name + ".pgm", "labels/" + m.name + ".yaml"}) {
       ASSERT_TRUE(fs::exists(src / rel)) << rel << " not committed: run scripts/make-default-maps";
       EXPECT_TRUE(common::ReadFile((src / rel).string()) == common::ReadFile(root + "/" + rel))
