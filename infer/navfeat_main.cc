@@ -6,6 +6,7 @@
 
 #include "dataset/commands.h"
 #include "infer/commands.h"
+#include "infer/eval/commands.h"
 #include "sim/gen/commands.h"
 #include "sim/map/commands.h"
 #include "sim/run/commands.h"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   navfeat::dataset::RegisterCommands(app);
   navfeat::train::RegisterCommands(app);
   navfeat::infer::RegisterCommands(app);
+  navfeat::infer::eval::RegisterCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
