@@ -1,0 +1,141 @@
+// Feature detectors of the runtime: one frame in (the laser scan and / or the GMap local map
+// around the robot), the detected closed-room / open-room / corridor features out.
+//
+// NetworkDetector runs the paper's CNN (train/network.h) in inference mode: the inputs are
+// built by the SAME code as training (dataset::RasterizeScan / ResampleLocalMap with the
+// identity transform, i.e. no augmentation: the 8 x 8 m robot-centred crop at the network's
+// input size), the folded engine (train/inference.h) computes the raw [6, G, G] output, and
+// decoding follows the loss: confidence and x, y through a sigmoid, the class scores through
+// a softmax, then dataset::DecodeTargets (P(class) = P(class | object) * P(object), one
+// detection per cell whose most probable class reaches the threshold).
+// Branch order of the weights (train/): a one-branch network reads the laser image (laser
+// model) or the GMap image (map model); the combined model reads branch 0 = laser,
+// branch 1 = GMap.
+//
+// Frames: robot frame x forward, y left (REP 103), images in dataset/frame.h's layout;
+// `robot_pose` and Detection::position_map_m are in the global (SLAM map) frame of
+// sim/map/grid.h, p_map = robot_pose.Apply(p_robot) (sim/slam/pose2.h).
+#ifndef NAVFEAT_INFER_DETECTOR_H_
+#define NAVFEAT_INFER_DETECTOR_H_
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset/augment.h"
+#include "dataset/frame.h"
+#include "dataset/targets.h"
+#include "sim/map/labels.h"
+#include "sim/slam/pose2.h"
+
+namespace navfeat::train {
+class Network;
+class InferenceEngine;
+struct NetworkConfig;
+}  // namespace navfeat::train
+
+namespace navfeat::infer {
+
+using sim::map::FeatureClass;
+using sim::slam::Pose2;
+
+enum class ModelKind { kLaser = 0, kMap = 1, kCombined = 2 };
+
+// "laser", "map", "combined".
+const char* ModelKindName(ModelKind kind);
+// The inverse; nullopt for anything else.
+std::optional<ModelKind> ParseModelKind(const std::string& name);
+// Network branches a kind needs (1, 1, 2).
+int BranchesOf(ModelKind kind);
+
+// One detector frame.
+struct DetectorInput {
+  double time_s = 0.0;
+  Pose2 robot_pose;         // the robot (base) pose in the global map frame (SLAM estimate)
+  dataset::LaserScan scan;  // the raw scan; sensor_pose in the robot frame
+  dataset::LocalMap gmap;   // robot-centred, robot-aligned SLAM local map (frame.h layout)
+};
+
+// The input of a recorded dataset frame: its estimated pose, scan and GMap.
+DetectorInput InputFromFrame(const dataset::Frame& frame);
+
+struct Detection {
+  FeatureClass cls = FeatureClass::kClosedRoom;
+  float probability = 0.0f;                  // P(cls) = P(cls | object) * P(object)
+  std::array<float, 3> class_probability{};  // P(class) of all three classes
+  Eigen::Vector2d position_robot_m{0, 0};    // robot frame
+  Eigen::Vector2d position_map_m{0, 0};      // global map frame
+  int row = 0, col = 0;                      // output cell (targets.h), -1 if none
+
+  // The robot-frame detection the tracker takes (infer/tracker.h).
+  dataset::Detection ToDatasetDetection() const;
+};
+
+// Robot-frame detections placed in the map frame of a robot at `robot_pose`.
+std::vector<Detection> PlaceDetections(const std::vector<dataset::Detection>& robot_frame,
+                                       const Pose2& robot_pose);
+std::vector<dataset::Detection> ToDatasetDetections(const std::vector<Detection>& detections);
+
+class FeatureDetector {
+ public:
+  virtual ~FeatureDetector() = default;
+  // Detections of one frame, above the detector's threshold, in a deterministic order.
+  virtual std::vector<Detection> Detect(const DetectorInput& input) = 0;
+  // A short name for logs and tables ("network:combined", "baseline", ...).
+  virtual std::string Name() const = 0;
+};
+
+struct NetworkDetectorOptions {
+  float threshold = 0.5f;  // on P(class) = P(class | object) * P(object)
+  // The model kind; nullopt = from the weights file (a combined network has two branches;
+  // a one-branch file must record its kind, else this must be given).
+  std::optional<ModelKind> kind;
+  double crop_m = 8.0;  // the side of the square the network sees (dataset::InputOptions)
+};
+
+// Sigmoid of channels 0..2 and softmax of channels 3..5 of a raw network output
+// [6, G, G] (NCHW, one sample) into targets.h's layout float[G][G][6].
+void ActivateOutput(const float* raw_chw, int grid, float* cells);
+
+class NetworkDetector : public FeatureDetector {
+ public:
+  // Loads a .nvw weights file (train/weights_file.h). Throws common::Error naming the file
+  // when it cannot be read or its kind is unknown / does not fit its branches.
+  explicit NetworkDetector(const std::string& weights_path,
+                           const NetworkDetectorOptions& options = {});
+  // A network already in memory (tests, freshly trained ones); `options.kind` is required.
+  NetworkDetector(std::unique_ptr<train::Network> network, const NetworkDetectorOptions& options);
+  ~NetworkDetector() override;
+
+  std::vector<Detection> Detect(const DetectorInput& input) override;
+  std::string Name() const override;
+
+  // The network inputs of a frame, one float[S][S] image per branch, in branch order.
+  std::vector<std::vector<float>> BuildInputs(const DetectorInput& input) const;
+  // The activated output of the last Detect() (targets.h layout, G * G * 6 floats).
+  const std::vector<float>& last_output() const { return cells_; }
+
+  ModelKind kind() const { return kind_; }
+  const train::NetworkConfig& config() const;
+  const dataset::GridOptions& grid() const { return grid_; }
+  float threshold() const { return options_.threshold; }
+  void set_threshold(float threshold) { options_.threshold = threshold; }
+
+ private:
+  void Init();
+
+  NetworkDetectorOptions options_;
+  ModelKind kind_ = ModelKind::kCombined;
+  std::unique_ptr<train::Network> network_;
+  std::unique_ptr<train::InferenceEngine> engine_;
+  dataset::InputOptions input_;
+  dataset::GridOptions grid_;
+  std::vector<float> cells_;
+};
+
+}  // namespace navfeat::infer
+
+#endif  // NAVFEAT_INFER_DETECTOR_H_
