@@ -1,0 +1,220 @@
+#include "infer/feature_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/slam/local_map.h"
+
+namespace navfeat::infer {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+float FeatureProbability(const TrackedFeature& f) {
+  return static_cast<float>(f.class_probability[static_cast<int>(f.cls)]);
+}
+
+ordered_json Point(const Eigen::Vector2d& p) {
+  // Millimetres are enough and keep the file diff-friendly.
+  return ordered_json::array({std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000});
+}
+
+}  // namespace
+
+std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run) {
+  std::vector<LabelPoint> out;
+  if (!run.labels || !run.world_from_map) return out;
+  const Pose2 map_from_world = run.world_from_map->Inverse();
+  for (size_t i = 0; i < run.labels->features.size(); ++i) {
+    const sim::map::Feature& f = run.labels->features[i];
+    LabelPoint l;
+    l.cls = f.cls;
+    l.position_m = map_from_world.Apply(f.position_m);
+    l.counted = i < run.label_in_view.size() && run.label_in_view[i];
+    l.id = f.id;
+    out.push_back(l);
+  }
+  return out;
+}
+
+FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
+                           const std::vector<LabelPoint>& labels, double radius_m) {
+  FeatureMatch m;
+  m.label_of_feature.assign(features.size(), -1);
+  m.feature_of_label.assign(labels.size(), -1);
+  std::vector<int> order(features.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const float pa = FeatureProbability(features[a]), pb = FeatureProbability(features[b]);
+    if (pa != pb) return pa > pb;
+    return features[a].id < features[b].id;
+  });
+  for (int fi : order) {
+    const TrackedFeature& f = features[fi];
+    int best = -1;
+    double best_d = INFINITY;
+    for (size_t li = 0; li < labels.size(); ++li) {
+      if (labels[li].cls != f.cls || m.feature_of_label[li] >= 0) continue;
+      const double d = (labels[li].position_m - f.position_m).norm();
+      if (d <= radius_m && d < best_d) {
+        best_d = d;
+        best = static_cast<int>(li);
+      }
+    }
+    const int c = static_cast<int>(f.cls);
+    if (best >= 0) {
+      m.label_of_feature[fi] = best;
+      m.feature_of_label[best] = fi;
+      ++m.tp[c];
+    } else {
+      ++m.fp[c];
+    }
+  }
+  for (size_t li = 0; li < labels.size(); ++li) {
+    if (m.feature_of_label[li] < 0 && labels[li].counted) ++m.fn[static_cast<int>(labels[li].cls)];
+  }
+  return m;
+}
+
+cv::Scalar ClassColor(FeatureClass cls) {
+  switch (cls) {
+    case FeatureClass::kClosedRoom:
+      return {40, 170, 40};  // green
+    case FeatureClass::kOpenRoom:
+      return {220, 90, 20};  // blue
+    case FeatureClass::kCorridor:
+      return {170, 40, 150};  // purple
+  }
+  return {0, 0, 0};
+}
+
+std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* labels,
+                           const FeatureMatch* match) {
+  ordered_json j;
+  j["version"] = 1;
+  j["source"] = run.source;
+  j["detector"] = run.detector;
+  j["frame"] = "slam_map";
+  if (run.world_from_map) {
+    const Pose2& w = *run.world_from_map;
+    j["world_from_map"] = {w.x_m, w.y_m, w.yaw_rad};
+  } else {
+    j["world_from_map"] = nullptr;
+  }
+  const PipelineStats& s = run.stats;
+  j["stats"] = {{"scans", s.scans},
+                {"detector_frames", s.detector_frames},
+                {"detections", s.detections},
+                {"sentences", s.sentences},
+                {"corrections", s.corrections},
+                {"duration_s", s.duration_s},
+                {"wall_s", s.wall_s},
+                {"real_time_factor", s.real_time_factor()}};
+  auto features_json = [&](const std::vector<TrackedFeature>& fs, const FeatureMatch* m) {
+    ordered_json arr = ordered_json::array();
+    for (size_t i = 0; i < fs.size(); ++i) {
+      const TrackedFeature& f = fs[i];
+      ordered_json o;
+      o["id"] = f.id;
+      o["class"] = sim::map::ToString(f.cls);
+      o["probability"] = {f.class_probability[0], f.class_probability[1], f.class_probability[2]};
+      o["position_m"] = Point(f.position_m);
+      if (run.world_from_map)
+        o["position_world_m"] = Point(run.world_from_map->Apply(f.position_m));
+      o["num_points"] = f.num_points;
+      o["num_frames"] = f.num_frames;
+      o["first_seen_s"] = f.first_seen_s;
+      o["last_seen_s"] = f.last_seen_s;
+      o["final"] = f.final;
+      if (m && labels) {
+        const int li = m->label_of_feature[i];
+        o["label"] = li >= 0 ? ordered_json((*labels)[li].id) : ordered_json(nullptr);
+      }
+      arr.push_back(o);
+    }
+    return arr;
+  };
+  j["features"] = features_json(run.features, match);
+  if (!run.explored_features.empty()) {
+    j["explored_features"] = features_json(run.explored_features, nullptr);
+  }
+  ordered_json sentences = ordered_json::array();
+  for (const Sentence& st : run.sentences) {
+    sentences.push_back({{"time_s", std::round(st.time_s * 100) / 100},
+                         {"text", st.text},
+                         {"feature_ids", st.feature_ids}});
+  }
+  j["sentences"] = sentences;
+  if (match && labels) {
+    ordered_json score;
+    score["radius_m"] = 0.5;
+    for (int c = 0; c < 3; ++c) {
+      score[sim::map::ToString(static_cast<FeatureClass>(c))] = {
+          {"tp", match->tp[c]}, {"fp", match->fp[c]}, {"fn", match->fn[c]}};
+    }
+    ordered_json missed = ordered_json::array();
+    for (size_t li = 0; li < labels->size(); ++li) {
+      if (match->feature_of_label[li] < 0 && (*labels)[li].counted)
+        missed.push_back((*labels)[li].id);
+    }
+    score["missed_labels"] = missed;
+    j["score"] = score;
+  }
+  return j.dump(1) + "\n";
+}
+
+cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
+                  const FeatureMatch* match, int scale) {
+  const sim::map::OccupancyGrid& map = run.slam_map;
+  cv::Mat grey = map.width() > 0 ? sim::slam::RenderMap(map) : cv::Mat(100, 100, CV_8UC1, 205);
+  cv::Mat img;
+  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  auto px = [&](const Eigen::Vector2d& p) {
+    if (map.width() == 0) return cv::Point(0, 0);
+    const Eigen::Vector2d g = map.WorldToGrid(p);
+    return cv::Point(static_cast<int>(std::lround(g.x() * scale)),
+                     static_cast<int>(std::lround((map.height() - g.y()) * scale)));
+  };
+  const double cell_px = scale / map.info().resolution_m;  // pixels per metre
+  for (size_t i = 1; i < run.trajectory.size(); ++i) {
+    cv::line(img, px(run.trajectory[i - 1].pose.translation()),
+             px(run.trajectory[i].pose.translation()), cv::Scalar(60, 140, 255), 1, cv::LINE_AA);
+  }
+  const int r = std::max(3, static_cast<int>(std::lround(0.25 * cell_px)));
+  if (labels && match) {
+    for (size_t li = 0; li < labels->size(); ++li) {
+      const LabelPoint& l = (*labels)[li];
+      if (match->feature_of_label[li] >= 0 || !l.counted) continue;
+      cv::circle(img, px(l.position_m), r + 2, ClassColor(l.cls), 2, cv::LINE_AA);  // miss: ○
+    }
+  }
+  for (size_t i = 0; i < run.features.size(); ++i) {
+    const TrackedFeature& f = run.features[i];
+    const cv::Point c = px(f.position_m);
+    cv::circle(img, c, r, ClassColor(f.cls), cv::FILLED, cv::LINE_AA);
+    if (labels && match && match->label_of_feature[i] < 0) {  // false positive: ×
+      const int d = r + 3;
+      cv::line(img, c + cv::Point(-d, -d), c + cv::Point(d, d), cv::Scalar(0, 0, 230), 2);
+      cv::line(img, c + cv::Point(-d, d), c + cv::Point(d, -d), cv::Scalar(0, 0, 230), 2);
+    }
+  }
+  // Legend.
+  const char* names[3] = {"closed-room", "open-room", "corridor"};
+  int y = 18;
+  for (int k = 0; k < 3; ++k, y += 18) {
+    cv::circle(img, cv::Point(12, y - 4), 5, ClassColor(static_cast<FeatureClass>(k)), cv::FILLED);
+    cv::putText(img, names[k], cv::Point(22, y), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  if (labels && match) {
+    cv::putText(img, "x false positive   o missed label (0.5 m)", cv::Point(8, y),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  return img;
+}
+
+}  // namespace navfeat::infer

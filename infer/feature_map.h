@@ -1,0 +1,65 @@
+// The outputs of `navfeat run`: the tracked features scored against the labels, the
+// feature map as JSON (format in docs/runtime.md) and the run's PNG.
+//
+// Scoring rule (the paper's: the closest ground-truth point to every predicted feature, at
+// most 0.5 m; the same greedy rule as infer/eval/match.h): tracked features are taken in
+// order of decreasing probability (their class's mean P, ties: lower id); each matches the
+// nearest still unmatched label of its own class within radius_m (exactly radius_m
+// matches; ties: the lower label index). One-to-one. A matched feature is a true positive,
+// an unmatched one a false positive (×). An unmatched label is a false negative (○) only if
+// it was in the detector's field of view at some detector frame (RunResult::label_in_view):
+// parts of the building the robot never saw are not misses.
+//
+// Frames: labels are in the world frame; they are moved into the SLAM map frame with
+// world_from_map.Inverse() before matching. The PNG shows the SLAM map (north up, one
+// pixel per map cell, scaled), the SLAM trajectory, and the features: closed-room green,
+// open-room blue, corridor purple.
+#ifndef NAVFEAT_INFER_FEATURE_MAP_H_
+#define NAVFEAT_INFER_FEATURE_MAP_H_
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "infer/pipeline.h"
+#include "infer/tracker.h"
+
+namespace navfeat::infer {
+
+struct LabelPoint {
+  FeatureClass cls = FeatureClass::kClosedRoom;
+  Eigen::Vector2d position_m{0, 0};  // SLAM map frame
+  bool counted = true;               // a miss counts (it was in view)
+  std::string id;
+};
+
+struct FeatureMatch {
+  std::vector<int> label_of_feature;    // per feature, -1 if none
+  std::vector<int> feature_of_label;    // per label, -1 if none
+  std::array<int, 3> tp{}, fp{}, fn{};  // per class
+  int total_tp() const { return tp[0] + tp[1] + tp[2]; }
+  int total_fp() const { return fp[0] + fp[1] + fp[2]; }
+  int total_fn() const { return fn[0] + fn[1] + fn[2]; }
+};
+
+// The labels of a simulated run in its SLAM map frame, `counted` from label_in_view.
+std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run);
+
+FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
+                           const std::vector<LabelPoint>& labels, double radius_m = 0.5);
+
+// BGR of a class: closed-room green, open-room blue, corridor purple.
+cv::Scalar ClassColor(FeatureClass cls);
+
+// The JSON document of a run (docs/runtime.md); `match` and `labels` may be null.
+std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* labels,
+                           const FeatureMatch* match);
+
+// The PNG image (BGR) of a run; `labels` / `match` may be null (no ×, ○).
+cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
+                  const FeatureMatch* match, int scale = 2);
+
+}  // namespace navfeat::infer
+
+#endif  // NAVFEAT_INFER_FEATURE_MAP_H_

@@ -1,0 +1,54 @@
+#include "infer/frame_input.h"
+
+#include <algorithm>
+#include <opencv2/core.hpp>
+
+#include "sim/slam/local_map.h"
+
+namespace navfeat::infer {
+
+sim::slam::Scan SlamScanOf(const sim::run::Frame& f, const Eigen::Vector3d& mount) {
+  sim::slam::Scan scan;
+  scan.time_s = f.time_s;
+  scan.odometry = sim::slam::Pose2(f.odom_pose);
+  scan.sensor_offset = sim::slam::Pose2(mount);
+  scan.ranges_m = f.scan.ranges_m;
+  scan.angles_rad.reserve(f.scan.ranges_m.size());
+  for (size_t i = 0; i < f.scan.ranges_m.size(); ++i) {
+    scan.angles_rad.push_back(f.scan.BeamAngle(static_cast<int>(i)));
+  }
+  return scan;
+}
+
+dataset::LaserScan LaserScanOf(const sim::slam::Scan& scan, double max_range_m) {
+  dataset::LaserScan out;
+  out.range_max_m = static_cast<float>(max_range_m);
+  out.sensor_pose = scan.sensor_offset.vector();
+  out.ranges_m.reserve(scan.ranges_m.size());
+  out.angles_rad.reserve(scan.angles_rad.size());
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    out.ranges_m.push_back(static_cast<float>(scan.ranges_m[i]));
+    out.angles_rad.push_back(static_cast<float>(scan.angles_rad[i]));
+  }
+  return out;
+}
+
+dataset::LocalMap LocalMapOf(const sim::map::OccupancyGrid& map, const sim::slam::Pose2& robot,
+                             double size_m, double resolution_m) {
+  sim::slam::LocalMapOptions lm;
+  lm.size_m = size_m;
+  lm.resolution_m = resolution_m;
+  const cv::Mat local = sim::slam::LocalMap(map, robot, lm);
+  dataset::LocalMap out;
+  out.height_px = local.rows;
+  out.width_px = local.cols;
+  out.resolution_m = resolution_m;
+  out.cells.resize(static_cast<size_t>(local.rows) * local.cols);
+  for (int row = 0; row < local.rows; ++row) {
+    const int8_t* p = local.ptr<int8_t>(row);
+    std::copy(p, p + local.cols, out.cells.begin() + static_cast<size_t>(row) * local.cols);
+  }
+  return out;
+}
+
+}  // namespace navfeat::infer

@@ -1,0 +1,157 @@
+// The online runtime (paper: the network runs at every SLAM map update while the robot
+// drives; detections go to the tracking module, the tracked features to the describe
+// module): a scan source — the simulator driving a planned trajectory, or a CARMEN log
+// replayed — feeds the SLAM (sim/slam); at every SLAM map update, and at least every
+// detect_interval_s besides, a detector frame is built exactly as the dataset records one
+// (infer/frame_input.h: the raw scan and the 16 x 16 m local map of the SLAM map around the
+// SLAM pose), the detector runs, the tracker (infer/tracker.h) stores the detections in the
+// SLAM map frame, and the describer (infer/describe.h) turns them into sentences.
+//
+// Loop closures: when the SLAM optimises its graph, the pose of the latest detection frame
+// moves; the tracker gets that one rigid correction (Tracker::ApplyCorrection).
+//
+// Explored mode (the paper's Experiment Two, "explored"): after the run, a second pass over
+// the same detection frames, with the final (optimised) SLAM poses and local maps cut from
+// the final SLAM map, into a fresh tracker: what the detector finds on an already built map.
+//
+// Frames: all tracked positions and poses are in the SLAM map frame (its origin is the
+// first odometry pose, sim/slam/slam.h). Simulated runs also give world_from_map, the
+// transform to the world (labels') frame: p_world = world_from_map.Apply(p_map).
+#ifndef NAVFEAT_INFER_PIPELINE_H_
+#define NAVFEAT_INFER_PIPELINE_H_
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "infer/describe.h"
+#include "infer/detector.h"
+#include "infer/tracker.h"
+#include "sim/map/grid.h"
+#include "sim/map/labels.h"
+#include "sim/run/simulator.h"
+#include "sim/slam/slam.h"
+#include "sim/world/world.h"
+
+namespace navfeat::infer {
+
+struct PipelineOptions {
+  // Detection at every SLAM map update and whenever this long has passed since the last
+  // detection frame (0: at map updates only).
+  double detect_interval_s = 0.5;
+  double local_map_m = 16.0;  // the GMap input's side (the dataset's)
+  bool explored = false;      // also run the explored second pass
+  double max_time_s = 0.0;    // stop the run at this scan time (0: the whole run / log)
+  TrackerOptions tracker;
+  DescribeOptions describe;
+  sim::slam::Options slam;
+};
+
+// A simulated run: the map, its labels (may be empty: no doors, no scoring), the trajectory
+// (sim/run/trajectory.h: auto | every-edge | coverage | waypoint file) and the seed.
+struct SimSource {
+  std::string map_yaml;
+  std::string labels_path;
+  std::string trajectory = "auto";
+  uint64_t seed = 1;
+  bool enter_rooms = false;
+  sim::run::SimConfig sim;
+  sim::world::WorldConfig world;
+};
+
+// One detector frame of the run, as it happened.
+struct PipelineFrame {
+  int scan_index = 0;  // the scan it was made at
+  double time_s = 0.0;
+  Pose2 slam_pose;                 // at that time (before later corrections)
+  std::optional<Pose2> true_pose;  // simulation only: world frame
+  bool map_update = false;         // made at a SLAM map update (else by the interval)
+  std::vector<Detection> detections;
+  std::vector<Sentence> sentences;
+};
+
+struct PipelineStats {
+  int scans = 0;
+  int detector_frames = 0;
+  int detections = 0;
+  int sentences = 0;
+  int corrections = 0;         // loop-closure corrections handed to the tracker
+  double duration_s = 0.0;     // scan time covered (first to last scan)
+  double wall_s = 0.0;         // the whole run (simulation included)
+  double sim_wall_s = 0.0;     // simulator steps
+  double slam_wall_s = 0.0;    // SLAM AddScan + map access
+  double input_wall_s = 0.0;   // local map + input images
+  double detect_wall_s = 0.0;  // detector (inputs built inside included)
+  double track_wall_s = 0.0;   // tracker + describer
+  double real_time_factor() const { return wall_s > 0 ? duration_s / wall_s : 0.0; }
+};
+
+struct RunResult {
+  std::vector<TrackedFeature> features;                // Tracker::Map() at the end
+  std::vector<TrackedFeature> explored_features;       // the explored pass (if asked)
+  std::vector<Sentence> sentences;                     // in order
+  std::vector<PipelineFrame> frames;                   // every detector frame
+  std::vector<sim::slam::TrajectoryPoint> trajectory;  // final SLAM trajectory (map frame)
+  std::vector<Eigen::Vector3d> true_trajectory;        // simulation: true poses, world frame
+  sim::map::OccupancyGrid slam_map;                    // the final SLAM map
+  std::optional<Pose2> world_from_map;                 // simulation only
+  std::optional<sim::map::MapLabels> labels;           // simulation with labels: the run's labels
+  // Per label feature: it was in the field of view (true pose) at some detector frame.
+  std::vector<bool> label_in_view;
+  PipelineStats stats;
+  std::string source;    // the map or log path
+  std::string detector;  // FeatureDetector::Name()
+};
+
+// Called for each detector frame as it happens (sentences are in frame.sentences).
+using FrameCallback = std::function<void(const PipelineFrame& frame)>;
+
+// The loop for any scan source: feed it scans in time order.
+class Pipeline {
+ public:
+  Pipeline(FeatureDetector& detector, const PipelineOptions& options);
+
+  // One scan; `laser` is the same scan as the detector reads it (dataset::LaserScan).
+  // Returns the detector frame if one was made at this scan.
+  const PipelineFrame* AddScan(const sim::slam::Scan& scan, const dataset::LaserScan& laser,
+                               const std::optional<Pose2>& true_pose = std::nullopt);
+  // Ends the run: flushes the SLAM, runs the explored pass if asked, fills the result.
+  RunResult Finish();
+
+  sim::slam::Slam& slam() { return slam_; }
+  const Tracker& tracker() const { return tracker_; }
+  PipelineStats& stats() { return result_.stats; }
+  RunResult& result() { return result_; }
+  void set_callback(FrameCallback callback) { callback_ = std::move(callback); }
+
+ private:
+  void RunExploredPass();
+
+  FeatureDetector& detector_;
+  PipelineOptions options_;
+  sim::slam::Slam slam_;
+  Tracker tracker_;
+  Describer describer_;
+  FrameCallback callback_;
+  RunResult result_;
+  std::vector<dataset::LaserScan> frame_scans_;  // kept for the explored pass
+  int scan_index_ = 0;
+  int last_optimizations_ = 0;
+  double last_detect_s_ = -INFINITY;
+  double first_time_s_ = 0.0;
+  double last_time_s_ = 0.0;
+};
+
+// Simulates `source` with the pipeline in the loop (frames are timed as in sim/run).
+RunResult RunSimulation(const SimSource& source, FeatureDetector& detector,
+                        const PipelineOptions& options, const FrameCallback& callback = {});
+
+// Replays a CARMEN log (sim/slam/log_input.h: FLASER, else ROBOTLASER1) with the pipeline.
+RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
+                 const PipelineOptions& options, const FrameCallback& callback = {});
+
+}  // namespace navfeat::infer
+
+#endif  // NAVFEAT_INFER_PIPELINE_H_
