@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "sim/common/error.h"
 #include "train/conv_kernels.h"
 
 namespace navfeat::train::conv {
@@ -69,10 +70,19 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
             std::copy(srow + (lo - p), srow + (lo - p) + std::max(0, hi - lo), row + lo);
             std::fill(row + std::max(lo, hi), row + l.qw, 0.0f);
           } else {
-            for (int v = 0; v < l.qw; ++v) {
-              const int xi = v * st + px - p;
-              row[v] = (xi >= 0 && xi < w) ? srow[xi] : 0.0f;
+            // Columns v with 0 <= v*st + px - p < w read the input; a branch-free inner
+            // loop (vectorised for stride 2), zero margins.
+            const int off = px - p;
+            const int lo = std::min(l.qw, std::max(0, (-off + st - 1) / st));
+            const int last = w - 1 - off;  // v*st <= last
+            const int hi = last < 0 ? lo : std::max(lo, std::min(l.qw, last / st + 1));
+            std::fill(row, row + lo, 0.0f);
+            if (st == 2) {
+              for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];
+            } else {
+              for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
             }
+            std::fill(row + hi, row + l.qw, 0.0f);
           }
         }
       }
@@ -194,16 +204,39 @@ void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* pa
 
 void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w, float* dx,
                   bool accumulate, Scratch& s) {
-  Layout l = MakeLayout(g);
-  if (l.direct) {  // the gradient is computed in the padded-phase layout all the same
-    l.qh = g.h;
-    l.qw = g.w;
+  // Phase (py, px) of the input holds the pixels (s*u + py, s*v + px). Such a pixel
+  // only meets the taps ky = ry + s*j (ry = (py + p) mod s), at output row
+  // u + cy - j (cy = (py + p) / s): a stride-1 correlation of the output gradient with
+  // those taps, computed for exactly the phase's pixels (no padded margin).
+  const int st = g.stride, k = g.k, p = g.pad, ho = g.ho(), wo = g.wo();
+  const int nph1 = st;  // phases along one axis
+  struct Axis {
+    int count, r, c, taps;  // pixels of the phase, tap residue, output offset, tap count
+  };
+  auto axis = [&](int ph, int size) {
+    Axis a;
+    a.count = ph < size ? (size - ph + st - 1) / st : 0;
+    a.r = (ph + p) % st;
+    a.c = (ph + p) / st;
+    a.taps = a.r < k ? (k - 1 - a.r) / st + 1 : 0;
+    return a;
+  };
+  constexpr int kMaxStride = 8;
+  if (st > kMaxStride) throw sim::common::Error("conv::BackwardData: stride > 8 not supported");
+  Axis ay[kMaxStride], ax[kMaxStride];
+  int A = 0, need_h = 0, need_w = 0, umax = 0, vmax = 0;
+  for (int ph = 0; ph < nph1; ++ph) {
+    ay[ph] = axis(ph, g.h);
+    ax[ph] = axis(ph, g.w);
+    A = std::max({A, ay[ph].taps - 1 - ay[ph].c, ax[ph].taps - 1 - ax[ph].c});
+    need_h = std::max(need_h, ay[ph].count + ay[ph].c);
+    need_w = std::max(need_w, ax[ph].count + ax[ph].c);
+    umax = std::max(umax, ay[ph].count);
+    vmax = std::max(vmax, ax[ph].count);
   }
-  const int ho = g.ho(), wo = g.wo(), st = l.s, np = l.np, k = g.k;
-  const int A = (k - 1) / st;
-  const int dh = l.qh + A, dwid = l.qw + A;
+  const int dh = need_h + A, dwid = need_w + A;
   const int64_t dplane = int64_t{dh} * dwid;
-  // D = dy padded by A rows / columns on the top / left, zero up to dh x dwid.
+  // D = dy shifted by A rows / columns, zero elsewhere up to dh x dwid.
   s.d.Resize({batch, g.cout, dh, dwid});
   float* d = s.d.data();
 #pragma omp parallel for schedule(static)
@@ -224,94 +257,119 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
       std::fill(row + std::max(lo, hi), row + dwid, 0.0f);
     }
   }
-  // Per phase: its taps (offsets into D) and the transposed weights of those taps.
-  const int nph = np * np, ncib = (g.cin + 7) / 8;
-  int toff[4 * 4 + 1], tcount[16];
-  int64_t woff[16];
+  // Per phase: its taps (offsets into D), its transposed weights and its pixel blocks.
+  const int nph = nph1 * nph1, ncib = (g.cin + 7) / 8;
+  s.phase_taps.resize(nph + 1);
+  s.phase_woff.resize(nph + 1);
+  s.phase_blocks.resize(nph);
   s.taps.clear();
   int64_t wtotal = 0;
+  const bool direct = st == 1;  // one phase: the kernel writes (or adds) dx itself
   for (int ph = 0; ph < nph; ++ph) {
-    const int py = ph / np, px = ph % np;
-    toff[ph] = static_cast<int>(s.taps.size());
-    for (int ky = py; ky < k; ky += st)
-      for (int kx = px; kx < k; kx += st)
-        s.taps.push_back((A - (ky - py) / st) * dwid + (A - (kx - px) / st));
-    tcount[ph] = static_cast<int>(s.taps.size()) - toff[ph];
-    woff[ph] = wtotal;
-    wtotal += int64_t{ncib} * g.cout * tcount[ph] * 8;
+    const Axis &y = ay[ph / nph1], &x = ax[ph % nph1];
+    s.phase_taps[ph] = static_cast<int>(s.taps.size());
+    s.phase_woff[ph] = wtotal;
+    s.phase_blocks[ph].clear();
+    if (y.count == 0 || x.count == 0 || y.taps == 0 || x.taps == 0) continue;
+    for (int j = 0; j < y.taps; ++j)
+      for (int i = 0; i < x.taps; ++i) s.taps.push_back((y.c - j + A) * dwid + (x.c - i + A));
+    wtotal += int64_t{ncib} * g.cout * y.taps * x.taps * 8;
+    BuildBlocks(y.count, x.count, direct ? g.w : vmax, dwid, s.phase_blocks[ph]);
   }
-  s.packed.Resize({1, 1, 1, static_cast<int>(wtotal)});
+  s.phase_taps[nph] = static_cast<int>(s.taps.size());
+  s.packed.Resize({1, 1, 1, static_cast<int>(std::max<int64_t>(wtotal, 1))});
   for (int ph = 0; ph < nph; ++ph) {
-    const int py = ph / np, px = ph % np;
-    float* p = s.packed.data() + woff[ph];
+    const Axis &y = ay[ph / nph1], &x = ax[ph % nph1];
+    if (s.phase_blocks[ph].empty()) continue;
+    float* pk = s.packed.data() + s.phase_woff[ph];
     for (int cib = 0; cib < ncib; ++cib)
       for (int co = 0; co < g.cout; ++co)
-        for (int ky = py; ky < k; ky += st)
-          for (int kx = px; kx < k; kx += st)
+        for (int j = 0; j < y.taps; ++j)
+          for (int i = 0; i < x.taps; ++i)
             for (int m = 0; m < 8; ++m) {
-              const int ci = cib * 8 + m;
-              *p++ = ci < g.cin ? w[((int64_t{co} * g.cin + ci) * k + ky) * k + kx] : 0.0f;
+              const int ci = cib * 8 + m, ky = y.r + st * j, kx = x.r + st * i;
+              *pk++ = ci < g.cin ? w[((int64_t{co} * g.cin + ci) * k + ky) * k + kx] : 0.0f;
             }
   }
-  // dP[n][ci][phase][u][v], laid out like Q.
-  const int64_t cstride = nph * l.plane, sstride = g.cin * cstride;
-  s.dp.Resize({batch, g.cin, 1, static_cast<int>(cstride)});
-  float* dp = s.dp.data();
-  BuildBlocks(l.qh, l.qw, l.qw, dwid, s.blocks);
-  const int nblocks = static_cast<int>(s.blocks.size());
-  const int nranges = Ranges(batch * nph, nblocks);
+  // Strided: dP[n][ci][phase][u][v] (umax x vmax planes), scattered into dx below.
+  const int64_t plane = int64_t{umax} * vmax;
+  const int64_t out_cstride = direct ? int64_t{g.h} * g.w : nph * plane;
+  float* out_base = dx;
+  if (!direct) {
+    s.dp.Resize({batch, g.cin, nph, static_cast<int>(plane)});
+    out_base = s.dp.data();
+  }
+  const int nblocks = static_cast<int>(s.phase_blocks[0].size());
+  const int nranges = Ranges(batch * nph, std::max(1, nblocks));
   const float* packed = s.packed.data();
 #pragma omp parallel for schedule(dynamic, 1)
   for (int item = 0; item < batch * nph * nranges; ++item) {
     const int n = item / (nph * nranges), ph = item / nranges % nph, r = item % nranges;
-    const int b0 = nblocks * r / nranges, b1 = nblocks * (r + 1) / nranges;
+    const std::vector<Block>& blocks = s.phase_blocks[ph];
+    const int nb = static_cast<int>(blocks.size());
+    const int b0 = nb * r / nranges, b1 = nb * (r + 1) / nranges;
+    const int ntaps = s.phase_taps[ph + 1] - s.phase_taps[ph];
     ck::BlockArgs a;
     a.src_cstride = dplane;
-    a.tap_off = s.taps.data() + toff[ph];
+    a.tap_off = s.taps.data() + s.phase_taps[ph];
     a.cin = g.cout;
-    a.ntaps = tcount[ph];
-    a.out_cstride = cstride;
+    a.ntaps = ntaps;
+    a.out_cstride = out_cstride;
+    a.accumulate = direct && accumulate;
     for (int bi = b0; bi < b1; ++bi) {
-      const Block& b = s.blocks[bi];
+      const Block& b = blocks[bi];
       SetBlock(b, a);
       a.src = d + n * g.cout * dplane + b.src_off;
       for (int cib = 0; cib < ncib; ++cib) {
-        a.w = packed + woff[ph] + int64_t{cib} * g.cout * tcount[ph] * 8;
-        a.out = dp + n * sstride + cib * 8 * cstride + ph * l.plane + b.out_off;
+        a.w = packed + s.phase_woff[ph] + int64_t{cib} * g.cout * ntaps * 8;
+        a.out = out_base + (int64_t{n} * g.cin + cib * 8) * out_cstride +
+                (direct ? 0 : ph * plane) + b.out_off;
         a.mr = std::min(8, g.cin - cib * 8);
         ck::ForwardBlock(a);
       }
     }
   }
-  // Scatter the phases back to the unpadded input gradient, row by row and phase by
-  // phase (a strided walk instead of a division per element).
-  const int h = g.h, wi = g.w, p = g.pad;
+  if (direct) return;
+  // Interleave the phases back into dx, row by row; phases without taps get zero.
+  const int h = g.h, wi = g.w;
+  const float* dp = s.dp.data();
 #pragma omp parallel for schedule(static)
   for (int64_t idx = 0; idx < int64_t{batch} * g.cin; ++idx) {
-    const float* src = dp + idx * cstride;
+    const float* src = dp + idx * nph * plane;
     float* dst = dx + idx * h * wi;
     for (int y = 0; y < h; ++y) {
-      const int yy = y + p, py = yy % st;
+      const int py = y % st, u = y / st;
       float* drow = dst + int64_t{y} * wi;
-      for (int px = 0; px < st; ++px) {
-        const int x0 = ((px - p) % st + st) % st;
-        if (py >= np || px >= np) {  // positions no tap reads: zero gradient
+      for (int px = 0; px < st && px < wi; ++px) {
+        const int ph = py * nph1 + px;
+        if (s.phase_blocks[ph].empty()) {
           if (!accumulate)
-            for (int x = x0; x < wi; x += st) drow[x] = 0.0f;
+            for (int x = px; x < wi; x += st) drow[x] = 0.0f;
           continue;
         }
-        const float* srow =
-            src + (py * np + px) * l.plane + int64_t{yy / st} * l.qw + (x0 + p) / st;
-        if (st == 1) {
+        const float* srow = src + ph * plane + int64_t{u} * vmax;
+        if (st == 2 && px == 0 && wi > 1 && !s.phase_blocks[ph + 1].empty()) {
+          // Both column phases at once: an interleave the compiler vectorises.
+          const float* srow1 = srow + plane;
           if (accumulate) {
-            for (int x = 0; x < wi; ++x) drow[x] += srow[x];
+            for (int v = 0; v < wi / 2; ++v) {
+              drow[2 * v] += srow[v];
+              drow[2 * v + 1] += srow1[v];
+            }
+            if (wi % 2) drow[wi - 1] += srow[wi / 2];
           } else {
-            for (int x = 0; x < wi; ++x) drow[x] = srow[x];
+            for (int v = 0; v < wi / 2; ++v) {
+              drow[2 * v] = srow[v];
+              drow[2 * v + 1] = srow1[v];
+            }
+            if (wi % 2) drow[wi - 1] = srow[wi / 2];
           }
-        } else if (accumulate) {
-          for (int x = x0, k = 0; x < wi; x += st, ++k) drow[x] += srow[k];
+          break;
+        }
+        if (accumulate) {
+          for (int x = px, v = 0; x < wi; x += st, ++v) drow[x] += srow[v];
         } else {
-          for (int x = x0, k = 0; x < wi; x += st, ++k) drow[x] = srow[k];
+          for (int x = px, v = 0; x < wi; x += st, ++v) drow[x] = srow[v];
         }
       }
     }

@@ -5,9 +5,10 @@
 // Method. The input is zero padded and split into its stride phases once per call
 // (Q[ci][py][px][u][v] = Xpad[ci][u*s+py][v*s+px]), so every kernel tap (ky, kx) of
 // every output row is a contiguous run of Q and the kernel needs no im2col matrix.
-// The input gradient of a strided convolution is computed phase by phase (each phase
-// of the padded input gradient is a stride-1 correlation of the padded output gradient
-// with the taps of that phase), then scattered back. The weight gradient is a set of
+// The input gradient is computed phase by phase for exactly the input's pixels: phase
+// (py, px) of the input (pixels (s*u + py, s*v + px)) is a stride-1 correlation of the
+// output gradient with the taps of that phase; stride 1 writes (or adds into) dx
+// directly, larger strides interleave the phases back. The weight gradient is a set of
 // dot products over pixels, summed over a fixed split of the batch into groups whose
 // partial sums are added in group order: results do not depend on the thread count.
 //
@@ -50,6 +51,10 @@ struct Scratch {
   Tensor q, d, dp, packed, partial;
   std::vector<Block> blocks;
   std::vector<int> taps;
+  // Input gradient: per stride phase, where its taps and weights start, its blocks.
+  std::vector<int> phase_taps;
+  std::vector<int64_t> phase_woff;
+  std::vector<std::vector<Block>> phase_blocks;
 };
 
 // Weights packed for the forward kernel, for callers that reuse them (inference).

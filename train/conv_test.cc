@@ -99,9 +99,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(Case{1, 3, 3, 2, 1, 9, 11, 2},  // first conv, odd size
                                          Case{3, 9, 3, 1, 1, 7, 37, 2},  // wide rows, 2 cout blocks
                                          Case{10, 4, 3, 2, 1, 13, 40, 1},
-                                         Case{5, 6, 1, 2, 0, 9, 9, 3},    // 1x1 shortcut
-                                         Case{4, 6, 4, 1, 0, 8, 8, 2},    // final 4x4 valid
-                                         Case{9, 17, 3, 1, 1, 5, 5, 9}),  // > 8 groups
+                                         Case{5, 6, 1, 2, 0, 9, 9, 3},     // 1x1 shortcut
+                                         Case{4, 6, 4, 1, 0, 8, 8, 2},     // final 4x4 valid
+                                         Case{9, 17, 3, 1, 1, 5, 5, 9},    // > 8 groups
+                                         Case{3, 5, 3, 2, 1, 16, 16, 2},   // even size, stride 2
+                                         Case{2, 3, 3, 2, 1, 31, 18, 1},   // odd rows, 2 vectors
+                                         Case{4, 9, 1, 2, 0, 16, 17, 2},   // 1x1, even / odd
+                                         Case{3, 4, 3, 1, 1, 8, 8, 2},     // one row per vector
+                                         Case{2, 3, 5, 3, 2, 11, 14, 1}),  // stride 3, 5x5
                        ::testing::Bool()));
 
 // A kernel with a hand-computed result: 1 channel, 3x3 input of ones, 3x3 kernel of ones,

@@ -5,8 +5,11 @@
 // scripts/bench-nn runs this beside PyTorch and prints the ratios.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+
 #include "sim/common/random.h"
 #include "train/adadelta.h"
+#include "train/conv.h"
 #include "train/conv_kernels.h"
 #include "train/inference.h"
 #include "train/loss.h"
@@ -43,6 +46,45 @@ Tensor RandomInput(int n, int size, uint64_t seed) {
   Tensor t(n, 1, size, size);
   for (int64_t i = 0; i < t.size(); ++i) t[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
   return t;
+}
+
+// The reference network's convolutions (one branch + trunk + head): cin, cout, k, stride,
+// pad, input size. Per-layer cases show where a training step's time goes.
+constexpr int kLayers[][6] = {
+    {1, 16, 3, 2, 1, 244},   {16, 16, 3, 1, 1, 122},  {1, 16, 1, 2, 0, 244},
+    {16, 32, 3, 2, 1, 122},  {32, 32, 3, 1, 1, 61},   {16, 32, 1, 2, 0, 122},
+    {32, 64, 3, 2, 1, 61},   {64, 64, 3, 1, 1, 31},   {32, 64, 1, 2, 0, 61},
+    {128, 128, 3, 2, 1, 31}, {128, 128, 3, 1, 1, 16}, {128, 128, 1, 2, 0, 31},
+    {128, 128, 3, 2, 1, 16}, {128, 128, 3, 1, 1, 8},  {128, 128, 1, 2, 0, 16},
+    {128, 6, 4, 1, 0, 8}};
+
+// range(0): layer, range(1): 0 forward, 1 input gradient, 2 weight gradient; range(2): batch.
+void BM_ConvLayer(benchmark::State& state) {
+  const int* l = kLayers[state.range(0)];
+  const conv::ConvGeom g{l[0], l[1], l[2], l[3], l[4], l[5], l[5]};
+  const int pass = static_cast<int>(state.range(1)), batch = static_cast<int>(state.range(2));
+  sim::common::Rng rng(5);
+  Tensor x(batch, g.cin, g.h, g.w), w(g.cout, g.cin, g.k, g.k), y(batch, g.cout, g.ho(), g.wo());
+  for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
+  for (int64_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(rng.Uniform());
+  for (int64_t i = 0; i < y.size(); ++i) y[i] = static_cast<float>(rng.Uniform());
+  Tensor dw(w.shape());
+  conv::Scratch s;
+  auto run = [&] {
+    if (pass == 0) conv::Forward(g, batch, x.data(), w.data(), {}, y.data(), s);
+    if (pass == 1) conv::BackwardData(g, batch, y.data(), w.data(), x.data(), false, s);
+    if (pass == 2) conv::BackwardWeights(g, batch, x.data(), y.data(), dw.data(), nullptr, s);
+  };
+  run();
+  for (auto _ : state) run();
+  char label[64];
+  std::snprintf(label, sizeof(label), "%d->%d k%d s%d %d %s", g.cin, g.cout, g.k, g.stride, g.h,
+                pass == 0   ? "fwd"
+                : pass == 1 ? "bwd-data"
+                            : "bwd-w");
+  state.SetLabel(label);
+  state.counters["GFLOPs"] = benchmark::Counter(2.0 * g.Macs() * batch * 1e-9,
+                                                benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_TrainStep(benchmark::State& state) {
@@ -89,6 +131,10 @@ void BM_Inference(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+BENCHMARK(BM_ConvLayer)
+    ->ArgNames({"layer", "pass", "batch"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0, 1, 2}, {60}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)
     ->ArgName("branches")
     ->Arg(1)
