@@ -391,8 +391,32 @@ void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* 
   s.partial.SetZero();
   float* part = s.partial.data();
   const int ncob = (g.cout + 7) / 8, npb = (K + 2) / 3;
-  constexpr int kBand = 32;
   const int64_t oplane = int64_t{ho} * wo;
+  // The output gradient widened to Q's row length, zero in the extra columns: then a
+  // band of rows is one contiguous run in both (the products of the wrapped columns
+  // are zero), and the kernel's dot products run without a per-row loop or mask. Not
+  // worth its copy when there are few (ci, tap) pairs (the first layer).
+  const int qw = l.qw;
+  const bool widen = K >= 32;
+  const int rlen = widen ? qw : wo;  // row stride of the gradient the kernel reads
+  const int64_t eplane = int64_t{ho} * rlen;
+  const float* de = dy;
+  if (widen) {
+    s.dext.Resize({batch, g.cout, ho, qw});
+    float* e = s.dext.data();
+#pragma omp parallel for schedule(static)
+    for (int64_t idx = 0; idx < int64_t{batch} * g.cout; ++idx)
+      for (int y = 0; y < ho; ++y) {
+        float* row = e + idx * eplane + int64_t{y} * qw;
+        std::copy_n(dy + idx * oplane + int64_t{y} * wo, wo, row);
+        std::fill(row + wo, row + qw, 0.0f);
+      }
+    de = e;
+  }
+  // Bands of about 1024 floats keep the 8 channels' rows in L1 across the (ci, tap)
+  // pairs; planes that fit in one band are summed over all the group's samples per call.
+  const int band_rows = std::max(1, 1024 / qw);
+  const bool by_sample = widen && ho <= band_rows;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int item = 0; item < groups * ncob; ++item) {
     const int gi = item / ncob, cob = item % ncob, co0 = cob * 8;
@@ -400,21 +424,32 @@ void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* 
     const int n0 = batch * gi / groups, n1 = batch * (gi + 1) / groups;
     ck::WeightsArgs a;
     a.mr = mr;
-    a.wo = wo;
-    a.dy_rstride = wo;
-    a.src_rstride = l.qw;
     a.out_ld = K;
-    for (int n = n0; n < n1; ++n) {
-      for (int y0 = 0; y0 < ho; y0 += kBand) {
-        a.rows = std::min(kBand, ho - y0);
+    for (int n = n0; n < (by_sample ? n0 + 1 : n1); ++n) {
+      for (int y0 = 0; y0 < ho; y0 += band_rows) {
+        const int rows = std::min(band_rows, ho - y0);
+        if (by_sample) {  // "rows" are the samples, each one contiguous plane
+          a.rows = n1 - n0;
+          a.wo = static_cast<int>(eplane);
+          a.dy_rstride = int64_t{g.cout} * eplane;
+          a.src_rstride = l.sstride;
+        } else if (widen) {
+          a.rows = 1;
+          a.wo = rows * qw;
+        } else {
+          a.rows = rows;
+          a.wo = wo;
+          a.dy_rstride = wo;
+          a.src_rstride = qw;
+        }
         for (int m = 0; m < mr; ++m)
-          a.dy[m] = dy + (int64_t{n} * g.cout + co0 + m) * oplane + int64_t{y0} * wo;
+          a.dy[m] = de + (int64_t{n} * g.cout + co0 + m) * eplane + int64_t{y0} * rlen;
         for (int pb = 0; pb < npb; ++pb) {
           const int p0 = pb * 3;
           a.nt = std::min(3, K - p0);
           for (int t = 0; t < a.nt; ++t) {
             const int pair = p0 + t, ci = pair / taps, tap = pair % taps;
-            a.src[t] = q + n * l.sstride + ci * l.cstride + s.taps[tap] + int64_t{y0} * l.qw;
+            a.src[t] = q + n * l.sstride + ci * l.cstride + s.taps[tap] + int64_t{y0} * qw;
           }
           a.out = part + (int64_t{gi} * g.cout + co0) * K + p0;
           ck::WeightsBlock(a);
