@@ -26,9 +26,14 @@ class Adadelta {
   Adadelta(std::vector<Parameter*> params, AdadeltaOptions options = {});
   void Step();
   void ZeroGrad();
-  // The optimizer state, per parameter: square_avg (v) and acc_delta (u).
+  // The optimizer state, per parameter: square_avg (v) and acc_delta (u); mutable for
+  // restoring a checkpoint.
+  int size() const { return static_cast<int>(params_.size()); }
   const Tensor& square_avg(int i) const { return v_[i]; }
   const Tensor& acc_delta(int i) const { return u_[i]; }
+  Tensor& square_avg(int i) { return v_[i]; }
+  Tensor& acc_delta(int i) { return u_[i]; }
+  const Parameter& parameter(int i) const { return *params_[i]; }
 
  private:
   std::vector<Parameter*> params_;

@@ -45,6 +45,7 @@ struct Reader {
 
 struct Parsed {
   std::string description;
+  ModelKind model = ModelKind::kUnknown;
   std::vector<std::pair<std::string, Tensor>> tensors;
 };
 
@@ -56,13 +57,22 @@ Parsed Parse(const std::string& path) {
   if (std::memcmp(magic, "NVWT", 4) != 0)
     throw FileError(path, "header", "not a navfeat weights file (magic NVWT expected)");
   const uint32_t version = r.U32("header");
-  if (version != kWeightsVersion) {
+  if (version < 1 || version > kWeightsVersion) {
     throw FileError(path, "header",
-                    "version " + std::to_string(version) + ", this build reads " +
+                    "version " + std::to_string(version) + ", this build reads 1 to " +
                         std::to_string(kWeightsVersion));
   }
   Parsed p;
   p.description = r.Str("architecture");
+  if (version >= 2) {
+    const std::string kind = r.Str("model kind");
+    const std::optional<ModelKind> k = ParseModelKind(kind);
+    if (!k) {
+      throw FileError(path, "model kind",
+                      "\"" + kind + "\", expected laser, map, combined or unknown");
+    }
+    p.model = *k;
+  }
   const uint32_t count = r.U32("tensor count");
   for (uint32_t i = 0; i < count; ++i) {
     const std::string where = "tensor " + std::to_string(i);
@@ -90,12 +100,45 @@ Parsed Parse(const std::string& path) {
 
 }  // namespace
 
-void SaveWeights(const std::string& path, Network& net) {
+const char* ModelKindName(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::kLaser:
+      return "laser";
+    case ModelKind::kMap:
+      return "map";
+    case ModelKind::kCombined:
+      return "combined";
+    case ModelKind::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
+std::optional<ModelKind> ParseModelKind(const std::string& text) {
+  for (ModelKind k :
+       {ModelKind::kUnknown, ModelKind::kLaser, ModelKind::kMap, ModelKind::kCombined})
+    if (text == ModelKindName(k)) return k;
+  return std::nullopt;
+}
+
+int BranchesOf(ModelKind kind) {
+  return kind == ModelKind::kCombined ? 2 : (kind == ModelKind::kUnknown ? 0 : 1);
+}
+
+void SaveWeights(const std::string& path, Network& net, ModelKind model) {
+  if (model != ModelKind::kUnknown && BranchesOf(model) != net.config().branches) {
+    throw Error("SaveWeights: a " + std::string(ModelKindName(model)) + " model needs " +
+                std::to_string(BranchesOf(model)) + " branches, the network has " +
+                std::to_string(net.config().branches));
+  }
   std::string s = "NVWT";
   PutU32(s, kWeightsVersion);
   const std::string desc = net.config().Describe();
   PutU32(s, static_cast<uint32_t>(desc.size()));
   s += desc;
+  const std::string kind = ModelKindName(model);
+  PutU32(s, static_cast<uint32_t>(kind.size()));
+  s += kind;
   const auto state = net.StateTensors();
   PutU32(s, static_cast<uint32_t>(state.size()));
   for (const auto& [name, t] : state) {
@@ -144,6 +187,8 @@ NetworkConfig ReadWeightsConfig(const std::string& path) {
     throw FileError(path, "architecture", e.what());
   }
 }
+
+ModelKind ReadWeightsModel(const std::string& path) { return Parse(path).model; }
 
 NetworkConfig ParseDescription(const std::string& text) {
   NetworkConfig c;

@@ -1,22 +1,35 @@
 // The network weights file (".nvw"): everything little-endian,
-//   "NVWT", u32 version (1),
+//   "NVWT", u32 version (2),
 //   u32 length + architecture description (NetworkConfig::Describe()),
+//   u32 length + model kind ("laser", "map", "combined" or "unknown"; version >= 2 only),
 //   u32 tensor count, per tensor: u32 length + name, 4 x i32 NCHW shape, float32 data,
 //   u32 CRC-32 (zlib's) of every byte before it.
 // Tensors are the network's StateTensors(): parameters and batch-norm running statistics
 // under torch's state_dict names. Written atomically (temporary file + rename).
+// Version 1 files (no model kind) still load; their kind reads as kUnknown.
+// Model kinds and their inputs: laser = one branch on the laser image, map = one branch on
+// the GMap image, combined = branch 0 on the laser image and branch 1 on the GMap image.
 #ifndef NAVFEAT_TRAIN_WEIGHTS_FILE_H_
 #define NAVFEAT_TRAIN_WEIGHTS_FILE_H_
 
+#include <optional>
 #include <string>
 
 #include "train/network.h"
 
 namespace navfeat::train {
 
-inline constexpr uint32_t kWeightsVersion = 1;
+inline constexpr uint32_t kWeightsVersion = 2;
 
-void SaveWeights(const std::string& path, Network& net);
+enum class ModelKind { kUnknown, kLaser, kMap, kCombined };
+// "laser", "map", "combined", "unknown".
+const char* ModelKindName(ModelKind kind);
+// The inverse of ModelKindName; nullopt for any other text.
+std::optional<ModelKind> ParseModelKind(const std::string& text);
+// Branches of the network of a kind (2 for combined, 1 for laser / map, 0 for unknown).
+int BranchesOf(ModelKind kind);
+
+void SaveWeights(const std::string& path, Network& net, ModelKind model = ModelKind::kUnknown);
 
 // Loads into `net`. Errors name the file and what differs: truncated (where), wrong
 // magic / version / checksum, another architecture (both descriptions), or a tensor
@@ -25,6 +38,8 @@ void LoadWeights(const std::string& path, Network& net);
 
 // The architecture stored in a weights file, to build the network that loads it.
 NetworkConfig ReadWeightsConfig(const std::string& path);
+// The model kind stored in a weights file (kUnknown for version 1 files).
+ModelKind ReadWeightsModel(const std::string& path);
 
 // Inverse of NetworkConfig::Describe(); throws an Error naming `text` when malformed.
 NetworkConfig ParseDescription(const std::string& text);

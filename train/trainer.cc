@@ -1,0 +1,387 @@
+#include "train/trainer.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "dataset/loader.h"
+#include "sim/common/atomic_file.h"
+#include "sim/common/error.h"
+#include "sim/common/random.h"
+#include "train/checkpoint.h"
+
+namespace navfeat::train {
+namespace {
+
+namespace fs = std::filesystem;
+using dataset::Batch;
+using dataset::BatchLoader;
+using dataset::Dataset;
+using dataset::LoaderOptions;
+using sim::common::Error;
+using sim::common::FileError;
+
+// The loader's seed is drawn from a stream of its own (Network::Init uses streams 0, 1, ...).
+constexpr uint64_t kLoaderStream = 0x4c4f41444552ull;
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+std::string F(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// One dataset's frames with their loader.
+struct Source {
+  std::string dir;
+  std::unique_ptr<Dataset> data;
+  std::vector<size_t> frames;
+  std::unique_ptr<BatchLoader> loader;
+};
+
+std::unique_ptr<Dataset> OpenDataset(const std::string& dir, const std::string& option) {
+  if (!fs::is_directory(dir))
+    throw FileError(dir, "",
+                    option + ": no such dataset folder (expected a folder with " +
+                        dataset::kManifestName + ")");
+  return std::make_unique<Dataset>(dir);
+}
+
+// The model reads channels a dataset may lack (an empty scan or GMap): check one frame.
+void CheckChannels(const Source& s, ModelKind kind) {
+  if (s.frames.empty()) return;
+  const size_t i = s.frames.front();
+  const dataset::Frame f = s.data->Read(i);
+  const auto [shard, k] = s.data->Locate(i);
+  const std::string where = "frame " + std::to_string(k);
+  const bool laser = kind != ModelKind::kMap, gmap = kind != ModelKind::kLaser;
+  if (laser && f.scan.ranges_m.empty()) {
+    throw FileError(s.data->shard(shard).path(), where,
+                    std::string("no laser scan, which the ") + ModelKindName(kind) +
+                        " model needs (expected a dataset with laser scans)");
+  }
+  if (gmap && f.gmap.cells.empty()) {
+    throw FileError(s.data->shard(shard).path(), where,
+                    std::string("no GMap local map, which the ") + ModelKindName(kind) +
+                        " model needs (expected a dataset with GMap local maps)");
+  }
+}
+
+// Loader batch -> network inputs (branch order of the model kind) and loss targets.
+void ToTensors(const Batch& b, ModelKind kind, int grid, std::vector<Tensor>& inputs,
+               DetectionTargets& tg) {
+  const int n = b.size, s = b.size_px;
+  std::vector<const std::vector<float>*> src;
+  if (kind != ModelKind::kMap) src.push_back(&b.laser);
+  if (kind != ModelKind::kLaser) src.push_back(&b.gmap);
+  inputs.resize(src.size());
+  for (size_t k = 0; k < src.size(); ++k) {
+    inputs[k].Resize({n, 1, s, s});
+    std::copy(src[k]->begin(), src[k]->end(), inputs[k].data());
+  }
+  tg.conf.Resize({n, 1, grid, grid});
+  tg.xy.Resize({n, 2, grid, grid});
+  tg.cls.Resize({n, 1, grid, grid});
+  for (int i = 0; i < n; ++i) {
+    for (int r = 0; r < grid; ++r) {
+      for (int c = 0; c < grid; ++c) {
+        const float* t = b.targets.data() + ((static_cast<size_t>(i) * grid + r) * grid + c) * 6;
+        tg.conf.at(i, 0, r, c) = t[0];
+        tg.xy.at(i, 0, r, c) = t[1];
+        tg.xy.at(i, 1, r, c) = t[2];
+        int cls = 0;
+        for (int k = 1; k < 3; ++k)
+          if (t[3 + k] > t[3 + cls]) cls = k;
+        tg.cls.at(i, 0, r, c) = static_cast<float>(cls);
+      }
+    }
+  }
+}
+
+LossValues Values(const Tape& t, const LossTerms& l) {
+  return {t.value(l.total)[0], t.value(l.ce)[0], t.value(l.xy)[0], t.value(l.conf)[0]};
+}
+bool Finite(const LossValues& v) {
+  return std::isfinite(v.total) && std::isfinite(v.ce) && std::isfinite(v.xy) &&
+         std::isfinite(v.conf);
+}
+void AddScaled(LossValues& acc, const LossValues& v, double w) {
+  acc.total += w * v.total;
+  acc.ce += w * v.ce;
+  acc.xy += w * v.xy;
+  acc.conf += w * v.conf;
+}
+LossValues Divided(LossValues v, double n) {
+  AddScaled(v, v, 1.0 / n - 1.0);
+  return v;
+}
+std::string FormatLoss(const LossValues& v) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "total %.4f (ce %.4f, xy %.4f, conf %.4f)", v.total, v.ce, v.xy,
+                v.conf);
+  return buf;
+}
+
+// "frames 3, 17 of DATA (shard x.nvfd #3, ...)": the frames of a failing batch.
+std::string FramesText(const Batch& b, const Dataset& d) {
+  std::string s = "frames";
+  for (size_t k = 0; k < b.frames.size(); ++k) {
+    if (k == 12) {
+      s += " ... (" + std::to_string(b.frames.size()) + " in all)";
+      break;
+    }
+    const auto [shard, f] = d.Locate(b.frames[k]);
+    s += (k ? ", " : " ") + std::to_string(b.frames[k]) + " (" +
+         fs::path(d.shard(shard).path()).filename().string() + " #" + std::to_string(f) + ")";
+  }
+  return s + " of " + d.dir();
+}
+
+void CopyState(Network& from, Network& to) {
+  const auto a = from.StateTensors(), b = to.StateTensors();
+  for (size_t i = 0; i < a.size(); ++i) *b[i].second = *a[i].second;
+}
+
+}  // namespace
+
+std::string BestPath(const std::string& out) { return (fs::path(out) / "best.nvw").string(); }
+std::string CheckpointPath(const std::string& out) {
+  return (fs::path(out) / "checkpoint.nvck").string();
+}
+std::string LogPath(const std::string& out) { return (fs::path(out) / "log.csv").string(); }
+std::string CurvesPath(const std::string& out) { return (fs::path(out) / "curves.png").string(); }
+
+NetworkConfig ConfigFor(const TrainOptions& o) {
+  const int branches = BranchesOf(o.model);
+  NetworkConfig c = o.tiny ? NetworkConfig::Tiny(branches) : NetworkConfig::Reference(branches);
+  if (o.widths) {
+    const auto& w = *o.widths;
+    c.branch_widths = {w[0], w[1], w[2]};
+    c.trunk_widths = {w[3], w[4]};
+  }
+  return c;
+}
+
+void ValidateOptions(const TrainOptions& o) {
+  if (o.model == ModelKind::kUnknown) throw Error("--model: expected laser, map or combined");
+  const LossWeights& a = o.alpha;
+  const double sum = double{a.ce} + a.xy + a.conf;
+  if (a.ce < 0 || a.xy < 0 || a.conf < 0 || std::abs(sum - 1.0) > 1e-5) {
+    throw Error("--alpha: " + F(a.ce) + "," + F(a.xy) + "," + F(a.conf) +
+                ": expected three non-negative weights (ce, xy, conf) summing to 1 (sum " + F(sum) +
+                ")");
+  }
+  if (o.epochs < 1) throw Error("--epochs: expected >= 1, got " + std::to_string(o.epochs));
+  if (o.batch < 1) throw Error("--batch: expected >= 1, got " + std::to_string(o.batch));
+  if (o.threads < 1 || o.loader_threads < 1) throw Error("--threads: expected >= 1");
+  if (o.max_steps < 0) throw Error("--max-steps: expected >= 0 (0: whole epochs)");
+  if (o.widths)
+    for (int w : *o.widths)
+      if (w < 1 || w > 4096) throw Error("--widths: expected five widths in 1..4096");
+  if (!(o.adadelta.lr > 0) || !std::isfinite(o.adadelta.lr) || !(o.adadelta.weight_decay >= 0) ||
+      !std::isfinite(o.adadelta.weight_decay))
+    throw Error("--lr must be > 0 and --weight-decay >= 0");
+  if (o.data.empty() || o.out.empty()) throw Error("--data and --out are required");
+}
+
+TrainResult Train(const TrainOptions& o) {
+  ValidateOptions(o);
+  omp_set_num_threads(o.threads);
+  const NetworkConfig config = ConfigFor(o);
+  const int grid = config.grid();
+
+  LoaderOptions lo;
+  lo.batch_size = o.batch;
+  lo.threads = o.loader_threads;
+  lo.seed = sim::common::Rng::ForStream(o.seed, kLoaderStream).NextU64();
+  lo.input.crop_m = kCropM;
+  lo.input.size_px = config.input_size;
+  lo.grid.cells = grid;
+  lo.grid.crop_m = kCropM;
+  LoaderOptions vo = lo;
+  vo.augment = false;
+  vo.shuffle = false;
+
+  Source train{o.data, OpenDataset(o.data, "--data"), {}, nullptr};
+  train.frames = dataset::FramesOfSplit(*train.data, dataset::Split::kTrain);
+  if (train.frames.empty())
+    throw FileError(o.data, "split train", "no training frames (expected frames of split train)");
+  std::vector<Source> vals;
+  vals.push_back(
+      {o.data, nullptr, dataset::FramesOfSplit(*train.data, dataset::Split::kVal), nullptr});
+  if (!o.val_data.empty()) {
+    Source v{o.val_data, OpenDataset(o.val_data, "--val-data"), {}, nullptr};
+    v.frames = dataset::FramesOfSplit(*v.data, std::nullopt);
+    vals.push_back(std::move(v));
+  }
+  size_t val_frames = 0;
+  for (Source& v : vals) {
+    const Dataset& d = v.data ? *v.data : *train.data;
+    v.loader = std::make_unique<BatchLoader>(d, v.frames, vo);
+    val_frames += v.frames.size();
+  }
+  if (val_frames == 0) {
+    throw FileError(o.data, "split val",
+                    "no validation frames: the dataset has none in split val" +
+                        std::string(o.val_data.empty() ? " and no --val-data was given"
+                                                       : " and --val-data has no frames"));
+  }
+  CheckChannels(train, o.model);
+  for (Source& v : vals) {
+    if (v.data) CheckChannels(v, o.model);
+  }
+  vals[0].data.reset();  // the train dataset's val split reads through train.data
+  train.loader = std::make_unique<BatchLoader>(*train.data, train.frames, lo);
+
+  const Setup setup = {
+      {"format", "navfeat-train 1"},
+      {"model", ModelKindName(o.model)},
+      {"architecture", config.Describe()},
+      {"data", fs::weakly_canonical(fs::absolute(o.data)).string()},
+      {"train_frames", std::to_string(train.frames.size())},
+      {"val_data",
+       o.val_data.empty() ? "" : fs::weakly_canonical(fs::absolute(o.val_data)).string()},
+      {"val_frames", std::to_string(val_frames)},
+      {"batch", std::to_string(o.batch)},
+      {"seed", std::to_string(o.seed)},
+      {"alpha", F(o.alpha.ce) + "," + F(o.alpha.xy) + "," + F(o.alpha.conf)},
+      {"adadelta", "lr=" + F(o.adadelta.lr) + " rho=" + F(o.adadelta.rho) +
+                       " eps=" + F(o.adadelta.eps) + " weight_decay=" + F(o.adadelta.weight_decay)},
+      {"max_steps", std::to_string(o.max_steps)},
+  };
+
+  Network net(config), best(config);
+  net.Init(o.seed);
+  Adadelta opt(net.Parameters(), o.adadelta);
+  CheckpointInfo info;
+  info.setup = setup;
+  const std::string ckpt = CheckpointPath(o.out);
+  if (o.resume) {
+    if (!fs::exists(ckpt))
+      throw FileError(ckpt, "", "--resume: no checkpoint to resume (train without --resume first)");
+    info = LoadCheckpoint(ckpt, setup, net, opt, best);
+  } else if (fs::exists(ckpt)) {
+    throw FileError(ckpt, "",
+                    "a checkpoint exists: pass --resume to continue it, or choose another --out");
+  }
+  fs::create_directories(o.out);
+
+  TrainResult result;
+  const int64_t per_epoch = static_cast<int64_t>(train.loader->batches_per_epoch());
+  ProgressLine progress(o.progress, o.epochs,
+                        o.max_steps > 0 ? std::min(o.max_steps, per_epoch) : per_epoch);
+  Tape tape;
+  std::vector<Tensor> inputs;
+  DetectionTargets tg;
+  for (int epoch = info.epochs_done + 1; epoch <= o.epochs; ++epoch) {
+    const auto t0 = Clock::now();
+    EpochRecord rec;
+    rec.epoch = epoch;
+    rec.steps = info.log.empty() ? 0 : info.log.back().steps;
+    int64_t samples = 0;
+    train.loader->StartEpoch(epoch);
+    progress.StartEpoch();
+    for (int b = 1; o.max_steps == 0 || b <= o.max_steps; ++b) {
+      std::optional<Batch> batch = train.loader->Next();
+      if (!batch) break;
+      ToTensors(*batch, o.model, grid, inputs, tg);
+      if (o.on_batch) o.on_batch(epoch, b, inputs);
+      tape.Clear();
+      std::vector<Var> in;
+      for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
+      const LossTerms l = DetectionLoss(tape, net.Forward(tape, in, true), tg, o.alpha);
+      const LossValues v = Values(tape, l);
+      auto fail = [&](const std::string& what) {
+        progress.Break();
+        return Error("training stopped at epoch " + std::to_string(epoch) + ", batch " +
+                     std::to_string(b) + " (" + FramesText(*batch, *train.data) + "): " + what +
+                     "; " +
+                     (info.epochs_done > 0 ? "the last good checkpoint " + ckpt + " (epoch " +
+                                                 std::to_string(info.epochs_done) + ") is kept"
+                                           : "no checkpoint yet (first epoch)"));
+      };
+      if (!Finite(v)) throw fail("non-finite loss " + FormatLoss(v));
+      opt.ZeroGrad();
+      tape.Backward(l.total);
+      opt.Step();
+      if (o.after_step) o.after_step(epoch, b, net);
+      for (const auto& [name, t] : net.StateTensors())
+        if (!t->flat().allFinite()) throw fail("non-finite weights in " + name);
+      AddScaled(rec.train, v, batch->size);
+      samples += batch->size;
+      ++rec.steps;
+      progress.Batch(epoch, b, Divided(rec.train, samples), batch->size);
+    }
+    const auto t1 = Clock::now();
+    rec.train = Divided(rec.train, samples);
+    rec.samples_per_s = samples / std::max(Seconds(t0, t1), 1e-9);
+
+    // Validation: eval mode (running statistics), no augmentation, every loss term.
+    for (Source& v : vals) {
+      if (v.frames.empty()) continue;
+      v.loader->StartEpoch(0);
+      const Dataset& d = v.data ? *v.data : *train.data;
+      while (std::optional<Batch> batch = v.loader->Next()) {
+        ToTensors(*batch, o.model, grid, inputs, tg);
+        tape.Clear();
+        std::vector<Var> in;
+        for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
+        const LossValues lv =
+            Values(tape, DetectionLoss(tape, net.Forward(tape, in, false), tg, o.alpha));
+        if (!Finite(lv)) {
+          progress.Break();
+          throw Error("validation after epoch " + std::to_string(epoch) + " (" +
+                      FramesText(*batch, d) + "): non-finite loss " + FormatLoss(lv));
+        }
+        AddScaled(rec.val, lv, batch->size);
+      }
+    }
+    rec.val = Divided(rec.val, static_cast<double>(val_frames));
+    rec.epoch_s = Seconds(t0, Clock::now());
+    rec.wall_s = (info.log.empty() ? 0.0 : info.log.back().wall_s) + rec.epoch_s;
+    info.log.push_back(rec);
+    info.epochs_done = epoch;
+    const bool improved = info.best_epoch == 0 || rec.val.total < info.best_val_total;
+    if (improved) {
+      info.best_epoch = epoch;
+      info.best_val_total = rec.val.total;
+      CopyState(net, best);
+    }
+    // best.nvw before the checkpoint: a crash in between repeats the epoch on resume and
+    // rewrites the same bytes.
+    if (improved) SaveWeights(BestPath(o.out), best, o.model);
+    if (o.keep_epochs) {
+      char name[32];
+      std::snprintf(name, sizeof name, "epoch-%03d.nvw", epoch);
+      SaveWeights((fs::path(o.out) / name).string(), net, o.model);
+    }
+    SaveCheckpoint(ckpt, info, net, opt, best);
+    sim::common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
+    PlotCurves(CurvesPath(o.out), info.log,
+               std::string(ModelKindName(o.model)) + " model, " + config.Describe());
+    progress.EpochDone(rec, improved, Seconds(t1, Clock::now()));
+    ++result.epochs_run;
+  }
+  if (result.epochs_run == 0) {
+    // Nothing left to train: make sure the outputs exist and match the checkpoint.
+    if (info.best_epoch > 0) SaveWeights(BestPath(o.out), best, o.model);
+    sim::common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
+    PlotCurves(CurvesPath(o.out), info.log,
+               std::string(ModelKindName(o.model)) + " model, " + config.Describe());
+  }
+  result.log = info.log;
+  result.best_epoch = info.best_epoch;
+  result.best_val_total = info.best_val_total;
+  return result;
+}
+
+}  // namespace navfeat::train

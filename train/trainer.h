@@ -1,0 +1,86 @@
+// The trainer (paper, "Implementation details"): Adadelta on the detection loss, random
+// initialisation from a seed, dataset augmentation for training (none for validation), a
+// validation pass after every epoch, and the weights of the epoch with the lowest total
+// validation loss kept as DIR/best.nvw.
+//
+// Inputs follow dataset/loader.h: laser and GMap images [N,1,S,S] (S = the architecture's
+// input size over an 8 x 8 m robot-centred crop), targets [N,G,G,6] split into the loss's
+// conf / xy / cls tensors (G = the architecture's grid). Model kinds: laser = one branch
+// on the laser image, map = one branch on the GMap image, combined = branch 0 laser,
+// branch 1 GMap (train/weights_file.h records the kind in best.nvw).
+//
+// Output folder DIR: best.nvw, checkpoint.nvck (train/checkpoint.h, every epoch), log.csv
+// and curves.png (train/curves.h). Determinism: the same options give the same best.nvw,
+// checkpoint weights and log losses whatever `threads` is, and a resumed training gives
+// the same bytes as an uninterrupted one (log.csv's timing columns aside).
+#ifndef NAVFEAT_TRAIN_TRAINER_H_
+#define NAVFEAT_TRAIN_TRAINER_H_
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "train/adadelta.h"
+#include "train/curves.h"
+#include "train/loss.h"
+#include "train/network.h"
+#include "train/weights_file.h"
+
+namespace navfeat::train {
+
+inline constexpr double kCropM = 8.0;  // the network's view, metres (paper: 8 x 8 m)
+
+struct TrainOptions {
+  ModelKind model = ModelKind::kCombined;
+  std::string data;      // dataset folder: split train for training, split val for validation
+  std::string val_data;  // optional: every frame is validation too
+  std::string out;       // output folder
+  int epochs = 30;
+  int batch = 60;
+  uint64_t seed = 1;
+  int threads = 2;         // OpenMP threads of the network (results do not depend on it)
+  int loader_threads = 1;  // background batch makers (ditto)
+  bool resume = false;
+  bool tiny = false;                         // NetworkConfig::Tiny instead of Reference
+  std::optional<std::array<int, 5>> widths;  // b0, b1, b2, t0, t1
+  LossWeights alpha;
+  int64_t max_steps = 0;  // training batches per epoch at most (0: all)
+  AdadeltaOptions adadelta;
+  bool keep_epochs = false;  // also write DIR/epoch-NNN.nvw after every epoch
+  bool progress = true;      // the progress line on stderr
+  // Test hooks: every training batch's inputs before the forward pass, and the network
+  // after every optimizer step.
+  std::function<void(int epoch, int batch, std::vector<Tensor>& inputs)> on_batch;
+  std::function<void(int epoch, int batch, Network& net)> after_step;
+};
+
+struct TrainResult {
+  std::vector<EpochRecord> log;
+  int best_epoch = 0;
+  double best_val_total = 0.0;
+  int epochs_run = 0;  // epochs trained by this call (0 when a resume found nothing to do)
+};
+
+// The architecture the options ask for (Reference or Tiny, widths, branches of the model).
+NetworkConfig ConfigFor(const TrainOptions& options);
+
+// Checks the options that need no data (alpha sums to 1, positive sizes, ...); throws an
+// Error naming the option.
+void ValidateOptions(const TrainOptions& options);
+
+// Trains (or resumes) as described above. Throws an Error naming the file and what was
+// expected for bad input, and naming the epoch, the batch and its frames when the loss or
+// the weights become NaN or infinite (the last good checkpoint is left in place).
+TrainResult Train(const TrainOptions& options);
+
+// Paths inside the output folder.
+std::string BestPath(const std::string& out);
+std::string CheckpointPath(const std::string& out);
+std::string LogPath(const std::string& out);
+std::string CurvesPath(const std::string& out);
+
+}  // namespace navfeat::train
+
+#endif  // NAVFEAT_TRAIN_TRAINER_H_
