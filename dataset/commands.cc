@@ -9,6 +9,7 @@
 #include "dataset/generate.h"
 #include "dataset/loader.h"
 #include "dataset/manifest.h"
+#include "dataset/presets.h"
 #include "dataset/shard.h"
 #include "dataset/show.h"
 #include "dataset/stats.h"
@@ -103,12 +104,22 @@ void RunSynth(const SynthArgs& a) {
 
 void RunGenerate(const GenerateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const GenerateSummary s = Generate(o, [&](size_t done, size_t total, size_t frames) {
+  double last_draw_s = -1.0;
+  const GenerateSummary s = Generate(o, [&](const GenerateProgress& p) {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = done > 0 ? el * (total - done) / done : 0.0;
-    std::fprintf(stderr, "\r[%-30s] %zu/%zu runs, %zu frames, %.1f frames/s, ETA %.0f s   ",
-                 std::string(30 * done / std::max<size_t>(total, 1), '#').c_str(), done, total,
-                 frames, frames / std::max(el, 1e-9), eta);
+    // Redraw at most twice a second, and always at the end.
+    if (el - last_draw_s < 0.5 && p.runs_done < p.runs_total) return;
+    last_draw_s = el;
+    const double done = p.work_total > 0 ? p.work_done / p.work_total : 1.0;
+    char eta[32] = "--";
+    if (done > 0 && done < 1) std::snprintf(eta, sizeof(eta), "%.0f s", el * (1 - done) / done);
+    if (done >= 1) std::snprintf(eta, sizeof(eta), "0 s");
+    std::fprintf(stderr,
+                 "\r[%-30s] %3.0f %%  %zu/%zu runs (%zu resumed), %zu frames recorded, "
+                 "%.1f frames/s, ETA %s   ",
+                 std::string(static_cast<size_t>(30 * done), '#').c_str(), 100 * done, p.runs_done,
+                 p.runs_total, p.runs_resumed, p.new_frames, p.new_frames / std::max(el, 1e-9),
+                 eta);
   });
   std::fprintf(stderr, "\n");
   std::cout << "wrote " << s.frames << " frames from " << s.runs << " runs (" << s.resumed
@@ -175,14 +186,36 @@ void RegisterCommands(CLI::App& app) {
   y->callback([synth] { RunSynth(*synth); });
 
   auto gen = std::make_shared<GenerateOptions>();
+  auto preset = std::make_shared<std::string>();
   CLI::App* g = group->add_subcommand(
       "generate",
       "Record a dataset: for every labels file and run, simulate the robot along a planned\n"
       "trajectory with that run's doors, run the SLAM online and record a frame at every SLAM\n"
       "map update and every --interval-s (scan, 16 x 16 m local map, poses, labels in the\n"
       "robot frame, split from the map's regions). One shard per run, runs in parallel\n"
-      "(OMP_NUM_THREADS); rerunning resumes, skipping complete shards, with the same bytes.");
-  g->add_option("--labels", gen->labels_dir, "folder of labels YAML files")->required();
+      "(OMP_NUM_THREADS): the same bytes whatever the thread count. Rerunning resumes,\n"
+      "skipping complete shards, with the same bytes (OUT/generation.json records the options;\n"
+      "other options are refused). Validation frames come from separate generated buildings:\n"
+      "--val-maps N (or --preset demo-val / paper-val) into their own OUT, for the trainer's\n"
+      "--val-data.");
+  g->footer(
+      "Presets (run from the repository root; explicit options win):\n"
+      "  demo       shipped maps (labels/, maps/), 1 run, 20 frames each\n"
+      "  demo-val   1 validation building 36x30 m, 1 run, 20 frames\n"
+      "  paper      shipped maps, " +
+      std::to_string(kPaperRuns) +
+      " full runs each: >= the paper's 33,316 train / 15,610 test labels\n"
+      "  paper-val  " +
+      std::to_string(kPaperValMaps) +
+      " validation buildings 50x40 m, 1 full run each: >= 6,663 val labels\n"
+      "e.g.  navfeat dataset generate --preset paper --out data\n"
+      "      navfeat dataset generate --preset paper-val --out data-val\n"
+      "      navfeat train ... --data data --val-data data-val");
+  g->add_option("--preset", *preset,
+                "demo | demo-val | paper | paper-val: the options below set for that dataset\n"
+                "(options given explicitly still win); see docs/dataset.md")
+      ->check(CLI::IsMember(PresetNames()));
+  g->add_option("--labels", gen->labels_dir, "folder of labels YAML files");
   g->add_option("--maps", gen->maps_dir, "folder of the maps (default: as the labels name them)");
   g->add_option("--out", gen->out_dir, "output dataset folder")->required();
   g->add_option("--seed", gen->seed, "random seed")->capture_default_str();
@@ -193,7 +226,38 @@ void RegisterCommands(CLI::App& app) {
       ->capture_default_str();
   g->add_option("--max-frames", gen->max_frames_per_run, "frames per run at most (0: no cap)")
       ->capture_default_str();
-  g->callback([gen] { RunGenerate(*gen); });
+  g->add_option("--val-maps", gen->val_maps,
+                "instead of --labels: generate this many validation buildings (split val)\n"
+                "into OUT/val-maps and record them")
+      ->capture_default_str();
+  g->add_option("--val-map-seed", gen->val_map_seed, "seed of the first validation building")
+      ->capture_default_str();
+  g->add_option("--val-map-size", gen->val_map_size, "validation building size WxH, metres")
+      ->capture_default_str();
+  g->callback([gen, preset, g] {
+    GenerateOptions o = *gen;
+    if (!preset->empty()) {
+      // The preset's values for every option not given on the command line.
+      const GenerateOptions p = PresetOptions(*preset, *gen);
+      auto given = [g](const char* name) { return g->get_option(name)->count() > 0; };
+      if (!given("--labels")) o.labels_dir = p.labels_dir;
+      if (!given("--runs")) o.runs_per_map = p.runs_per_map;
+      if (!given("--interval-s")) o.record_interval_s = p.record_interval_s;
+      if (!given("--trajectory")) o.trajectory = p.trajectory;
+      if (!given("--max-frames")) o.max_frames_per_run = p.max_frames_per_run;
+      if (!given("--val-maps")) o.val_maps = p.val_maps;
+      if (!given("--val-map-seed")) o.val_map_seed = p.val_map_seed;
+      if (!given("--val-map-size")) o.val_map_size = p.val_map_size;
+    }
+    if (o.val_maps > 0 && !o.labels_dir.empty()) {
+      throw sim::common::Error(
+          "dataset generate: --val-maps generates its own maps: give no --labels");
+    }
+    if (o.val_maps == 0 && o.labels_dir.empty()) {
+      throw sim::common::Error("dataset generate: give --labels DIR, --preset or --val-maps N");
+    }
+    RunGenerate(o);
+  });
 }
 
 }  // namespace navfeat::dataset

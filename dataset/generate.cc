@@ -4,10 +4,14 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "dataset/crc32.h"
 #include "dataset/manifest.h"
+#include "dataset/presets.h"
 #include "dataset/shard.h"
+#include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
 #include "sim/common/random.h"
 #include "sim/map/map_io.h"
@@ -20,9 +24,19 @@
 namespace navfeat::dataset {
 namespace fs = std::filesystem;
 
+std::string LabelsDir(const GenerateOptions& o) {
+  if (o.val_maps > 0) return (fs::path(o.out_dir) / "val-maps" / "labels").string();
+  return o.labels_dir;
+}
+
 std::vector<RunJob> ListJobs(const GenerateOptions& o) {
+  const std::string labels_dir = LabelsDir(o);
+  if (labels_dir.empty()) throw sim::common::Error("dataset generate: no labels folder given");
+  if (!fs::is_directory(labels_dir)) {
+    throw sim::common::FileError(labels_dir, "", "is not a folder of labels files");
+  }
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(o.labels_dir)) {
+  for (const auto& e : fs::directory_iterator(labels_dir)) {
     if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
@@ -46,7 +60,8 @@ std::vector<RunJob> ListJobs(const GenerateOptions& o) {
   return jobs;
 }
 
-std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o) {
+std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
+                               const std::function<void(double, size_t)>& on_frame) {
   const uint64_t seed = sim::common::Rng::ForStream(o.seed, job.run_id).NextU64();
   const sim::map::OccupancyGrid grid = sim::map::LoadMap(job.map_yaml);
   const sim::map::MapLabels map_labels = sim::map::LoadLabels(job.labels_path);
@@ -112,35 +127,134 @@ std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o) {
     }
     out.features = FeaturesAround(labels, f.true_pose, o.local_map_m, panel_deg);
     frames.push_back(std::move(out));
+    if (on_frame) {
+      double fraction =
+          simulator.path_length_m() > 0 ? simulator.distance_m() / simulator.path_length_m() : 0.0;
+      if (o.max_frames_per_run > 0) {
+        fraction = std::max(fraction, static_cast<double>(frames.size()) / o.max_frames_per_run);
+      }
+      on_frame(std::clamp(fraction, 0.0, 1.0), frames.size());
+    }
     if (o.max_frames_per_run > 0 && static_cast<int>(frames.size()) >= o.max_frames_per_run) break;
   } while (!simulator.done());
   return frames;
 }
 
-GenerateSummary Generate(
-    const GenerateOptions& o,
-    const std::function<void(size_t done, size_t total, size_t frames)>& progress) {
+namespace {
+
+// The options and inputs that decide the bytes: what a resumed generation must match.
+nlohmann::ordered_json GenerationRecord(const GenerateOptions& o, const std::vector<RunJob>& jobs) {
+  nlohmann::ordered_json j;
+  j["format"] = "navfeat-generation";
+  j["version"] = 1;
+  j["seed"] = o.seed;
+  j["runs_per_map"] = o.runs_per_map;
+  j["record_interval_s"] = o.record_interval_s;
+  j["trajectory"] = o.trajectory;
+  j["max_frames_per_run"] = o.max_frames_per_run;
+  j["local_map_m"] = o.local_map_m;
+  j["val_maps"] = o.val_maps;
+  if (o.val_maps > 0) {
+    j["val_map_seed"] = o.val_map_seed;
+    j["val_map_size"] = o.val_map_size;
+  }
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  for (const RunJob& r : jobs) {
+    char crc[32];
+    std::snprintf(crc, sizeof(crc), "%08x %08x", Crc32(sim::common::ReadFile(r.labels_path)),
+                  Crc32(sim::common::ReadFile(r.map_yaml)));
+    runs.push_back({{"shard", r.shard}, {"map", r.name}, {"crc32_labels_map", crc}});
+  }
+  j["runs"] = runs;
+  return j;
+}
+
+// Refuses to resume into a folder generated with other options or inputs; with
+// `options_only` (before the validation maps are written) the runs are not compared yet.
+void CheckOrWriteRecord(const GenerateOptions& o, const std::vector<RunJob>& jobs,
+                        bool options_only) {
+  const std::string path = (fs::path(o.out_dir) / "generation.json").string();
+  nlohmann::ordered_json now = GenerationRecord(o, jobs);
+  if (options_only) now.erase("runs");
+  if (fs::exists(path)) {
+    nlohmann::ordered_json before;
+    try {
+      before = nlohmann::ordered_json::parse(sim::common::ReadFile(path));
+    } catch (const nlohmann::json::exception& e) {
+      throw sim::common::FileError(path, "", std::string("invalid JSON: ") + e.what());
+    }
+    for (const auto& [key, value] : now.items()) {
+      if (!before.contains(key) || before[key] != value) {
+        throw sim::common::FileError(path, key,
+                                     "this folder was generated with " +
+                                         (before.contains(key) ? before[key].dump() : "none") +
+                                         ", now " + value.dump() +
+                                         ": resuming would mix two datasets (use another --out)");
+      }
+    }
+  }
+  if (!options_only) sim::common::WriteFileAtomically(path, now.dump(2) + "\n");
+}
+
+// Temporary files of an interrupted process (atomic_file.h names them <path>.tmp.<pid>).
+void RemoveStaleTemporaries(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() &&
+        e.path().filename().string().find(".nvfd.tmp.") != std::string::npos) {
+      fs::remove(e.path());
+    }
+  }
+}
+
+}  // namespace
+
+GenerateSummary Generate(const GenerateOptions& o,
+                         const std::function<void(const GenerateProgress&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<RunJob> jobs = ListJobs(o);
   fs::create_directories(o.out_dir);
+  CheckOrWriteRecord(o, {}, true);
+  if (o.val_maps > 0) WriteValidationMaps(o);
+  const std::vector<RunJob> jobs = ListJobs(o);
+  CheckOrWriteRecord(o, jobs, false);
+  RemoveStaleTemporaries(o.out_dir);
   std::vector<ShardInfo> shards(jobs.size());
   std::vector<std::string> errors(jobs.size());
+  std::vector<bool> exists(jobs.size());
+  std::vector<double> fraction(jobs.size(), 0.0);  // of the runs this process makes
+  std::vector<size_t> in_flight(jobs.size(), 0);   // their frames so far
+  GenerateProgress p;
+  p.runs_total = jobs.size();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    exists[i] = fs::exists(fs::path(o.out_dir) / jobs[i].shard);
+    p.work_total += !exists[i];
+  }
   GenerateSummary summary;
   summary.runs = jobs.size();
   std::mutex mu;
-  size_t done = 0;
+  auto report = [&] {
+    p.work_done = 0;
+    p.new_frames = 0;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      p.work_done += fraction[i];
+      p.new_frames += in_flight[i];
+    }
+    if (progress) progress(p);
+  };
 #pragma omp parallel for schedule(dynamic)
   for (size_t i = 0; i < jobs.size(); ++i) {
     const std::string path = (fs::path(o.out_dir) / jobs[i].shard).string();
     size_t n = 0;
-    bool resumed = false;
     try {
-      if (fs::exists(path)) {
+      if (exists[i]) {
         // Complete by construction (atomic rename); a damaged one is an error, not redone.
         n = ShardReader(path).num_frames();
-        resumed = true;
       } else {
-        const std::vector<Frame> frames = GenerateRun(jobs[i], o);
+        const std::vector<Frame> frames = GenerateRun(jobs[i], o, [&](double f, size_t k) {
+          std::lock_guard<std::mutex> lock(mu);
+          fraction[i] = f;
+          in_flight[i] = k;
+          if (k % 25 == 0) report();
+        });
         WriteShard(path, frames);
         n = frames.size();
       }
@@ -149,10 +263,14 @@ GenerateSummary Generate(
     }
     std::lock_guard<std::mutex> lock(mu);
     shards[i] = {jobs[i].shard, n};
-    summary.frames += n;
-    summary.resumed += resumed;
-    ++done;
-    if (progress) progress(done, jobs.size(), summary.frames);
+    if (!exists[i]) {
+      fraction[i] = 1.0;
+      in_flight[i] = n;
+    }
+    p.frames += n;
+    p.runs_resumed += exists[i];
+    ++p.runs_done;
+    report();
   }
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (!errors[i].empty()) {
@@ -161,6 +279,8 @@ GenerateSummary Generate(
     }
   }
   WriteManifest(o.out_dir, shards);
+  summary.frames = p.frames;
+  summary.resumed = p.runs_resumed;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

@@ -1,11 +1,14 @@
 #include "dataset/generate.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/test_frames.h"
 #include "sim/common/atomic_file.h"
+#include "sim/common/error.h"
 #include "sim/map/map_io.h"
 #include "sim/run/test_building.h"
 
@@ -60,21 +63,95 @@ TEST(GenerateTest, RecordsFramesWithSplitsAndLabels) {
   EXPECT_GT(std::count(frames.back().gmap.cells.begin(), frames.back().gmap.cells.end(), 100), 100);
 }
 
-TEST(GenerateTest, ResumeGivesTheSameBytes) {
+// Every file of a dataset folder, name -> bytes.
+std::map<std::string, std::string> Files(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    out[e.path().filename().string()] = sim::common::ReadFile(e.path().string());
+  }
+  return out;
+}
+
+// The same file names with the same bytes (names the first differing file, not its bytes).
+void ExpectSameFiles(const std::map<std::string, std::string>& a,
+                     const std::map<std::string, std::string>& b) {
+  std::vector<std::string> names_a, names_b;
+  for (const auto& [name, bytes] : a) names_a.push_back(name);
+  for (const auto& [name, bytes] : b) names_b.push_back(name);
+  ASSERT_EQ(names_a, names_b);
+  for (const auto& [name, bytes] : a) EXPECT_TRUE(bytes == b.at(name)) << name << " differs";
+}
+
+TEST(GenerateTest, SameBytesWhateverTheThreadCount) {
+  testing::TempDir dir;
+  GenerateOptions o = SmallBuilding(dir);
+  o.runs_per_map = 3;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  o.out_dir = dir.path() + "/one";
+  Generate(o);
+  omp_set_num_threads(3);
+  o.out_dir = dir.path() + "/three";
+  Generate(o);
+  omp_set_num_threads(threads);
+  const auto one = Files(dir.path() + "/one"), three = Files(dir.path() + "/three");
+  ASSERT_EQ(one.size(), 5u);  // 3 shards, manifest, generation record
+  ExpectSameFiles(one, three);
+  // The runs differ from each other (their own random streams: doors, noise).
+  EXPECT_TRUE(one.at("building-run0.nvfd") != one.at("building-run1.nvfd"));
+}
+
+TEST(GenerateTest, InterruptedGenerationResumesWithTheSameBytes) {
   testing::TempDir dir;
   const GenerateOptions o = SmallBuilding(dir);
   const GenerateSummary first = Generate(o);
   EXPECT_EQ(first.runs, 2u);
   EXPECT_EQ(first.frames, 24u);
-  const std::string run1 = sim::common::ReadFile(o.out_dir + "/building-run1.nvfd");
-  const std::string manifest = sim::common::ReadFile(o.out_dir + "/manifest.json");
-  fs::remove(o.out_dir + "/building-run1.nvfd");  // as if interrupted during run 1
+  const auto complete = Files(o.out_dir);
+  // As if killed while writing run 1: its shard not renamed yet, no manifest.
+  fs::remove(o.out_dir + "/building-run1.nvfd");
   fs::remove(o.out_dir + "/manifest.json");
+  sim::common::WriteFileAtomically(o.out_dir + "/building-run1.nvfd.tmp.4242", "half a shard");
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
   const GenerateSummary second = Generate(o);
+  omp_set_num_threads(threads);
   EXPECT_EQ(second.resumed, 1u);
-  EXPECT_EQ(sim::common::ReadFile(o.out_dir + "/building-run1.nvfd"), run1);
-  EXPECT_EQ(sim::common::ReadFile(o.out_dir + "/manifest.json"), manifest);
+  EXPECT_EQ(second.frames, 24u);
+  ExpectSameFiles(Files(o.out_dir), complete);  // the temporary file is gone too
   EXPECT_EQ(Dataset(o.out_dir).size(), 24u);
+}
+
+TEST(GenerateTest, ResumingWithOtherOptionsIsRefused) {
+  testing::TempDir dir;
+  GenerateOptions o = SmallBuilding(dir);
+  o.runs_per_map = 1;
+  o.max_frames_per_run = 3;
+  Generate(o);
+  o.seed = 4;
+  try {
+    Generate(o);
+    FAIL() << "expected an error";
+  } catch (const sim::common::Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("generation.json"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("seed"));
+  }
+  o.seed = 3;
+  EXPECT_EQ(Generate(o).resumed, 1u);  // the original options still resume
+}
+
+TEST(GenerateTest, ProgressReachesTheEnd) {
+  testing::TempDir dir;
+  GenerateOptions o = SmallBuilding(dir);
+  std::vector<GenerateProgress> seen;
+  Generate(o, [&](const GenerateProgress& p) { seen.push_back(p); });
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen.back().runs_done, 2u);
+  EXPECT_EQ(seen.back().frames, 24u);
+  EXPECT_EQ(seen.back().new_frames, 24u);
+  EXPECT_DOUBLE_EQ(seen.back().work_done, 2.0);
+  EXPECT_DOUBLE_EQ(seen.back().work_total, 2.0);
+  for (size_t k = 1; k < seen.size(); ++k) EXPECT_GE(seen[k].work_done, seen[k - 1].work_done);
 }
 
 }  // namespace
