@@ -1,1 +1,1 @@
-navfeat_module(NAME navfeat_infer_eval DEPS navfeat_infer)
+navfeat_module(NAME navfeat_infer_eval DEPS navfeat_infer navfeat_sim_plan)

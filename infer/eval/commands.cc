@@ -1,7 +1,312 @@
 #include "infer/eval/commands.h"
 
-namespace navfeat::infer::eval {
+#include <filesystem>
+#include <iostream>
+#include <memory>
 
-void RegisterCommands(CLI::App& /*app*/) {}
+#include "dataset/loader.h"
+#include "infer/eval/classical.h"
+#include "infer/eval/experiment.h"
+#include "infer/eval/frames.h"
+#include "infer/eval/report.h"
+#include "infer/eval/tables.h"
+#include "sim/common/atomic_file.h"
+#include "sim/common/cli_util.h"
+#include "sim/common/error.h"
+
+namespace navfeat::infer::eval {
+namespace {
+
+using sim::common::Error;
+
+struct DetectorArgs {
+  std::string weights;
+  std::string detector = "network";
+  std::string model;
+  double threshold = 0.5;
+  std::vector<std::string> set;  // classical key=value
+};
+
+void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
+  c->add_option("--weights", a.weights, "network weights (.nvw) for --detector network");
+  c->add_option("--detector", a.detector, "network | classical")
+      ->check(CLI::IsMember({"network", "classical"}))
+      ->capture_default_str();
+  c->add_option("--model", a.model,
+                "laser | map | combined: the kind of a one-branch weights file that does not "
+                "record it");
+  c->add_option("--threshold", a.threshold, "reported operating point on P(class)")
+      ->capture_default_str();
+  c->add_option("--set", a.set,
+                "classical detector option KEY=VALUE (repeatable): door.min_m door.max_m "
+                "closed.min_depth_m closed.max_depth_m open.min_depth_m wall_half_m "
+                "door.max_range_m corridor.min_half_width_m corridor.footprint_m "
+                "corridor.min_bend_deg sources=laser|map|both");
+}
+
+ClassicalOptions ParseClassical(const std::vector<std::string>& set) {
+  ClassicalOptions o;
+  for (const std::string& kv : set) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw Error("--set " + kv + ": expected KEY=VALUE");
+    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+    if (k == "sources") {
+      if (v != "laser" && v != "map" && v != "both") {
+        throw Error("--set sources=" + v + ": expected laser, map or both");
+      }
+      o.use_laser = v != "map";
+      o.use_map = v != "laser";
+      continue;
+    }
+    double x;
+    try {
+      size_t used = 0;
+      x = std::stod(v, &used);
+      if (used != v.size()) throw std::invalid_argument(v);
+    } catch (const std::exception&) {
+      throw Error("--set " + kv + ": expected a number after '='");
+    }
+    if (k == "door.min_m")
+      o.doors.min_door_m = x;
+    else if (k == "door.max_m")
+      o.doors.max_door_m = x;
+    else if (k == "closed.min_depth_m")
+      o.doors.closed_min_depth_m = x;
+    else if (k == "closed.max_depth_m")
+      o.doors.closed_max_depth_m = x;
+    else if (k == "open.min_depth_m")
+      o.doors.open_min_depth_m = x;
+    else if (k == "wall_half_m")
+      o.doors.wall_half_thickness_m = x;
+    else if (k == "door.max_range_m")
+      o.doors.max_range_m = x;
+    else if (k == "corridor.min_half_width_m")
+      o.corridors.min_half_width_m = x;
+    else if (k == "corridor.footprint_m")
+      o.corridors.footprint_radius_m = x;
+    else if (k == "corridor.min_bend_deg")
+      o.corridors.min_bend_rad = x * M_PI / 180.0;
+    else
+      throw Error("--set " + kv + ": unknown key '" + k + "' (see --help)");
+  }
+  return o;
+}
+
+// The detector, with its own floor at `floor` (the sweep's lowest threshold).
+std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a, float floor) {
+  if (a.detector == "classical") {
+    if (!a.weights.empty()) throw Error("--weights is for --detector network only");
+    ClassicalOptions o = ParseClassical(a.set);
+    o.threshold = floor;
+    return std::make_unique<ClassicalDetector>(o);
+  }
+  if (a.weights.empty()) throw Error("--detector network needs --weights FILE (.nvw)");
+  if (!a.set.empty()) throw Error("--set is for --detector classical only");
+  NetworkDetectorOptions o;
+  o.threshold = floor;
+  if (!a.model.empty()) {
+    o.kind = ParseModelKind(a.model);
+    if (!o.kind) throw Error("--model " + a.model + ": expected laser, map or combined");
+  }
+  return std::make_unique<NetworkDetector>(a.weights, o);
+}
+
+std::optional<sim::map::Split> ParseSplit(const std::string& s) {
+  if (s == "all") return std::nullopt;
+  const std::optional<sim::map::Split> v = sim::map::SplitFromString(s);
+  if (!v) throw Error("--split " + s + ": expected train, val, test or all");
+  return v;
+}
+
+void Progress(size_t done, size_t total, const char* what) {
+  if (done == total || done % 50 == 0) {
+    std::cerr << "\r" << what << " " << done << " / " << total << std::flush;
+    if (done == total) std::cerr << "\n";
+  }
+}
+
+struct FramesArgs {
+  std::string data, split = "test", out, name;
+  size_t stride = 1, max_frames = 0;
+  DetectorArgs det;
+};
+
+void RunFrames(const FramesArgs& a) {
+  const dataset::Dataset data(a.data);
+  const std::optional<sim::map::Split> split = ParseSplit(a.split);
+  const std::vector<size_t> frames = dataset::FramesOfSplit(data, split);
+  if (frames.empty()) {
+    throw sim::common::FileError(a.data, "split " + a.split, "no frames in this split");
+  }
+  std::unique_ptr<FeatureDetector> det = MakeDetector(a.det, 0.0f);
+  FrameEvalOptions o;
+  o.stride = a.stride;
+  o.max_frames = a.max_frames;
+  const FrameEvaluation e =
+      EvaluateFrames(data, frames, *det, o, [](size_t d, size_t t) { Progress(d, t, "frames"); });
+  const std::string name = a.name.empty() ? det->Name() : a.name;
+  const ClassCounts at = e.matches.AllAt(a.det.threshold);
+  nlohmann::json classes, curves;
+  for (int k = 0; k < kNumClasses; ++k) {
+    const FeatureClass c = static_cast<FeatureClass>(k);
+    const char* cname = sim::map::ToString(c);
+    nlohmann::json j = CountsJson(at[k]);
+    j["labels"] = e.matches.labels(c);
+    j["collided_labels"] = e.collided[k];
+    const std::vector<PrPoint> curve = SweepThresholds(e.matches, c);
+    nlohmann::json cj = nlohmann::json::array();
+    for (const PrPoint& p : curve) {
+      cj.push_back({{"threshold", p.threshold},
+                    {"tp", p.counts.tp},
+                    {"fp", p.counts.fp},
+                    {"fn", p.counts.fn}});
+    }
+    classes[cname] = j;
+    curves[cname] = cj;
+    WritePrCurvePng(a.out + "/pr_" + cname + ".png", curve, a.det.threshold,
+                    name + " " + a.split + ": " + cname);
+  }
+  const nlohmann::json out = {{"experiment", "frames"},
+                              {"detector", name},
+                              {"data", a.data},
+                              {"split", a.split},
+                              {"frames", e.frames},
+                              {"threshold", a.det.threshold},
+                              {"match_radius_m", o.match.radius_m},
+                              {"detect_s_per_frame", e.frames ? e.detect_seconds / e.frames : 0},
+                              {"classes", classes},
+                              {"pr_curve", curves}};
+  sim::common::WriteFileAtomically(a.out + "/frames.json", out.dump(1) + "\n");
+  const std::string table = MetricsTable(at);
+  sim::common::WriteFileAtomically(a.out + "/frames.md",
+                                   "Experiment One, " + name + ", split " + a.split + ", " +
+                                       std::to_string(e.frames) + " frames, threshold " +
+                                       FormatMetric(a.det.threshold) + "\n\n" + table);
+  std::cout << table;
+}
+
+struct MapArgs {
+  std::vector<std::string> labels;
+  std::string split = "test", out, name, trajectory = "coverage";
+  int runs = 30;
+  uint64_t seed = 1;
+  double max_time_s = 0.0;
+  bool no_explored = false, only_final = false;
+  DetectorArgs det;
+};
+
+std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
+  std::vector<std::string> out;
+  for (const std::string& p : in) {
+    if (std::filesystem::is_directory(p)) {
+      std::vector<std::string> files;
+      for (const auto& e : std::filesystem::directory_iterator(p)) {
+        if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+      }
+      std::sort(files.begin(), files.end());
+      out.insert(out.end(), files.begin(), files.end());
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+void RunMap(const MapArgs& a) {
+  std::unique_ptr<FeatureDetector> det = MakeDetector(a.det, static_cast<float>(a.det.threshold));
+  MapExperimentOptions o;
+  o.runs = a.runs;
+  o.first_seed = a.seed;
+  o.trajectory = a.trajectory;
+  o.explored = !a.no_explored;
+  o.score.split = ParseSplit(a.split);
+  o.score.only_final = a.only_final;
+  o.pipeline.max_time_s = a.max_time_s;
+  const MapExperimentResult r = RunMapExperiment(
+      ExpandLabels(a.labels), *det, o, [](int done, int total, const MapRunRecord& rec) {
+        std::cerr << "run " << done << " / " << total << ": "
+                  << std::filesystem::path(rec.labels_path).stem().string() << " seed " << rec.seed
+                  << " (" << rec.stats.detector_frames << " detector frames, "
+                  << FormatMetric(rec.stats.wall_s, 1) << " s)\n";
+      });
+  const std::string name = a.name.empty() ? det->Name() : a.name;
+  sim::common::WriteFileAtomically(a.out + "/map.json", ExperimentJson(r, o, name).dump(1) + "\n");
+  std::string md = "Map-level (tracked), " + name + ", split " + a.split + ", " +
+                   std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
+                   std::to_string(r.maps.size()) + " maps, mean ± std over seeds\n\n" +
+                   "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
+  if (o.explored) md += "\nExplored:\n\n" + SummaryTable(r.explored_summary);
+  sim::common::WriteFileAtomically(a.out + "/map.md", md);
+  std::cout << md;
+}
+
+}  // namespace
+
+void RegisterCommands(CLI::App& app) {
+  CLI::App* group = sim::common::GetOrAddGroup(
+      app, "eval", "Evaluate detectors: the paper's experiments (docs/benchmarks.md)");
+
+  auto fa = std::make_shared<FramesArgs>();
+  CLI::App* f = group->add_subcommand(
+      "frames",
+      "Experiment One: run a detector on every frame of a dataset split (no augmentation, "
+      "no tracking) and score it per class: a detection matches an unmatched label of its "
+      "class within 0.5 m, one-to-one, greedy by probability; labels are those in the "
+      "8 x 8 m view (same-cell labels included). Writes OUT/frames.json, OUT/frames.md and "
+      "OUT/pr_<class>.png (precision-recall over the threshold).");
+  f->add_option("--data", fa->data, "dataset folder")->required();
+  f->add_option("--split", fa->split, "train | val | test | all")->capture_default_str();
+  f->add_option("--out", fa->out, "output folder")->required();
+  f->add_option("--name", fa->name, "the detector's name in the tables");
+  f->add_option("--stride", fa->stride, "every N-th frame")->capture_default_str();
+  f->add_option("--max-frames", fa->max_frames, "at most N frames (0: all)")->capture_default_str();
+  AddDetectorOptions(f, fa->det);
+  f->callback([fa] { RunFrames(*fa); });
+
+  auto ma = std::make_shared<MapArgs>();
+  CLI::App* m = group->add_subcommand(
+      "map",
+      "Experiments Two / Three(a): drive every labelled map along a coverage trajectory "
+      "with SLAM, the detector and the tracker (unexplored), then again over the built map "
+      "(explored); score the tracked feature map against the labels seen (0.5 m, "
+      "one-to-one), per seed summed over the maps; mean ± std over --runs seeds. Writes "
+      "OUT/map.json and OUT/map.md.");
+  m->add_option("--labels", ma->labels, "labels files or folders (their maps from `map:`)")
+      ->required();
+  m->add_option("--runs", ma->runs, "seeds (the paper: 30)")->capture_default_str();
+  m->add_option("--seed", ma->seed, "first seed")->capture_default_str();
+  m->add_option("--split", ma->split, "score labels / features in: train | val | test | all")
+      ->capture_default_str();
+  m->add_option("--trajectory", ma->trajectory, "coverage | every-edge | auto | FILE")
+      ->capture_default_str();
+  m->add_option("--max-time-s", ma->max_time_s, "stop each run at this time (0: whole run)")
+      ->capture_default_str();
+  m->add_flag("--no-explored", ma->no_explored, "skip the explored pass");
+  m->add_flag("--only-final", ma->only_final,
+              "score only features that left the view (not those live at the run's end)");
+  m->add_option("--out", ma->out, "output folder")->required();
+  m->add_option("--name", ma->name, "the detector's name in the tables");
+  AddDetectorOptions(m, ma->det);
+  m->callback([ma] { RunMap(*ma); });
+
+  auto results = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* t = group->add_subcommand(
+      "tables",
+      "Tables III-V of the paper beside ours, as markdown, from a results folder: "
+      "RESULTS/frames/<detector>/<split>/frames.json, RESULTS/map/<detector>/map.json, "
+      "RESULTS/real/<detector>/map.json (<detector>: laser, map, combined, classical). "
+      "Cells read \"ours (paper)\".");
+  t->add_option("--results", *results, "results folder")->required();
+  t->add_option("--out", *out, "markdown file (default: stdout)");
+  t->callback([results, out] {
+    const std::string md = ComparisonTables(*results);
+    if (out->empty()) {
+      std::cout << md;
+    } else {
+      sim::common::WriteFileAtomically(*out, md);
+    }
+  });
+}
 
 }  // namespace navfeat::infer::eval

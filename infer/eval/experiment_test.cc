@@ -1,0 +1,102 @@
+#include "infer/eval/experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace navfeat::infer::eval {
+namespace {
+
+const std::string kSource = NAVFEAT_SOURCE_DIR;
+
+TEST(ExperimentTest, MapOfLabelsAndSplitFilter) {
+  const std::string office_c = kSource + "/labels/gen_office_c.yaml";
+  EXPECT_TRUE(std::filesystem::exists(MapOfLabels(office_c))) << MapOfLabels(office_c);
+  EXPECT_EQ(std::filesystem::path(MapOfLabels(office_c)).filename(), "gen_office_c.yaml");
+  std::vector<std::string> all;
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/labels")) {
+    if (e.path().extension() == ".yaml") all.push_back(e.path().string());
+  }
+  std::sort(all.begin(), all.end());
+  MapScoreOptions test;
+  test.split = sim::map::Split::kTest;
+  // The shipped set (docs/generator.md): 2 train-only maps, 1 test-only, 5 with both.
+  EXPECT_EQ(MapsWithSplit(all, test).size(), 6u);
+  EXPECT_EQ(MapsWithSplit(all, {}).size(), all.size());
+  EXPECT_THROW(MapOfLabels(kSource + "/labels/no_such.yaml"), std::exception);
+}
+
+TEST(ExperimentTest, ScoreRunBothPasses) {
+  RunResult run;
+  run.source = "hand-made";
+  EXPECT_THROW(
+      {
+        MapRunRecord r;
+        ScoreRun(run, {}, r);
+      },
+      std::exception);
+  sim::map::MapLabels l;
+  sim::map::Feature f;
+  f.cls = FeatureClass::kOpenRoom;
+  f.position_m = {5, 5};
+  l.features = {f};
+  run.labels = l;
+  run.label_in_view = {true};
+  run.world_from_map = Pose2(5, 0, 0);  // map (0, 5) is world (5, 5)
+  TrackedFeature t;
+  t.cls = FeatureClass::kOpenRoom;
+  t.class_probability = {0, 0.8, 0};
+  t.position_m = {0.2, 5};
+  run.features = {t};
+  t.position_m = {3, 3};
+  run.explored_features = {t};
+  MapRunRecord r;
+  ScoreRun(run, {}, r);
+  EXPECT_EQ(r.unexplored[1], (Counts{1, 0, 0}));
+  EXPECT_EQ(r.explored[1], (Counts{0, 1, 1}));
+}
+
+// A detector that sees one corridor 1 m ahead of the robot in every frame.
+class AheadDetector : public FeatureDetector {
+ public:
+  std::vector<Detection> Detect(const DetectorInput& in) override {
+    dataset::Detection d;
+    d.cls = FeatureClass::kCorridor;
+    d.probability = 0.9f;
+    d.class_probability = {0, 0, 0.9f};
+    d.position_m = {1.0, 0.0};
+    return PlaceDetections({d}, in.robot_pose);
+  }
+  std::string Name() const override { return "ahead"; }
+};
+
+TEST(ExperimentTest, ShortSimulatedRunsAreScoredPerSeed) {
+  MapExperimentOptions o;
+  o.runs = 2;
+  o.pipeline.max_time_s = 15.0;  // plumbing only: a few metres of the test map
+  o.score.split.reset();         // the start of the run may lie outside the test region
+  AheadDetector det;
+  int calls = 0;
+  const MapExperimentResult r = RunMapExperiment({kSource + "/labels/gen_office_c.yaml"}, det, o,
+                                                 [&](int done, int total, const MapRunRecord&) {
+                                                   ++calls;
+                                                   EXPECT_EQ(total, 2);
+                                                   EXPECT_LE(done, total);
+                                                 });
+  EXPECT_EQ(calls, 2);
+  ASSERT_EQ(r.runs.size(), 2u);
+  EXPECT_EQ(r.runs[1].sim_seed, 2000u);
+  ASSERT_EQ(r.unexplored.size(), 2u);
+  // A feature trail along the path: some corridor features, and every count is an integer
+  // sum of the two passes' records.
+  int64_t fp = 0;
+  for (const MapRunRecord& x : r.runs) fp += x.unexplored[2].tp + x.unexplored[2].fp;
+  EXPECT_GT(fp, 0);
+  EXPECT_EQ(r.unexplored_summary[2].total.tp + r.unexplored_summary[2].total.fp, fp);
+  const nlohmann::json j = ExperimentJson(r, o, det.Name());
+  EXPECT_EQ(j["per_run"].size(), 2u);
+  EXPECT_EQ(j["split"], "all");
+}
+
+}  // namespace
+}  // namespace navfeat::infer::eval

@@ -1,0 +1,80 @@
+#include "infer/eval/frames.h"
+
+#include <chrono>
+
+namespace navfeat::infer::eval {
+
+FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
+                         const dataset::GridOptions& grid) {
+  FrameLabels out;
+  // targets.h's rule, replayed to know WHICH label is dropped: per cell the label nearest
+  // the cell centre wins, ties to the lower class, then to the earlier label.
+  std::vector<int> winner(static_cast<size_t>(grid.cells) * grid.cells, -1);
+  std::vector<double> best_d2(winner.size(), 0.0);
+  std::vector<int> cell_of;
+  for (const dataset::FrameFeature& f : features) {
+    int row, col;
+    double x, y;
+    if (!dataset::LocateInGrid(f.position_m, grid, row, col, x, y)) continue;
+    const int cell = row * grid.cells + col;
+    const double d2 = (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5);
+    const int k = static_cast<int>(out.labels.size());
+    out.labels.push_back({f.cls, 1.0f, f.position_m});
+    cell_of.push_back(cell);
+    const int w = winner[cell];
+    if (w < 0 || d2 < best_d2[cell] ||
+        (d2 == best_d2[cell] && static_cast<int>(f.cls) < static_cast<int>(out.labels[w].cls))) {
+      winner[cell] = k;
+      best_d2[cell] = d2;
+    }
+  }
+  out.collided.resize(out.labels.size());
+  for (size_t k = 0; k < out.labels.size(); ++k) {
+    out.collided[k] = winner[cell_of[k]] != static_cast<int>(k);
+    if (out.collided[k]) ++out.collided_per_class[static_cast<int>(out.labels[k].cls)];
+  }
+  return out;
+}
+
+std::vector<ScoredPoint> ToScoredPoints(const std::vector<Detection>& detections) {
+  std::vector<ScoredPoint> out;
+  out.reserve(detections.size());
+  for (const Detection& d : detections) out.push_back({d.cls, d.probability, d.position_robot_m});
+  return out;
+}
+
+void FrameEvaluation::Add(const std::vector<ScoredPoint>& detections, const FrameLabels& labels,
+                          const MatchOptions& options) {
+  matches.Add(detections, labels.labels, options);
+  for (int k = 0; k < kNumClasses; ++k) collided[k] += labels.collided_per_class[k];
+  ++frames;
+}
+
+FrameEvaluation EvaluateFrames(const dataset::Dataset& dataset, const std::vector<size_t>& frames,
+                               FeatureDetector& detector, const FrameEvalOptions& options,
+                               const std::function<void(size_t, size_t)>& progress) {
+  std::vector<size_t> chosen;
+  const size_t stride = std::max<size_t>(1, options.stride);
+  for (size_t k = 0; k < frames.size(); k += stride) {
+    if (options.max_frames > 0 && chosen.size() >= options.max_frames) break;
+    chosen.push_back(frames[k]);
+  }
+  FrameEvaluation eval;
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    const dataset::Frame frame = dataset.Read(chosen[k]);
+    const DetectorInput input = InputFromFrame(frame);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Detection> detections = detector.Detect(input);
+    eval.detect_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<ScoredPoint> kept;
+    for (const ScoredPoint& p : ToScoredPoints(detections)) {
+      if (p.probability >= options.min_threshold) kept.push_back(p);
+    }
+    eval.Add(kept, LabelsInView(frame.features, options.grid), options.match);
+    if (progress) progress(k + 1, chosen.size());
+  }
+  return eval;
+}
+
+}  // namespace navfeat::infer::eval

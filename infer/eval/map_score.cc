@@ -1,0 +1,43 @@
+#include "infer/eval/map_score.h"
+
+#include "sim/common/error.h"
+
+namespace navfeat::infer::eval {
+
+std::vector<ScoredPoint> TrackedToWorld(const std::vector<TrackedFeature>& features,
+                                        const Pose2& world_from_map, bool only_final) {
+  std::vector<ScoredPoint> out;
+  for (const TrackedFeature& f : features) {
+    if (only_final && !f.final) continue;
+    out.push_back({f.cls, static_cast<float>(f.class_probability[static_cast<int>(f.cls)]),
+                   world_from_map.Apply(f.position_m)});
+  }
+  return out;
+}
+
+MapScore ScoreMap(const std::vector<ScoredPoint>& features_world, const sim::map::MapLabels& labels,
+                  const std::vector<bool>& label_in_view, const MapScoreOptions& options) {
+  if (!label_in_view.empty() && label_in_view.size() != labels.features.size()) {
+    throw sim::common::Error("ScoreMap: " + std::to_string(label_in_view.size()) +
+                             " in-view flags for " + std::to_string(labels.features.size()) +
+                             " labels");
+  }
+  MapScore s;
+  auto in_split = [&](const Eigen::Vector2d& p) {
+    return !options.split || labels.SplitAt(p) == options.split;
+  };
+  for (size_t i = 0; i < labels.features.size(); ++i) {
+    const sim::map::Feature& f = labels.features[i];
+    if (!label_in_view.empty() && !label_in_view[i]) continue;
+    if (!in_split(f.position_m)) continue;
+    s.labels.push_back({f.cls, 1.0f, f.position_m});
+  }
+  for (const ScoredPoint& p : features_world) {
+    if (in_split(p.position_m)) s.features.push_back(p);
+  }
+  s.matching = MatchGreedy(s.features, s.labels, options.match);
+  s.counts = CountMatches(s.features, s.labels, s.matching);
+  return s;
+}
+
+}  // namespace navfeat::infer::eval

@@ -1,0 +1,54 @@
+// Experiments Two and Three (Nikdel & Vaughan, Tables IV and V): scoring the sparse map of
+// tracked features of one run against the map's labels.
+//
+// Rule (docs/benchmarks.md): the tracked features of the run's end (Tracker::Map(): the
+// features frozen when they left the field of view, plus those still live when the run
+// ended) are taken to the labels' (world) frame and matched to the labels with match.h's
+// rule (0.5 m, one-to-one, greedy by the feature's P(class), same class). Counted labels:
+// those that were in the field of view at some detector frame of the run (the robot cannot
+// report what it never saw) and, with a split given, lie in that split's region; counted
+// features: those in that region (a feature on the boundary belongs to the region its
+// position is in). Precision, recall and F1 are per run; over runs their mean ± std
+// (report.h).
+//
+// Frames: tracked features are in the SLAM map frame; world_from_map (the simulator's
+// alignment of the SLAM origin) takes them to the labels' frame, p_world =
+// world_from_map.Apply(p_map) (sim/slam/pose2.h).
+#ifndef NAVFEAT_INFER_EVAL_MAP_SCORE_H_
+#define NAVFEAT_INFER_EVAL_MAP_SCORE_H_
+
+#include <optional>
+#include <vector>
+
+#include "infer/eval/match.h"
+#include "infer/tracker.h"
+#include "sim/map/labels.h"
+#include "sim/slam/pose2.h"
+
+namespace navfeat::infer::eval {
+
+struct MapScoreOptions {
+  MatchOptions match;
+  std::optional<sim::map::Split> split;  // none: every label / feature
+  bool only_final = false;  // true: only features that left the view (Experiment Two strict)
+};
+
+// Tracked features as match.h points in the world frame, P = the mean P(class) of the
+// feature's class.
+std::vector<ScoredPoint> TrackedToWorld(const std::vector<TrackedFeature>& features,
+                                        const Pose2& world_from_map, bool only_final = false);
+
+struct MapScore {
+  ClassCounts counts{};
+  std::vector<ScoredPoint> features;  // the counted ones (world frame)
+  std::vector<ScoredPoint> labels;    // the counted ones (world frame)
+  Matching matching;                  // between those two
+};
+
+// `label_in_view[i]` for labels.features[i] (empty: every label counts).
+MapScore ScoreMap(const std::vector<ScoredPoint>& features_world, const sim::map::MapLabels& labels,
+                  const std::vector<bool>& label_in_view, const MapScoreOptions& options = {});
+
+}  // namespace navfeat::infer::eval
+
+#endif  // NAVFEAT_INFER_EVAL_MAP_SCORE_H_
