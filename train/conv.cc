@@ -234,13 +234,16 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
     umax = std::max(umax, ay[ph].count);
     vmax = std::max(vmax, ax[ph].count);
   }
-  const int dh = need_h + A, dwid = need_w + A;
+  // D = dy shifted by A rows / columns, zero elsewhere up to dh x dwid; dy itself when
+  // no tap reads outside it (1x1 shortcuts).
+  const bool same = A == 0 && need_w == wo && need_h <= ho;
+  const int dh = same ? ho : need_h + A, dwid = same ? wo : need_w + A;
   const int64_t dplane = int64_t{dh} * dwid;
-  // D = dy shifted by A rows / columns, zero elsewhere up to dh x dwid.
-  s.d.Resize({batch, g.cout, dh, dwid});
-  float* d = s.d.data();
-#pragma omp parallel for schedule(static)
-  for (int64_t idx = 0; idx < int64_t{batch} * g.cout; ++idx) {
+  const float* d = dy;
+  if (!same) s.d.Resize({batch, g.cout, dh, dwid});
+#pragma omp parallel for schedule(static) if (!same)
+  for (int64_t idx = 0; idx < (same ? 0 : int64_t{batch} * g.cout); ++idx) {
+    float* const d = s.d.data();
     const float* src = dy + idx * ho * wo;
     float* dst = d + idx * dplane;
     for (int r = 0; r < dh; ++r) {
@@ -257,6 +260,7 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
       std::fill(row + std::max(lo, hi), row + dwid, 0.0f);
     }
   }
+  if (!same) d = s.d.data();
   // Per phase: its taps (offsets into D), its transposed weights and its pixel blocks.
   const int nph = nph1 * nph1, ncib = (g.cin + 7) / 8;
   s.phase_taps.resize(nph + 1);
@@ -330,9 +334,12 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
     }
   }
   if (direct) return;
-  // Interleave the phases back into dx, row by row; phases without taps get zero.
+  // Interleave the phases back into dx, row by row; phases without taps are zero.
   const int h = g.h, wi = g.w;
   const float* dp = s.dp.data();
+  s.zeros.Resize({1, 1, 1, vmax});
+  s.zeros.SetZero();
+  const float* zero = s.zeros.data();
 #pragma omp parallel for schedule(static)
   for (int64_t idx = 0; idx < int64_t{batch} * g.cin; ++idx) {
     const float* src = dp + idx * nph * plane;
@@ -340,33 +347,42 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
     for (int y = 0; y < h; ++y) {
       const int py = y % st, u = y / st;
       float* drow = dst + int64_t{y} * wi;
-      for (int px = 0; px < st && px < wi; ++px) {
+      auto row_of = [&](int px) {
         const int ph = py * nph1 + px;
-        if (s.phase_blocks[ph].empty()) {
-          if (!accumulate)
-            for (int x = px; x < wi; x += st) drow[x] = 0.0f;
+        return s.phase_blocks[ph].empty() ? nullptr : src + ph * plane + int64_t{u} * vmax;
+      };
+      if (st == 2 && wi > 1) {
+        // Both column phases at once: an interleave the compiler vectorises.
+        const float* r0 = row_of(0);
+        const float* r1 = row_of(1);
+        if (accumulate && !r0 && !r1) continue;
+        if (!r0 && !r1) {
+          std::fill_n(drow, wi, 0.0f);
           continue;
         }
-        const float* srow = src + ph * plane + int64_t{u} * vmax;
-        if (st == 2 && px == 0 && wi > 1 && !s.phase_blocks[ph + 1].empty()) {
-          // Both column phases at once: an interleave the compiler vectorises.
-          const float* srow1 = srow + plane;
-          if (accumulate) {
-            for (int v = 0; v < wi / 2; ++v) {
-              drow[2 * v] += srow[v];
-              drow[2 * v + 1] += srow1[v];
-            }
-            if (wi % 2) drow[wi - 1] += srow[wi / 2];
-          } else {
-            for (int v = 0; v < wi / 2; ++v) {
-              drow[2 * v] = srow[v];
-              drow[2 * v + 1] = srow1[v];
-            }
-            if (wi % 2) drow[wi - 1] = srow[wi / 2];
-          }
-          break;
-        }
+        if (!r0) r0 = zero;
+        if (!r1) r1 = zero;
         if (accumulate) {
+          for (int v = 0; v < wi / 2; ++v) {
+            drow[2 * v] += r0[v];
+            drow[2 * v + 1] += r1[v];
+          }
+          if (wi % 2) drow[wi - 1] += r0[wi / 2];
+        } else {
+          for (int v = 0; v < wi / 2; ++v) {
+            drow[2 * v] = r0[v];
+            drow[2 * v + 1] = r1[v];
+          }
+          if (wi % 2) drow[wi - 1] = r0[wi / 2];
+        }
+        continue;
+      }
+      for (int px = 0; px < st && px < wi; ++px) {
+        const float* srow = row_of(px);
+        if (!srow) {
+          if (!accumulate)
+            for (int x = px; x < wi; x += st) drow[x] = 0.0f;
+        } else if (accumulate) {
           for (int x = px, v = 0; x < wi; x += st, ++v) drow[x] += srow[v];
         } else {
           for (int x = px, v = 0; x < wi; x += st, ++v) drow[x] = srow[v];
@@ -397,8 +413,9 @@ void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* 
   // are zero), and the kernel's dot products run without a per-row loop or mask. Not
   // worth its copy when there are few (ci, tap) pairs (the first layer).
   const int qw = l.qw;
-  const bool widen = K >= 32;
-  const int rlen = widen ? qw : wo;  // row stride of the gradient the kernel reads
+  const bool widen = K >= 32 && qw > wo;
+  const bool flat = widen || qw == wo;  // rows contiguous in both: one run per band
+  const int rlen = flat ? qw : wo;      // row stride of the gradient the kernel reads
   const int64_t eplane = int64_t{ho} * rlen;
   const float* de = dy;
   if (widen) {
@@ -416,7 +433,7 @@ void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* 
   // Bands of about 1024 floats keep the 8 channels' rows in L1 across the (ci, tap)
   // pairs; planes that fit in one band are summed over all the group's samples per call.
   const int band_rows = std::max(1, 1024 / qw);
-  const bool by_sample = widen && ho <= band_rows;
+  const bool by_sample = flat && ho <= band_rows;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int item = 0; item < groups * ncob; ++item) {
     const int gi = item / ncob, cob = item % ncob, co0 = cob * 8;
@@ -433,7 +450,7 @@ void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* 
           a.wo = static_cast<int>(eplane);
           a.dy_rstride = int64_t{g.cout} * eplane;
           a.src_rstride = l.sstride;
-        } else if (widen) {
+        } else if (flat) {
           a.rows = 1;
           a.wo = rows * qw;
         } else {

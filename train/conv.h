@@ -48,7 +48,7 @@ struct Block {
 
 // Buffers reused across calls (and across layers): allocate once per model.
 struct Scratch {
-  Tensor q, d, dp, dext, packed, partial;
+  Tensor q, d, dp, dext, packed, partial, zeros;
   std::vector<Block> blocks;
   std::vector<int> taps;
   // Input gradient: per stride phase, where its taps and weights start, its blocks.

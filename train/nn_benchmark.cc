@@ -134,6 +134,7 @@ void BM_Inference(benchmark::State& state) {
 BENCHMARK(BM_ConvLayer)
     ->ArgNames({"layer", "pass", "batch"})
     ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0, 1, 2}, {60}})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0}, {1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)
     ->ArgName("branches")

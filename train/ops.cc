@@ -428,8 +428,12 @@ void Backward(Tape& t, int id) {
     case Op::kRelu: {
       const float* y = n.value.data();
       float* dx = t.GradBuffer(n.in[0], &acc);
-      return Write(dx, n.value.size(), acc,
-                   [g, y](int64_t i) { return y[i] > 0.0f ? g[i] : 0.0f; });
+      return Write(dx, n.value.size(), acc, [g, y](int64_t i) {
+        // Both loads unconditional: a select the compiler vectorises (a
+        // conditional load of g is a data-dependent branch, ~12 % of a step).
+        const float gi = g[i];
+        return y[i] > 0.0f ? gi : 0.0f;
+      });
     }
     case Op::kAdd:
       for (int k = 0; k < 2; ++k) {
