@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "dataset/crc32.h"
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
 
@@ -81,6 +82,41 @@ TEST_F(WeightsFileTest, WrongMagicAndVersion) {
   b[4] = 9;
   Write(b);
   EXPECT_TRUE(Has(ErrorOf(path_, net_), "header: version 9, this build reads 1"));
+}
+
+TEST_F(WeightsFileTest, ModelKindIsRecorded) {
+  EXPECT_EQ(ReadWeightsModel(path_), ModelKind::kUnknown);
+  SaveWeights(path_, net_, ModelKind::kCombined);
+  EXPECT_EQ(ReadWeightsModel(path_), ModelKind::kCombined);
+  Network one(NetworkConfig::Tiny(1));
+  EXPECT_THROW(SaveWeights(path_, one, ModelKind::kCombined), sim::common::Error);
+  SaveWeights(path_, one, ModelKind::kMap);
+  EXPECT_EQ(ReadWeightsModel(path_), ModelKind::kMap);
+  EXPECT_EQ(ParseModelKind("laser"), ModelKind::kLaser);
+  EXPECT_EQ(ParseModelKind("Laser"), std::nullopt);
+  EXPECT_EQ(BranchesOf(ModelKind::kCombined), 2);
+  // An unknown kind string is named.
+  std::string b = sim::common::ReadFile(path_);
+  const size_t at = b.find("map");
+  b.replace(at, 3, "mop");
+  Write(b);
+  EXPECT_TRUE(Has(ErrorOf(path_, one), "model kind: \"mop\", expected laser"))
+      << ErrorOf(path_, one);
+}
+
+TEST_F(WeightsFileTest, Version1FilesStillLoad) {
+  // Version 1 = version 2 without the model kind string.
+  std::string v1 = bytes_.substr(0, bytes_.size() - 4);
+  v1[4] = 1;
+  const size_t desc_len = static_cast<unsigned char>(v1[8]);
+  v1.erase(12 + desc_len, 4 + 7);  // u32 length + "unknown"
+  const uint32_t crc = dataset::Crc32(v1.data(), v1.size());
+  v1.append(reinterpret_cast<const char*>(&crc), 4);
+  Write(v1);
+  Network other(NetworkConfig::Tiny(2));
+  LoadWeights(path_, other);
+  EXPECT_EQ(ReadWeightsModel(path_), ModelKind::kUnknown);
+  EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
 }
 
 TEST(Description, ParsesWhatDescribeWrites) {

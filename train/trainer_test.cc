@@ -1,0 +1,268 @@
+#include "train/trainer.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "dataset/loader.h"
+#include "dataset/manifest.h"
+#include "dataset/synthetic.h"
+#include "sim/common/atomic_file.h"
+#include "sim/common/error.h"
+#include "train/checkpoint.h"
+#include "train/inference.h"
+
+namespace navfeat::train {
+namespace {
+
+namespace fs = std::filesystem;
+using sim::common::ReadFile;
+
+std::string Dir(const std::string& name) {
+  const fs::path p =
+      fs::temp_directory_path() / ("navfeat_trainer_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  return p.string();
+}
+
+// A synthetic dataset (dataset/synthetic.h) of `worlds` corridor worlds: splits from the
+// worlds' regions (train, val, test along the corridor). `edit` may change each frame.
+std::string MakeData(const std::string& name, int worlds,
+                     const std::function<void(dataset::Frame&)>& edit = {}) {
+  const std::string dir = Dir(name);
+  std::vector<dataset::ShardInfo> shards;
+  for (int w = 0; w < worlds; ++w) {
+    sim::common::Rng rng = sim::common::Rng::ForStream(42, w);
+    const dataset::SyntheticWorld world = dataset::MakeCorridorWorld(rng, 24.0, 0.8);
+    std::vector<dataset::Frame> frames;
+    for (const Eigen::Vector3d& pose : world.trajectory) {
+      frames.push_back(dataset::MakeSyntheticFrame(world, pose));
+      if (edit) edit(frames.back());
+    }
+    const std::string file = "w" + std::to_string(w) + ".nvfd";
+    dataset::WriteShard(dir + "/" + file, frames);
+    shards.push_back({file, frames.size()});
+  }
+  dataset::WriteManifest(dir, shards);
+  return dir;
+}
+
+const std::string& Data() {
+  static const std::string dir = MakeData("data", 2);
+  return dir;
+}
+
+TrainOptions Tiny(const std::string& out, int epochs) {
+  TrainOptions o;
+  o.model = ModelKind::kCombined;
+  o.data = Data();
+  o.out = Dir(out);
+  o.epochs = epochs;
+  o.batch = 12;
+  o.tiny = true;
+  o.threads = 1;
+  o.seed = 7;
+  o.max_steps = 6;
+  o.keep_epochs = true;
+  o.progress = false;
+  return o;
+}
+
+std::string ErrorOf(const TrainOptions& o) {
+  try {
+    Train(o);
+  } catch (const sim::common::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+bool Has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+// log.csv without the three timing columns (samples_per_s, epoch_s, wall_s).
+std::string LossColumns(const std::string& csv) {
+  std::string out, line;
+  std::istringstream in(csv);
+  while (std::getline(in, line)) {
+    for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+char EpochName[32];
+std::string EpochFile(const std::string& out, int e) {
+  std::snprintf(EpochName, sizeof EpochName, "/epoch-%03d.nvw", e);
+  return out + EpochName;
+}
+
+// The smoke test of issue #7 §3: the tiny model on a tiny synthetic dataset, 10 epochs of
+// 6 batches of 12 (about 20 s on one loaded core).
+TEST(Trainer, SmokeLossFallsBestIsLowestValAndRuntimeReproducesIt) {
+  TrainOptions o = Tiny("smoke", 10);
+  const TrainResult r = Train(o);
+  const std::vector<EpochRecord> log = ParseLogCsv(ReadFile(LogPath(o.out)), LogPath(o.out));
+  ASSERT_EQ(log.size(), 10u);
+  EXPECT_EQ(log.back().steps, 60);
+  // The training loss falls by at least a factor 1.5 from the first to the last epoch
+  // (1.10 -> 0.64 when written).
+  EXPECT_LT(log.back().train.total, log.front().train.total / 1.5)
+      << log.front().train.total << " -> " << log.back().train.total;
+  // best.nvw is the epoch with the lowest validation loss of log.csv.
+  const int best = BestEpoch(log);
+  EXPECT_EQ(r.best_epoch, best);
+  EXPECT_EQ(ReadFile(BestPath(o.out)), ReadFile(EpochFile(o.out, best)));
+  for (const EpochRecord& e : log) EXPECT_GE(e.val.total, log[best - 1].val.total);
+
+  // The runtime code (train/inference.h, BN folded) on best.nvw against the trainer's
+  // eval-mode forward pass of the same weights on validation inputs.
+  EXPECT_EQ(ReadWeightsModel(BestPath(o.out)), ModelKind::kCombined);
+  Network net(ReadWeightsConfig(BestPath(o.out)));
+  LoadWeights(BestPath(o.out), net);
+  const dataset::Dataset data(o.data);
+  dataset::LoaderOptions lo;
+  lo.batch_size = 8;
+  lo.augment = lo.shuffle = false;
+  lo.input.size_px = 40;
+  lo.grid.cells = 2;
+  dataset::BatchLoader loader(data, dataset::FramesOfSplit(data, dataset::Split::kVal), lo);
+  loader.StartEpoch(0);
+  const dataset::Batch b = *loader.Next();
+  Tensor laser(8, 1, 40, 40), gmap(8, 1, 40, 40);
+  std::copy(b.laser.begin(), b.laser.end(), laser.data());
+  std::copy(b.gmap.begin(), b.gmap.end(), gmap.data());
+  Tape t;
+  const Var y = net.Forward(t, {t.InputRef(laser), t.InputRef(gmap)}, false);
+  InferenceEngine engine(net, 8);
+  const Tensor& z = engine.Run({&laser, &gmap});
+  ASSERT_EQ(z.shape(), t.value(y).shape());
+  double max_diff = 0.0;
+  for (int64_t i = 0; i < z.size(); ++i)
+    max_diff = std::max(max_diff, std::abs(double{z[i]} - t.value(y)[i]));
+  std::printf("engine vs eval forward: max |diff| %.3g over %lld outputs\n", max_diff,
+              static_cast<long long>(z.size()));
+  // Folding BN into the convolutions reorders float operations: 5e-5 absolute on outputs
+  // of order 1 (4e-6 when written).
+  EXPECT_LT(max_diff, 5e-5);
+  EXPECT_TRUE(fs::exists(CurvesPath(o.out)));
+}
+
+TEST(Trainer, ResumeGivesTheBytesOfAnUninterruptedRun) {
+  TrainOptions whole = Tiny("whole", 4);
+  Train(whole);
+  TrainOptions part = Tiny("part", 2);
+  EXPECT_EQ(Train(part).epochs_run, 2);
+  part.epochs = 4;
+  part.resume = true;
+  EXPECT_EQ(Train(part).epochs_run, 2);
+  EXPECT_EQ(ReadFile(BestPath(part.out)), ReadFile(BestPath(whole.out)));
+  EXPECT_EQ(ReadFile(EpochFile(part.out, 4)), ReadFile(EpochFile(whole.out, 4)));
+  EXPECT_EQ(LossColumns(ReadFile(LogPath(part.out))), LossColumns(ReadFile(LogPath(whole.out))));
+  EXPECT_EQ(ReadFile(CurvesPath(part.out)), ReadFile(CurvesPath(whole.out)));
+  // Nothing left to do: the outputs stay.
+  EXPECT_EQ(Train(part).epochs_run, 0);
+  EXPECT_EQ(ReadFile(BestPath(part.out)), ReadFile(BestPath(whole.out)));
+}
+
+TEST(Trainer, ThreadCountDoesNotChangeTheBytes) {
+  TrainOptions one = Tiny("t1", 2), two = Tiny("t2", 2);
+  two.threads = 2;
+  two.loader_threads = 2;
+  Train(one);
+  Train(two);
+  EXPECT_EQ(ReadFile(BestPath(one.out)), ReadFile(BestPath(two.out)));
+  EXPECT_EQ(ReadFile(EpochFile(one.out, 2)), ReadFile(EpochFile(two.out, 2)));
+  EXPECT_EQ(LossColumns(ReadFile(LogPath(one.out))), LossColumns(ReadFile(LogPath(two.out))));
+}
+
+// A NaN input pixel: its batch's statistics poison every channel; the ReLUs turn NaN
+// into 0, so the loss may stay finite but the gradients and then the weights do not.
+TEST(Trainer, PoisonedInputStopsNamingTheBatchAndKeepsTheCheckpoint) {
+  TrainOptions o = Tiny("nan", 3);
+  o.on_batch = [](int epoch, int batch, std::vector<Tensor>& in) {
+    if (epoch == 2 && batch == 3) in[1][5] = std::nanf("");
+  };
+  const std::string e = ErrorOf(o);
+  EXPECT_TRUE(Has(e, "training stopped at epoch 2, batch 3 (frames ")) << e;
+  EXPECT_TRUE(Has(e, "non-finite loss total ") || Has(e, "non-finite weights in ")) << e;
+  EXPECT_TRUE(Has(e, "checkpoint.nvck (epoch 1) is kept")) << e;
+  // The checkpoint holds epoch 1: a resume to 1 epoch finds nothing to do.
+  o.on_batch = nullptr;
+  o.resume = true;
+  o.epochs = 1;
+  EXPECT_EQ(Train(o).epochs_run, 0);
+  EXPECT_EQ(ParseLogCsv(ReadFile(LogPath(o.out)), "log").size(), 1u);
+}
+
+TEST(Trainer, NonFiniteWeightsStopTraining) {
+  TrainOptions o = Tiny("naw", 2);
+  o.after_step = [](int epoch, int batch, Network& net) {
+    if (epoch == 1 && batch == 2) net.head_bias().value[1] = INFINITY;
+  };
+  const std::string e = ErrorOf(o);
+  EXPECT_TRUE(Has(e, "training stopped at epoch 1, batch 2 (frames ")) << e;
+  EXPECT_TRUE(Has(e, "non-finite weights in head.bias; no checkpoint yet")) << e;
+}
+
+TEST(Trainer, BadInputsNameTheFileAndWhatWasExpected) {
+  TrainOptions o = Tiny("bad", 1);
+  o.data = Dir("missing");
+  EXPECT_TRUE(Has(ErrorOf(o), o.data + ": --data: no such dataset folder")) << ErrorOf(o);
+
+  o = Tiny("bad", 1);
+  o.alpha = {0.5f, 0.2f, 0.2f};
+  EXPECT_TRUE(Has(ErrorOf(o), "--alpha: 0.5,0.200000003,0.200000003: expected three"))
+      << ErrorOf(o);
+
+  o = Tiny("bad", 1);
+  o.resume = true;
+  EXPECT_TRUE(Has(ErrorOf(o), "checkpoint.nvck: --resume: no checkpoint to resume")) << ErrorOf(o);
+
+  o = Tiny("bad", 1);
+  o.max_steps = 1;
+  Train(o);
+  EXPECT_TRUE(Has(ErrorOf(o), "checkpoint.nvck: a checkpoint exists: pass --resume")) << ErrorOf(o);
+  o.resume = true;
+  o.widths = std::array<int, 5>{4, 8, 8, 8, 16};
+  const std::string arch = ErrorOf(o);
+  EXPECT_TRUE(Has(arch,
+                  "checkpoint.nvck: architecture: the checkpoint was trained with "
+                  "\"navfeat-rbnet branches=2 input=40 branch=4,8,8 trunk=8,8 "))
+      << arch;
+  EXPECT_TRUE(Has(arch,
+                  "this command has \"navfeat-rbnet branches=2 input=40 branch=4,8,8 "
+                  "trunk=8,16 "))
+      << arch;
+  o.widths.reset();
+  o.model = ModelKind::kLaser;
+  EXPECT_TRUE(Has(ErrorOf(o),
+                  "checkpoint.nvck: model: the checkpoint was trained with "
+                  "\"combined\", this command has \"laser\""))
+      << ErrorOf(o);
+
+  // A map model on a dataset without GMap local maps.
+  o = Tiny("bad2", 1);
+  o.model = ModelKind::kMap;
+  o.data = MakeData("nogmap", 1, [](dataset::Frame& f) {
+    f.gmap.cells.clear();
+    f.gmap.height_px = f.gmap.width_px = 0;
+  });
+  EXPECT_TRUE(Has(ErrorOf(o), "w0.nvfd: frame 0: no GMap local map, which the map model needs"))
+      << ErrorOf(o);
+  o.model = ModelKind::kLaser;  // the laser model does not need it
+  EXPECT_NO_THROW(Train(o));
+
+  // No validation frames at all, then with --val-data.
+  o = Tiny("bad3", 1);
+  o.data = MakeData("alltrain", 1, [](dataset::Frame& f) { f.split = dataset::Split::kTrain; });
+  EXPECT_TRUE(Has(ErrorOf(o), o.data + ": split val: no validation frames")) << ErrorOf(o);
+  o.val_data = Data();
+  EXPECT_NO_THROW(Train(o));
+}
+
+}  // namespace
+}  // namespace navfeat::train
