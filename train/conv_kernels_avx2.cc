@@ -51,11 +51,22 @@ void Forward(const BlockArgs& a, int m0) {
 #pragma GCC unroll 8
   for (int j = 0; j < NV; ++j) {
     const __m256i k = Mask(a.lanes[j]);
+    const bool full = a.lanes[j] == 8;
 #pragma GCC unroll 8
     for (int m = 0; m < MR; ++m) {
       const int64_t off = (m0 + m) * a.out_cstride + j * a.out_vstride;
       float* o = a.out + off;
       __m256 x = acc[m][j];
+      // Masked loads / stores only for partial vectors: a masked store costs about
+      // three plain ones here (~12 cycles), a noticeable part of a short call.
+      if (full) {
+        if (a.accumulate) x = _mm256_add_ps(x, _mm256_loadu_ps(o));
+        if (a.bias) x = _mm256_add_ps(x, _mm256_set1_ps(a.bias[m0 + m]));
+        if (a.resid) x = _mm256_add_ps(x, _mm256_loadu_ps(a.resid + off));
+        if (a.relu) x = _mm256_max_ps(x, zero);
+        _mm256_storeu_ps(o, x);
+        continue;
+      }
       if (a.accumulate) x = _mm256_add_ps(x, _mm256_maskload_ps(o, k));
       if (a.bias) x = _mm256_add_ps(x, _mm256_set1_ps(a.bias[m0 + m]));
       if (a.resid) x = _mm256_add_ps(x, _mm256_maskload_ps(a.resid + off, k));
