@@ -94,6 +94,9 @@ struct NetworkDetectorOptions {
   // a one-branch file must record its kind, else this must be given).
   std::optional<ModelKind> kind;
   double crop_m = 8.0;  // the side of the square the network sees (dataset::InputOptions)
+  // OpenMP threads of the network (0: OpenMP's default). One is best for small networks and
+  // on a loaded machine, where idle threads spin.
+  int threads = 0;
 };
 
 // Sigmoid of channels 0..2 and softmax of channels 3..5 of a raw network output

@@ -202,18 +202,24 @@ cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
       cv::line(img, c + cv::Point(-d, d), c + cv::Point(d, -d), cv::Scalar(0, 0, 230), 2);
     }
   }
-  // Legend.
+  // Legend in a white band under the map, so it hides nothing.
+  const bool scored = labels && match;
+  cv::Mat band(scored ? 40 : 22, std::max(img.cols, 330), CV_8UC3, cv::Scalar(255, 255, 255));
   const char* names[3] = {"closed-room", "open-room", "corridor"};
-  int y = 18;
-  for (int k = 0; k < 3; ++k, y += 18) {
-    cv::circle(img, cv::Point(12, y - 4), 5, ClassColor(static_cast<FeatureClass>(k)), cv::FILLED);
-    cv::putText(img, names[k], cv::Point(22, y), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+  for (int k = 0; k < 3; ++k) {
+    const int x = 10 + 110 * k;
+    cv::circle(band, cv::Point(x, 11), 5, ClassColor(static_cast<FeatureClass>(k)), cv::FILLED);
+    cv::putText(band, names[k], cv::Point(x + 9, 15), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
-  if (labels && match) {
-    cv::putText(img, "x false positive   o missed label (0.5 m)", cv::Point(8, y),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  if (scored) {
+    cv::putText(band, "x false positive, o missed label (0.5 m)", cv::Point(6, 33),
+                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
+  cv::Mat out(img.rows + band.rows, band.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+  img.copyTo(out(cv::Rect(0, 0, img.cols, img.rows)));
+  band.copyTo(out(cv::Rect(0, img.rows, band.cols, band.rows)));
+  img = out;
   return img;
 }
 

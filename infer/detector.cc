@@ -1,0 +1,190 @@
+#include "infer/detector.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/common/error.h"
+#include "train/inference.h"
+#include "train/network.h"
+#include "train/weights_file.h"
+
+namespace navfeat::infer {
+
+const char* ModelKindName(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::kLaser:
+      return "laser";
+    case ModelKind::kMap:
+      return "map";
+    case ModelKind::kCombined:
+      return "combined";
+  }
+  return "?";
+}
+
+std::optional<ModelKind> ParseModelKind(const std::string& name) {
+  for (ModelKind k : {ModelKind::kLaser, ModelKind::kMap, ModelKind::kCombined}) {
+    if (name == ModelKindName(k)) return k;
+  }
+  return std::nullopt;
+}
+
+int BranchesOf(ModelKind kind) { return kind == ModelKind::kCombined ? 2 : 1; }
+
+DetectorInput InputFromFrame(const dataset::Frame& frame) {
+  DetectorInput in;
+  in.time_s = frame.time_s;
+  in.robot_pose = Pose2(frame.estimated_pose);
+  in.scan = frame.scan;
+  in.gmap = frame.gmap;
+  return in;
+}
+
+dataset::Detection Detection::ToDatasetDetection() const {
+  dataset::Detection d;
+  d.cls = cls;
+  d.probability = probability;
+  d.class_probability = class_probability;
+  d.position_m = position_robot_m;
+  d.row = row;
+  d.col = col;
+  return d;
+}
+
+std::vector<Detection> PlaceDetections(const std::vector<dataset::Detection>& robot_frame,
+                                       const Pose2& robot_pose) {
+  std::vector<Detection> out;
+  out.reserve(robot_frame.size());
+  for (const dataset::Detection& d : robot_frame) {
+    Detection o;
+    o.cls = d.cls;
+    o.probability = d.probability;
+    o.class_probability = d.class_probability;
+    o.position_robot_m = d.position_m;
+    o.position_map_m = robot_pose.Apply(d.position_m);
+    o.row = d.row;
+    o.col = d.col;
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<dataset::Detection> ToDatasetDetections(const std::vector<Detection>& detections) {
+  std::vector<dataset::Detection> out;
+  out.reserve(detections.size());
+  for (const Detection& d : detections) out.push_back(d.ToDatasetDetection());
+  return out;
+}
+
+void ActivateOutput(const float* raw_chw, int grid, float* cells) {
+  const int plane = grid * grid;
+  for (int i = 0; i < plane; ++i) {
+    float* c = cells + static_cast<size_t>(i) * dataset::kTargetChannels;
+    for (int k = 0; k < 3; ++k) c[k] = 1.0f / (1.0f + std::exp(-raw_chw[k * plane + i]));
+    // Softmax with the maximum subtracted: large scores must not overflow.
+    const float s0 = raw_chw[3 * plane + i], s1 = raw_chw[4 * plane + i],
+                s2 = raw_chw[5 * plane + i];
+    const float m = std::max({s0, s1, s2});
+    const float e0 = std::exp(s0 - m), e1 = std::exp(s1 - m), e2 = std::exp(s2 - m);
+    const float sum = e0 + e1 + e2;
+    c[3] = e0 / sum;
+    c[4] = e1 / sum;
+    c[5] = e2 / sum;
+  }
+}
+
+NetworkDetector::NetworkDetector(const std::string& weights_path,
+                                 const NetworkDetectorOptions& options)
+    : options_(options) {
+  const train::NetworkConfig config = train::ReadWeightsConfig(weights_path);
+  if (!options_.kind) {
+    if (config.branches == 2) {
+      options_.kind = ModelKind::kCombined;
+    } else {
+      // Recorded by the trainer (weights version >= 2); "unknown" parses to nothing.
+      options_.kind = ParseModelKind(train::ModelKindName(train::ReadWeightsModel(weights_path)));
+    }
+    if (!options_.kind) {
+      throw sim::common::FileError(weights_path, "architecture",
+                                   "a one-branch network without a recorded model kind: "
+                                   "say whether it is the laser or the map model (--model)");
+    }
+  }
+  if (BranchesOf(*options_.kind) != config.branches) {
+    throw sim::common::FileError(weights_path, "architecture",
+                                 "the " + std::string(ModelKindName(*options_.kind)) +
+                                     " model needs " + std::to_string(BranchesOf(*options_.kind)) +
+                                     " branch(es), the file has " +
+                                     std::to_string(config.branches));
+  }
+  network_ = std::make_unique<train::Network>(config);
+  train::LoadWeights(weights_path, *network_);
+  Init();
+}
+
+NetworkDetector::NetworkDetector(std::unique_ptr<train::Network> network,
+                                 const NetworkDetectorOptions& options)
+    : options_(options), network_(std::move(network)) {
+  if (!network_) throw sim::common::Error("NetworkDetector: no network");
+  if (!options_.kind) throw sim::common::Error("NetworkDetector: the model kind is required");
+  if (BranchesOf(*options_.kind) != network_->config().branches) {
+    throw sim::common::Error("NetworkDetector: the " + std::string(ModelKindName(*options_.kind)) +
+                             " model does not fit a network with " +
+                             std::to_string(network_->config().branches) + " branch(es)");
+  }
+  Init();
+}
+
+NetworkDetector::~NetworkDetector() = default;
+
+void NetworkDetector::Init() {
+  kind_ = *options_.kind;
+  const train::NetworkConfig& c = network_->config();
+  input_.crop_m = options_.crop_m;
+  input_.size_px = c.input_size;
+  grid_.cells = c.grid();
+  grid_.crop_m = options_.crop_m;
+  engine_ = std::make_unique<train::InferenceEngine>(*network_, 1);
+  cells_.assign(grid_.size(), 0.0f);
+}
+
+const train::NetworkConfig& NetworkDetector::config() const { return network_->config(); }
+
+std::string NetworkDetector::Name() const { return std::string("network:") + ModelKindName(kind_); }
+
+std::vector<std::vector<float>> NetworkDetector::BuildInputs(const DetectorInput& input) const {
+  const size_t px = static_cast<size_t>(input_.size_px) * input_.size_px;
+  const dataset::Similarity identity;  // no augmentation at run time
+  std::vector<std::vector<float>> images;
+  if (kind_ != ModelKind::kMap) {
+    images.emplace_back(px);
+    dataset::RasterizeScan(input.scan, identity, input_, images.back().data());
+  }
+  if (kind_ != ModelKind::kLaser) {
+    images.emplace_back(px);
+    dataset::ResampleLocalMap(input.gmap, identity, input_, images.back().data());
+  }
+  return images;
+}
+
+std::vector<Detection> NetworkDetector::Detect(const DetectorInput& input) {
+  const std::vector<std::vector<float>> images = BuildInputs(input);
+  const int s = input_.size_px;
+  std::vector<train::Tensor> tensors;
+  tensors.reserve(images.size());
+  std::vector<const train::Tensor*> inputs;
+  for (const std::vector<float>& img : images) {
+    tensors.emplace_back(1, 1, s, s);
+    std::copy(img.begin(), img.end(), tensors.back().data());
+  }
+  for (const train::Tensor& t : tensors) inputs.push_back(&t);
+  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  const train::Tensor& out = engine_->Run(inputs);
+  ActivateOutput(out.data(), grid_.cells, cells_.data());
+  return PlaceDetections(dataset::DecodeTargets(cells_.data(), grid_, options_.threshold),
+                         input.robot_pose);
+}
+
+}  // namespace navfeat::infer

@@ -1,0 +1,211 @@
+#include "infer/detector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "dataset/augment.h"
+#include "sim/common/error.h"
+#include "train/inference.h"
+#include "train/network.h"
+#include "train/weights_file.h"
+
+namespace navfeat::infer {
+namespace {
+
+constexpr int kG = 5;  // the reference 5 x 5 grid
+
+// A raw [6, 5, 5] output of zeros, then set cell (r, c) channel k.
+std::vector<float> Raw() { return std::vector<float>(6 * kG * kG, 0.0f); }
+void Set(std::vector<float>& raw, int k, int r, int c, float v) { raw[(k * kG + r) * kG + c] = v; }
+
+TEST(ActivateOutput, SigmoidAndSoftmaxPerCell) {
+  std::vector<float> raw = Raw();
+  Set(raw, 0, 1, 2, std::log(3.0f));   // sigmoid = 0.75
+  Set(raw, 1, 1, 2, 0.0f);             // x = 0.5
+  Set(raw, 2, 1, 2, -std::log(3.0f));  // y = 0.25
+  Set(raw, 3, 1, 2, 0.0f);
+  Set(raw, 4, 1, 2, std::log(2.0f));  // class scores 1 : 2 : 1 -> 0.25, 0.5, 0.25
+  Set(raw, 5, 1, 2, 0.0f);
+  std::vector<float> cells(kG * kG * 6);
+  ActivateOutput(raw.data(), kG, cells.data());
+  const float* c = &cells[(1 * kG + 2) * 6];
+  EXPECT_NEAR(c[0], 0.75f, 1e-6);
+  EXPECT_NEAR(c[1], 0.5f, 1e-6);
+  EXPECT_NEAR(c[2], 0.25f, 1e-6);
+  EXPECT_NEAR(c[3], 0.25f, 1e-6);
+  EXPECT_NEAR(c[4], 0.5f, 1e-6);
+  EXPECT_NEAR(c[5], 0.25f, 1e-6);
+  // An untouched cell: sigmoid(0) = 0.5, uniform classes.
+  EXPECT_FLOAT_EQ(cells[0], 0.5f);
+  EXPECT_NEAR(cells[3], 1.0f / 3, 1e-6);
+}
+
+TEST(ActivateOutput, HugeScoresDoNotOverflow) {
+  std::vector<float> raw = Raw();
+  Set(raw, 3, 0, 0, 1000.0f);
+  Set(raw, 4, 0, 0, 999.0f);
+  std::vector<float> cells(kG * kG * 6);
+  ActivateOutput(raw.data(), kG, cells.data());
+  EXPECT_NEAR(cells[3], 1.0f / (1.0f + std::exp(-1.0f)), 1e-6);
+  EXPECT_NEAR(cells[5], 0.0f, 1e-6);
+}
+
+// Decoding a hand-made output: P = 0.75 * 0.5 = 0.375 for the open room of cell (1, 2),
+// at x = 0.5, y = 0.25 in the cell: robot x = 4 - (1 + 0.25) * 1.6 = 2, y = 4 - 2.5 * 1.6 = 0.
+TEST(Decode, PositionProbabilityAndMapFrame) {
+  std::vector<float> raw = Raw();
+  for (int r = 0; r < kG; ++r) {
+    for (int c = 0; c < kG; ++c) Set(raw, 0, r, c, -20.0f);  // nothing elsewhere
+  }
+  Set(raw, 0, 1, 2, std::log(3.0f));
+  Set(raw, 2, 1, 2, -std::log(3.0f));
+  Set(raw, 4, 1, 2, std::log(2.0f));
+  std::vector<float> cells(kG * kG * 6);
+  ActivateOutput(raw.data(), kG, cells.data());
+  dataset::GridOptions grid;
+  const Pose2 robot(10.0, 5.0, M_PI / 2);  // facing +y
+  std::vector<Detection> d =
+      PlaceDetections(dataset::DecodeTargets(cells.data(), grid, 0.3f), robot);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].cls, FeatureClass::kOpenRoom);
+  EXPECT_NEAR(d[0].probability, 0.375f, 1e-6);
+  EXPECT_NEAR(d[0].class_probability[0], 0.1875f, 1e-6);
+  EXPECT_NEAR(d[0].position_robot_m.x(), 2.0, 1e-6);
+  EXPECT_NEAR(d[0].position_robot_m.y(), 0.0, 1e-6);
+  EXPECT_NEAR(d[0].position_map_m.x(), 10.0, 1e-6);  // 2 m ahead = +y
+  EXPECT_NEAR(d[0].position_map_m.y(), 7.0, 1e-6);
+  EXPECT_EQ(d[0].row, 1);
+  EXPECT_EQ(d[0].col, 2);
+  // The threshold is on P(class): 0.375 passes 0.375, not 0.38.
+  EXPECT_EQ(dataset::DecodeTargets(cells.data(), grid, 0.375f).size(), 1u);
+  EXPECT_TRUE(dataset::DecodeTargets(cells.data(), grid, 0.38f).empty());
+  const dataset::Detection back = d[0].ToDatasetDetection();
+  EXPECT_EQ(back.position_m, d[0].position_robot_m);
+  EXPECT_EQ(back.class_probability, d[0].class_probability);
+}
+
+TEST(ModelKind, NamesAndBranches) {
+  EXPECT_EQ(ParseModelKind("laser"), ModelKind::kLaser);
+  EXPECT_EQ(ParseModelKind("combined"), ModelKind::kCombined);
+  EXPECT_FALSE(ParseModelKind("Laser").has_value());
+  EXPECT_STREQ(ModelKindName(ModelKind::kMap), "map");
+  EXPECT_EQ(BranchesOf(ModelKind::kCombined), 2);
+  EXPECT_EQ(BranchesOf(ModelKind::kMap), 1);
+}
+
+// A frame with a scan of 4 beams and a small GMap holding a wall.
+DetectorInput TinyInput() {
+  DetectorInput in;
+  in.robot_pose = Pose2(1.0, 2.0, 0.3);
+  in.scan.range_max_m = 20.0f;
+  for (int i = 0; i < 4; ++i) {
+    in.scan.angles_rad.push_back(-1.0f + 0.6f * i);
+    in.scan.ranges_m.push_back(i == 2 ? 20.0f : 2.0f + i);
+  }
+  in.gmap.height_px = in.gmap.width_px = 40;
+  in.gmap.resolution_m = 0.2;
+  in.gmap.cells.assign(40 * 40, 0);
+  for (int c = 0; c < 40; ++c) in.gmap.at(5, c) = 100;
+  for (int r = 30; r < 40; ++r) in.gmap.at(r, 3) = -1;
+  return in;
+}
+
+std::unique_ptr<train::Network> TinyNet(int branches, uint64_t seed) {
+  auto net = std::make_unique<train::Network>(train::NetworkConfig::Tiny(branches));
+  net->Init(seed);
+  return net;
+}
+
+// The inputs are the training ones without augmentation (dataset::MakeSample, identity).
+TEST(NetworkDetector, InputsAreTheTrainingInputs) {
+  const DetectorInput in = TinyInput();
+  dataset::Frame frame;
+  frame.scan = in.scan;
+  frame.gmap = in.gmap;
+  dataset::InputOptions input;
+  input.size_px = train::NetworkConfig::Tiny(2).input_size;
+  const dataset::Sample s = dataset::MakeSample(frame, dataset::Similarity{}, input);
+  NetworkDetectorOptions o;
+  o.kind = ModelKind::kCombined;
+  NetworkDetector combined(TinyNet(2, 1), o);
+  const auto images = combined.BuildInputs(in);
+  ASSERT_EQ(images.size(), 2u);
+  EXPECT_EQ(images[0], s.laser);  // branch 0 = laser
+  EXPECT_EQ(images[1], s.gmap);   // branch 1 = GMap
+  o.kind = ModelKind::kMap;
+  NetworkDetector map_only(TinyNet(1, 1), o);
+  const auto m = map_only.BuildInputs(in);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0], s.gmap);
+  o.kind = ModelKind::kLaser;
+  NetworkDetector laser_only(TinyNet(1, 1), o);
+  EXPECT_EQ(laser_only.BuildInputs(in)[0], s.laser);
+  EXPECT_EQ(laser_only.Name(), "network:laser");
+}
+
+// Detect() = engine output, activated, decoded: checked against a second engine run by hand.
+TEST(NetworkDetector, DetectDecodesTheEngineOutput) {
+  NetworkDetectorOptions o;
+  o.kind = ModelKind::kCombined;
+  o.threshold = 0.0f;  // every cell
+  NetworkDetector det(TinyNet(2, 7), o);
+  const DetectorInput in = TinyInput();
+  const std::vector<Detection> d = det.Detect(in);
+  EXPECT_EQ(d.size(), 4u);  // the tiny net's 2 x 2 grid
+
+  train::Network net(train::NetworkConfig::Tiny(2));
+  net.Init(7);
+  train::InferenceEngine engine(net, 1);
+  const auto images = det.BuildInputs(in);
+  train::Tensor x0(1, 1, 40, 40), x1(1, 1, 40, 40);
+  std::copy(images[0].begin(), images[0].end(), x0.data());
+  std::copy(images[1].begin(), images[1].end(), x1.data());
+  const train::Tensor& raw = engine.Run({&x0, &x1});
+  std::vector<float> cells(2 * 2 * 6);
+  ActivateOutput(raw.data(), 2, cells.data());
+  EXPECT_EQ(cells, det.last_output());
+  dataset::GridOptions g;
+  g.cells = 2;
+  const auto want = dataset::DecodeTargets(cells.data(), g, 0.0f);
+  ASSERT_EQ(want.size(), d.size());
+  for (size_t i = 0; i < d.size(); ++i) {
+    EXPECT_EQ(d[i].cls, want[i].cls);
+    EXPECT_EQ(d[i].probability, want[i].probability);
+    EXPECT_EQ(d[i].position_robot_m, want[i].position_m);
+    EXPECT_EQ(d[i].position_map_m, in.robot_pose.Apply(want[i].position_m));
+  }
+  // Same input, same output.
+  EXPECT_EQ(det.Detect(in).size(), d.size());
+  EXPECT_EQ(det.last_output(), cells);
+}
+
+TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
+  const std::string dir = testing::TempDir() + "/detector_test";
+  std::filesystem::create_directories(dir);
+  train::Network net(train::NetworkConfig::Tiny(1));
+  net.Init(3);
+  train::SaveWeights(dir + "/map.nvw", net, train::ModelKind::kMap);
+  train::SaveWeights(dir + "/unknown.nvw", net, train::ModelKind::kUnknown);
+  NetworkDetector d(dir + "/map.nvw");
+  EXPECT_EQ(d.kind(), ModelKind::kMap);
+  EXPECT_EQ(d.config(), train::NetworkConfig::Tiny(1));
+  EXPECT_EQ(d.grid().cells, 2);
+  // A one-branch file without a kind needs one; a kind must fit the branches.
+  EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw"), sim::common::Error);
+  NetworkDetectorOptions o;
+  o.kind = ModelKind::kLaser;
+  EXPECT_EQ(NetworkDetector(dir + "/unknown.nvw", o).kind(), ModelKind::kLaser);
+  o.kind = ModelKind::kCombined;
+  try {
+    NetworkDetector bad(dir + "/map.nvw", o);
+    FAIL() << "combined on a one-branch file";
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("map.nvw"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(NetworkDetector(dir + "/missing.nvw"), sim::common::Error);
+}
+
+}  // namespace
+}  // namespace navfeat::infer

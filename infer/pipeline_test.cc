@@ -1,0 +1,210 @@
+#include "infer/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "infer/feature_map.h"
+#include "sim/common/error.h"
+#include "sim/map/map_io.h"
+#include "sim/run/test_building.h"
+#include "train/network.h"
+#include "train/weights_file.h"
+
+namespace navfeat::infer {
+namespace {
+
+// Reports the labelled features inside the 8 x 8 m crop around the pose it is given (the
+// SLAM's), as certain detections: the pipeline's plumbing without a network. The SLAM map
+// frame starts at the first odometry pose = the true start pose, so the labels' world
+// positions are used as map-frame positions.
+class OracleDetector : public FeatureDetector {
+ public:
+  explicit OracleDetector(sim::map::MapLabels labels) : labels_(std::move(labels)) {}
+  std::vector<Detection> Detect(const DetectorInput& in) override {
+    ++calls;
+    std::vector<dataset::Detection> found;
+    for (const sim::map::Feature& f : labels_.features) {
+      const Eigen::Vector2d p = in.robot_pose.Inverse().Apply(f.position_m);
+      if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
+      dataset::Detection d;
+      d.cls = f.cls;
+      d.probability = 1.0f;
+      d.class_probability[static_cast<int>(f.cls)] = 1.0f;
+      d.position_m = p;
+      found.push_back(d);
+    }
+    EXPECT_GT(in.gmap.height_px, 0);
+    EXPECT_FALSE(in.scan.ranges_m.empty());
+    return PlaceDetections(found, in.robot_pose);
+  }
+  std::string Name() const override { return "oracle"; }
+  int calls = 0;
+
+ private:
+  sim::map::MapLabels labels_;
+};
+
+// The labels of the run (door classes follow the doors the world draws from the seed).
+sim::map::MapLabels RunLabels(const SimSource& src) {
+  return sim::world::World(sim::map::LoadMap(src.map_yaml), sim::map::LoadLabels(src.labels_path),
+                           src.world, src.seed)
+      .labels();
+}
+
+std::string TestDir(const std::string& name) {
+  const std::string dir = testing::TempDir() + "/pipeline_test_" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+SimSource Source(const std::string& dir) {
+  SimSource src;
+  src.map_yaml = sim::run::WriteTestBuilding(dir);
+  src.labels_path = dir + "/labels.yaml";
+  src.trajectory = "every-edge";
+  src.seed = 3;
+  return src;
+}
+
+// A shipped generated office (maps/, labels/), the first 60 s of its route, with an oracle
+// detector: every tracked feature lies at a labelled feature of its class, every sentence
+// names tracked features in range, and the explored pass finds them again.
+SimSource Office() {
+  SimSource src;
+  src.map_yaml = std::string(NAVFEAT_SOURCE_DIR) + "/maps/gen_office_c.yaml";
+  src.labels_path = std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_office_c.yaml";
+  src.seed = 2;
+  return src;
+}
+
+double NearestLabel(const RunResult& run, const TrackedFeature& f) {
+  double best = INFINITY;
+  const Eigen::Vector2d p = run.world_from_map->Apply(f.position_m);
+  for (const sim::map::Feature& l : run.labels->features) {
+    if (l.cls == f.cls) best = std::min(best, (l.position_m - p).norm());
+  }
+  return best;
+}
+
+TEST(Pipeline, OracleOnAShippedOffice) {
+  const SimSource src = Office();
+  OracleDetector oracle(RunLabels(src));
+  PipelineOptions o;
+  o.explored = true;
+  o.max_time_s = 60.0;
+  int callbacks = 0;
+  const RunResult run = RunSimulation(src, oracle, o, [&](const PipelineFrame&) { ++callbacks; });
+  EXPECT_EQ(callbacks, run.stats.detector_frames);
+  EXPECT_EQ(oracle.calls, 2 * run.stats.detector_frames);  // the explored pass again
+  // Detection at least every 0.5 s.
+  EXPECT_GE(run.stats.detector_frames, 115);
+  EXPECT_NEAR(run.stats.duration_s, 60.0, 0.11);
+  ASSERT_TRUE(run.labels.has_value());
+  ASSERT_GE(run.features.size(), 3u);
+  for (const TrackedFeature& f : run.features) {
+    // Clusters of labels within 1 m sit between them: 0.6 m of slack.
+    EXPECT_LT(NearestLabel(run, f), 0.6) << "feature " << f.id;
+  }
+  ASSERT_FALSE(run.sentences.empty());
+  for (const Sentence& s : run.sentences) {
+    for (int id : s.feature_ids) {
+      bool known = false;
+      for (const TrackedFeature& f : run.features) known |= f.id == id;
+      EXPECT_TRUE(known) << s.text;
+    }
+  }
+  ASSERT_FALSE(run.explored_features.empty());
+  for (const TrackedFeature& f : run.explored_features) EXPECT_LT(NearestLabel(run, f), 0.6);
+  // Scored: the labels in view were found.
+  const std::vector<LabelPoint> labels = LabelsInMapFrame(run);
+  const FeatureMatch m = MatchFeatures(run.features, labels);
+  EXPECT_GE(m.total_tp(), 3);
+  EXPECT_LE(m.total_fp(), m.total_tp() / 4);
+  EXPECT_GT(run.slam_map.width(), 0);
+  EXPECT_EQ(run.trajectory.size(), static_cast<size_t>(run.stats.scans));
+  EXPECT_EQ(run.true_trajectory.size(), static_cast<size_t>(run.stats.scans));
+}
+
+TEST(Pipeline, SameSeedSameRun) {
+  const SimSource src = Source(TestDir("repeat"));
+  OracleDetector a(RunLabels(src)), b(RunLabels(src));
+  PipelineOptions o;
+  o.max_time_s = 20.0;
+  const RunResult r1 = RunSimulation(src, a, o), r2 = RunSimulation(src, b, o);
+  ASSERT_EQ(r1.frames.size(), r2.frames.size());
+  for (size_t i = 0; i < r1.frames.size(); ++i) {
+    EXPECT_EQ(r1.frames[i].slam_pose.vector(), r2.frames[i].slam_pose.vector());
+  }
+  EXPECT_LE(r1.stats.duration_s, 20.0);
+  const std::string j1 = FeatureMapJson(r1, nullptr, nullptr);
+  EXPECT_NE(j1.find("\"features\""), std::string::npos);
+}
+
+// Map updates only: fewer frames than with the 0.5 s interval, all of them map updates.
+TEST(Pipeline, DetectionAtMapUpdatesOnly) {
+  const SimSource src = Office();
+  OracleDetector oracle(RunLabels(src));
+  PipelineOptions o;
+  o.max_time_s = 40.0;
+  o.detect_interval_s = 0.0;
+  const RunResult run = RunSimulation(src, oracle, o);
+  ASSERT_GT(run.frames.size(), 10u);
+  for (const PipelineFrame& f : run.frames) EXPECT_TRUE(f.map_update);
+  EXPECT_LT(run.stats.detector_frames, 60);
+  o.detect_interval_s = -1;
+  EXPECT_THROW(RunSimulation(src, oracle, o), sim::common::Error);
+}
+
+// The whole chain with a real (tiny, untrained) network from a weights file.
+TEST(Pipeline, TinyNetworkEndToEnd) {
+  const std::string dir = TestDir("tiny");
+  const SimSource src = Source(dir);
+  train::Network net(train::NetworkConfig::Tiny(2));
+  net.Init(11);
+  train::SaveWeights(dir + "/tiny.nvw", net, train::ModelKind::kCombined);
+  NetworkDetectorOptions dopt;
+  dopt.threshold = 0.0f;  // an untrained net: take every cell
+  dopt.threads = 1;
+  NetworkDetector detector(dir + "/tiny.nvw", dopt);
+  PipelineOptions o;
+  o.max_time_s = 15.0;
+  const RunResult run = RunSimulation(src, detector, o);
+  EXPECT_EQ(run.detector, "network:combined");
+  EXPECT_GT(run.stats.detector_frames, 20);
+  EXPECT_EQ(run.stats.detections, 4 * run.stats.detector_frames);  // 2 x 2 cells, threshold 0
+  EXPECT_FALSE(run.features.empty());
+  EXPECT_GT(run.stats.real_time_factor(), 0.0);
+}
+
+// The shipped combined weights on the shipped TEST map (gen_hall_a, held out of training),
+// the first 120 s of the route: the narration names features that are really there — at
+// least half of the features it names lie within 1 m of a labelled feature of their class.
+TEST(Pipeline, ShippedWeightsNameRealFeatures) {
+  const std::string weights = std::string(NAVFEAT_SOURCE_DIR) + "/weights/combined.nvw";
+  if (!std::filesystem::exists(weights)) GTEST_SKIP() << weights << " is absent (not shipped yet)";
+  SimSource src;
+  src.map_yaml = std::string(NAVFEAT_SOURCE_DIR) + "/maps/gen_hall_a.yaml";
+  src.labels_path = std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_hall_a.yaml";
+  NetworkDetectorOptions dopt;
+  dopt.threads = 1;
+  NetworkDetector detector(weights, dopt);
+  PipelineOptions o;
+  o.max_time_s = 120.0;
+  const RunResult run = RunSimulation(src, detector, o);
+  int named = 0, real = 0;
+  for (const Sentence& s : run.sentences) {
+    for (int id : s.feature_ids) {
+      for (const TrackedFeature& f : run.features) {
+        if (f.id != id) continue;
+        ++named;
+        real += NearestLabel(run, f) <= 1.0;
+      }
+    }
+  }
+  EXPECT_GT(named, 0) << "no sentence";
+  EXPECT_GE(2 * real, named) << real << " of " << named << " named features are real";
+}
+
+}  // namespace
+}  // namespace navfeat::infer
