@@ -32,7 +32,9 @@ Layout MakeLayout(const ConvGeom& g) {
     l.qh = (g.h + 2 * g.pad + l.s - 1) / l.s;
     l.qw = (g.w + 2 * g.pad + l.s - 1) / l.s;
   }
-  l.plane = int64_t{l.qh} * l.qw;
+  // A padded plane stride: phase planes of 2^k floats would all map to the same L1
+  // sets (the 32 x 32 phases of a stride-2 layer on 61 x 61 thrash without it).
+  l.plane = int64_t{l.qh} * l.qw + (l.direct ? 0 : 16);
   l.cstride = l.np * l.np * l.plane;
   l.sstride = g.cin * l.cstride;
   return l;
@@ -56,6 +58,7 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
     for (int py = 0; py < l.np; ++py) {
       for (int px = 0; px < l.np; ++px) {
         float* dst = q + idx * l.cstride + (py * l.np + px) * l.plane;
+        std::fill(dst + int64_t{l.qh} * l.qw, dst + l.plane, 0.0f);  // the stride padding
         for (int u = 0; u < l.qh; ++u) {
           float* row = dst + int64_t{u} * l.qw;
           const int y = u * st + py - p;
@@ -296,7 +299,7 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
             }
   }
   // Strided: dP[n][ci][phase][u][v] (umax x vmax planes), scattered into dx below.
-  const int64_t plane = int64_t{umax} * vmax;
+  const int64_t plane = int64_t{umax} * vmax + 16;  // padded: see MakeLayout
   const int64_t out_cstride = direct ? int64_t{g.h} * g.w : nph * plane;
   float* out_base = dx;
   if (!direct) {

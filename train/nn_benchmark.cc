@@ -4,6 +4,7 @@
 // OMP_NUM_THREADS. Counter "GFLOPs" = 2 x multiply-adds (training: 3 x forward) / time.
 // scripts/bench-nn runs this beside PyTorch and prints the ratios.
 #include <benchmark/benchmark.h>
+#include <immintrin.h>
 
 #include <cstdio>
 
@@ -87,6 +88,32 @@ void BM_ConvLayer(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The machine's FMA ceiling on one core: independent FMA chains (10 x 8 floats with
+// AVX2, enough to cover the FMA latency), the "% of ceiling" reference of bench-nn.
+__attribute__((target("avx2,fma"), noinline)) double FmaLoopAvx2(int64_t iters, float scale) {
+  __m256 a[10];
+  for (int i = 0; i < 10; ++i) a[i] = _mm256_set1_ps(0.001f * static_cast<float>(i));
+  const __m256 b = _mm256_set1_ps(scale), c = _mm256_set1_ps(1.0f - scale);
+  for (int64_t k = 0; k < iters; ++k)
+#pragma GCC unroll 10
+    for (int i = 0; i < 10; ++i) a[i] = _mm256_fmadd_ps(a[i], b, c);
+  float sum = 0.0f;
+  for (int i = 0; i < 10; ++i) sum += _mm256_cvtss_f32(a[i]);
+  return sum;
+}
+
+void BM_FmaPeak(benchmark::State& state) {
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) {
+    state.SkipWithError("no AVX2 + FMA");
+    return;
+  }
+  constexpr int64_t kIters = 10'000'000;
+  volatile float scale = 0.9999f;  // not a constant the compiler could fold
+  for (auto _ : state) benchmark::DoNotOptimize(FmaLoopAvx2(kIters, scale));
+  state.counters["GFLOPs"] =
+      benchmark::Counter(kIters * 10 * 16 * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_TrainStep(benchmark::State& state) {
   const int branches = static_cast<int>(state.range(0)), batch = 60;
   Network net(NetworkConfig::Reference(branches));
@@ -131,6 +158,7 @@ void BM_Inference(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+BENCHMARK(BM_FmaPeak)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ConvLayer)
     ->ArgNames({"layer", "pass", "batch"})
     ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0, 1, 2}, {60}})
