@@ -1,9 +1,13 @@
 // Loader throughput: samples/s of BatchLoader (read + CRC + decode + augment + raster +
-// targets) on a synthetic dataset, by thread count, and of one sample on one thread.
-// Run: build-<name>/dataset/loader_benchmark
+// targets), by thread count, and the parts of one sample on one thread. On a synthetic
+// dataset (30 m corridor, 541 beams, 320 x 320 maps), or on the dataset folder named by
+// NAVFEAT_LOADER_BENCH_DATA (e.g. a generated one: real SLAM maps, real scans).
+// Run: build-<name>/dataset/loader_benchmark; beside the training step:
+// dataset/bench-loader-vs-train.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "dataset/loader.h"
@@ -13,7 +17,8 @@ namespace navfeat::dataset {
 namespace {
 
 const std::string& BenchData() {
-  static const std::string dir = [] {
+  static const std::string dir = []() -> std::string {
+    if (const char* env = std::getenv("NAVFEAT_LOADER_BENCH_DATA")) return env;
     const std::string d = (std::filesystem::temp_directory_path() /
                            ("navfeat_loader_bench_" + std::to_string(::getpid())))
                               .string();

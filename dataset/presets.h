@@ -23,8 +23,11 @@
 
 namespace navfeat::dataset {
 
-inline constexpr int kPaperRuns = 12;
-inline constexpr int kPaperValMaps = 6;
+// From measured labels (network view, seed 1; docs/dataset.md): one full run of every shipped
+// map gives 8,636 train and 4,370 test labels, so 5 runs reach 33,316 / 15,610 with a 10 %
+// margin; validation buildings 1000..1003, one full run each, give 8,208 >= 6,663.
+inline constexpr int kPaperRuns = 5;
+inline constexpr int kPaperValMaps = 4;
 
 // "demo", "demo-val", "paper", "paper-val".
 std::vector<std::string> PresetNames();
