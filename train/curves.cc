@@ -104,8 +104,14 @@ void PlotCurves(const std::string& path, const std::vector<EpochRecord>& log,
   const cv::Scalar kTrain(200, 90, 20), kVal(30, 30, 210), kAxis(60, 60, 60), kGrid(225, 225, 225),
       kBest(60, 170, 60);
   const int top = 40;
-  cv::putText(img, title, {12, 26}, cv::FONT_HERSHEY_SIMPLEX, 0.6, kAxis, 1, cv::LINE_AA);
   const int best = BestEpoch(log);
+  std::string heading = title;
+  for (const EpochRecord& r : log) {
+    if (r.epoch == best)
+      heading +=
+          "   best: epoch " + std::to_string(best) + ", val total " + Num(r.val.total, "%.4g");
+  }
+  cv::putText(img, heading, {12, 26}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kAxis, 1, cv::LINE_AA);
   const int pw = width_px / 2, ph = (height_px - top) / 2;
   for (int k = 0; k < 4; ++k) {
     // Panel k: plot area inside margins for the tick labels.
@@ -213,10 +219,10 @@ void ProgressLine::Batch(int epoch, int batch, const LossValues& l, int samples)
       left * train_s / std::max<int64_t>(batches_, 1) + (epochs_ - epoch + 1) * val_s_;
   std::fprintf(stderr,
                "%sepoch %d/%d batch %d/%lld  loss %.4f (ce %.4f xy %.4f conf %.4f)  "
-               "%.1f samples/s  ETA %s   %s",
+               "%.1f samples/s  ETA %s%s",
                tty_ ? "\r" : "", epoch, epochs_, batch, static_cast<long long>(per_epoch_), l.total,
                l.ce, l.xy, l.conf, samples_ / std::max(train_s, 1e-9), Duration(eta).c_str(),
-               tty_ ? "" : "\n");
+               tty_ ? "   " : "\n");  // spaces: overwrite a longer previous line
   open_ = tty_;
 }
 

@@ -239,7 +239,6 @@ TrainResult Train(const TrainOptions& o) {
   for (Source& v : vals) {
     if (v.data) CheckChannels(v, o.model);
   }
-  vals[0].data.reset();  // the train dataset's val split reads through train.data
   train.loader = std::make_unique<BatchLoader>(*train.data, train.frames, lo);
 
   const Setup setup = {
