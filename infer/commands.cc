@@ -25,6 +25,7 @@ struct RunArgs {
   float threshold = NetworkDetectorOptions().threshold;
   double detect_interval_s = PipelineOptions().detect_interval_s;
   double max_time_s = 0.0;
+  int threads = 1;
   bool explored = false, speak = false, quiet = false;
 };
 
@@ -71,6 +72,7 @@ void Run(const RunArgs& a) {
   }
   NetworkDetectorOptions dopt;
   dopt.threshold = a.threshold;
+  dopt.threads = a.threads;
   if (!a.model.empty()) dopt.kind = ParseModelKind(a.model);
   NetworkDetector detector(a.weights_path, dopt);
 
@@ -168,6 +170,10 @@ void RegisterCommands(CLI::App& app) {
                   "detect at every SLAM map update and at least this often, s (0: updates only)")
       ->capture_default_str();
   cmd->add_option("--max-time", a->max_time_s, "stop after this much run time, s (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--threads", a->threads,
+                  "network threads (1 keeps the run predictable on a busy machine: idle OpenMP "
+                  "threads spin; 0: OpenMP's default)")
       ->capture_default_str();
   cmd->add_flag("--explored", a->explored,
                 "also run the explored pass (the same frames on the final SLAM map)");
