@@ -145,9 +145,12 @@ void RegisterCommands(CLI::App& app) {
   auto stats = std::make_shared<StatsArgs>();
   CLI::App* s = group->add_subcommand(
       "stats",
-      "Frames and labels per class per split (the paper's Table I layout), with percentages,\n"
-      "and how many labels shared an output cell with another. Reads every frame, so it also\n"
-      "verifies every checksum: a corrupt or truncated shard is reported by file and frame.");
+      "Frames and labels per class per split (train / validation / test) with percentages and\n"
+      "counts, in the layout of the paper's Table I, beside the paper's figures. Two views:\n"
+      "labels inside each frame's unaugmented 8 x 8 m network crop (the paper's count) and\n"
+      "inside the whole 16 x 16 m local map. Then the labels sharing an output cell (dropped\n"
+      "from the targets, pairs by class) and frames and labels per map. Reads every frame, so\n"
+      "it verifies every checksum: a corrupt or truncated shard is reported by file and frame.");
   s->add_option("DATA", stats->data, "dataset folder (with manifest.json)")->required();
   AddGridOptions(s, nullptr, &stats->grid);
   s->add_option("--crop-m", stats->grid.crop_m, "side of the network crop, metres")

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/test_frames.h"
@@ -61,6 +64,46 @@ TEST(GenerateTest, RecordsFramesWithSplitsAndLabels) {
   }
   // The SLAM map has been updated: occupied cells in the last local map.
   EXPECT_GT(std::count(frames.back().gmap.cells.begin(), frames.back().gmap.cells.end(), 100), 100);
+}
+
+// The share of the scan's hits that land on an occupied GMap cell (>= 50, within one pixel):
+// the local map around the estimated pose lines up with the scan taken at the true pose.
+double HitsOnOccupied(const Frame& f) {
+  int hits = 0, on = 0;
+  const LocalMap& m = f.gmap;
+  for (size_t i = 0; i < f.scan.ranges_m.size(); ++i) {
+    const float r = f.scan.ranges_m[i];
+    if (!std::isfinite(r) || r >= f.scan.range_max_m || r < f.scan.range_min_m) continue;
+    const double th = f.scan.sensor_pose.z() + f.scan.angles_rad[i];
+    const Eigen::Vector2d p = f.scan.sensor_pose.head<2>() + r * Eigen::Vector2d(cos(th), sin(th));
+    const Eigen::Vector2d uv = RobotToImage(p, m.height_px, m.width_px, m.resolution_m);
+    const int c = static_cast<int>(std::floor(uv.x())), row = static_cast<int>(std::floor(uv.y()));
+    if (c < 1 || row < 1 || c >= m.width_px - 1 || row >= m.height_px - 1) continue;
+    ++hits;
+    bool occupied = false;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) occupied |= m.at(row + dr, c + dc) >= 50;
+    }
+    on += occupied;
+  }
+  return hits ? static_cast<double>(on) / hits : 0.0;
+}
+
+TEST(GenerateTest, GmapLinesUpWithTheLaser) {
+  testing::TempDir dir;
+  const GenerateOptions o = SmallBuilding(dir);
+  const std::vector<Frame> frames = GenerateRun(ListJobs(o)[1], o);
+  ASSERT_EQ(frames.size(), 12u);
+  for (size_t k = 1; k < frames.size(); ++k) {
+    EXPECT_GT(HitsOnOccupied(frames[k]), 0.9) << "frame " << k;
+    // A mirrored or rotated map would not: the check can fail.
+    Frame mirrored = frames[k];
+    for (int r = 0; r < mirrored.gmap.height_px; ++r) {
+      std::reverse(mirrored.gmap.cells.begin() + r * mirrored.gmap.width_px,
+                   mirrored.gmap.cells.begin() + (r + 1) * mirrored.gmap.width_px);
+    }
+    EXPECT_LT(HitsOnOccupied(mirrored), 0.6) << "frame " << k;
+  }
 }
 
 // Every file of a dataset folder, name -> bytes.
