@@ -3,7 +3,7 @@
 // dataset (30 m corridor, 541 beams, 320 x 320 maps), or on the dataset folder named by
 // NAVFEAT_LOADER_BENCH_DATA (e.g. a generated one: real SLAM maps, real scans).
 // Run: build-<name>/dataset/loader_benchmark; beside the training step:
-// dataset/bench-loader-vs-train.
+// scripts/bench-loader-vs-train.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
