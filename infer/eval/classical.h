@@ -51,8 +51,8 @@ struct WallSegment {
 };
 
 struct ScanDoorOptions {
-  double split_tolerance_m = 0.03;  // split-and-merge: max distance of a point to its segment
-  double max_point_gap_m = 0.12;    // consecutive hits further apart start a new run
+  double split_tolerance_m = 0.05;  // split-and-merge: max point-to-segment distance (5 sigma)
+  double max_point_gap_m = 0.2;     // consecutive hits further apart start a new run (tuned, train)
   int min_points = 4;               // per segment
   double min_segment_m = 0.25;      // wall segments flanking a door
   double collinear_tolerance_m = 0.05;

@@ -72,8 +72,26 @@ std::vector<WallSegment> FitWallSegments(const std::vector<std::pair<int, Eigen:
         (hits[k].second - hits[k - 1].second).norm() <= options.max_point_gap_m) {
       continue;
     }
+    std::vector<std::pair<int, int>> split;
+    Split(hits, static_cast<int>(start), static_cast<int>(k) - 1, options, split);
+    // Merge step: splitting at noisy points over-segments walls near the sensor; neighbours
+    // whose points all lie within the tolerance of the joint chord are one wall again.
     std::vector<std::pair<int, int>> pieces;
-    Split(hits, static_cast<int>(start), static_cast<int>(k) - 1, options, pieces);
+    for (const auto& piece : split) {
+      if (!pieces.empty()) {
+        const int lo = pieces.back().first, hi = piece.second;
+        bool fits = true;
+        for (int q = lo + 1; q < hi && fits; ++q) {
+          fits = PointLineDistance(hits[q].second, hits[lo].second, hits[hi].second) <=
+                 options.split_tolerance_m;
+        }
+        if (fits) {
+          pieces.back().second = hi;
+          continue;
+        }
+      }
+      pieces.push_back(piece);
+    }
     for (const auto& [lo, hi] : pieces) {
       WallSegment s;
       s.a = hits[lo].second;
@@ -101,7 +119,7 @@ std::vector<ClassicalHit> DetectDoorsInScan(const dataset::LaserScan& scan,
     Eigen::Vector2d normal(-dir.y(), dir.x());
     if (normal.dot(a.a - eye) < 0) normal = -normal;  // pointing away from the robot
     // The next flanking wall segment on the same line, within a door width and a bit.
-    for (size_t j = i + 1; j < segs.size() && j <= i + 4; ++j) {
+    for (size_t j = i + 1; j < segs.size() && j <= i + 12; ++j) {
       const WallSegment& c = segs[j];
       if (c.length_m() < o.min_segment_m) continue;
       if (AngleDiff(Angle(c.b - c.a), Angle(dir)) > o.parallel_tolerance_rad) continue;
@@ -111,7 +129,8 @@ std::vector<ClassicalHit> DetectDoorsInScan(const dataset::LaserScan& scan,
       }
       // The gap along the line between a's end and c's start.
       const double along = dir.dot(c.a - a.b);
-      if (along < o.min_door_m - 0.1 || along > o.max_door_m + 0.1) continue;
+      if (along < o.min_door_m - 0.1) continue;  // the same wall, split
+      if (along > o.max_door_m + 0.1) break;     // further ones are further still
       const Eigen::Vector2d mid = 0.5 * (a.b + c.a);
       // What the beams in the gap saw: set back a little (panel) or far (open).
       int n_gap = 0, n_far = 0;

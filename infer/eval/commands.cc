@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "dataset/loader.h"
@@ -38,7 +39,8 @@ void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
   c->add_option("--threshold", a.threshold, "reported operating point on P(class)")
       ->capture_default_str();
   c->add_option("--set", a.set,
-                "classical detector option KEY=VALUE (repeatable): door.min_m door.max_m "
+                "classical detector option KEY=VALUE (repeatable): scan.split_tolerance_m "
+                "scan.max_point_gap_m door.min_m door.max_m "
                 "closed.min_depth_m closed.max_depth_m open.min_depth_m wall_half_m "
                 "door.max_range_m corridor.min_half_width_m corridor.footprint_m "
                 "corridor.min_bend_deg sources=laser|map|both");
@@ -66,28 +68,22 @@ ClassicalOptions ParseClassical(const std::vector<std::string>& set) {
     } catch (const std::exception&) {
       throw Error("--set " + kv + ": expected a number after '='");
     }
-    if (k == "door.min_m")
-      o.doors.min_door_m = x;
-    else if (k == "door.max_m")
-      o.doors.max_door_m = x;
-    else if (k == "closed.min_depth_m")
-      o.doors.closed_min_depth_m = x;
-    else if (k == "closed.max_depth_m")
-      o.doors.closed_max_depth_m = x;
-    else if (k == "open.min_depth_m")
-      o.doors.open_min_depth_m = x;
-    else if (k == "wall_half_m")
-      o.doors.wall_half_thickness_m = x;
-    else if (k == "door.max_range_m")
-      o.doors.max_range_m = x;
-    else if (k == "corridor.min_half_width_m")
-      o.corridors.min_half_width_m = x;
-    else if (k == "corridor.footprint_m")
-      o.corridors.footprint_radius_m = x;
-    else if (k == "corridor.min_bend_deg")
-      o.corridors.min_bend_rad = x * M_PI / 180.0;
-    else
-      throw Error("--set " + kv + ": unknown key '" + k + "' (see --help)");
+    const std::map<std::string, double*> keys = {
+        {"scan.split_tolerance_m", &o.doors.split_tolerance_m},
+        {"scan.max_point_gap_m", &o.doors.max_point_gap_m},
+        {"door.min_m", &o.doors.min_door_m},
+        {"door.max_m", &o.doors.max_door_m},
+        {"closed.min_depth_m", &o.doors.closed_min_depth_m},
+        {"closed.max_depth_m", &o.doors.closed_max_depth_m},
+        {"open.min_depth_m", &o.doors.open_min_depth_m},
+        {"wall_half_m", &o.doors.wall_half_thickness_m},
+        {"door.max_range_m", &o.doors.max_range_m},
+        {"corridor.min_half_width_m", &o.corridors.min_half_width_m},
+        {"corridor.footprint_m", &o.corridors.footprint_radius_m},
+        {"corridor.min_bend_deg", &o.corridors.min_bend_rad}};
+    const auto it = keys.find(k);
+    if (it == keys.end()) throw Error("--set " + kv + ": unknown key '" + k + "' (see --help)");
+    *it->second = k == "corridor.min_bend_deg" ? x * M_PI / 180.0 : x;
   }
   return o;
 }
