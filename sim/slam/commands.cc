@@ -15,8 +15,10 @@
 #include "sim/map/map_io.h"
 #include "sim/slam/local_map.h"
 #include "sim/slam/log_input.h"
+#include "sim/slam/sim_truth.h"
 #include "sim/slam/slam.h"
 #include "sim/slam/trajectory_io.h"
+#include "sim/slam/tuning.h"
 
 namespace navfeat::sim::slam {
 
@@ -26,6 +28,7 @@ struct SlamArgs {
   std::string log_path;
   std::string out_dir;
   std::string relations_path;
+  std::string truth_path;
   double update_distance_m = Options().update_distance_m;
   double update_angle_rad = Options().update_angle_rad;
   double resolution_m = Options().resolution_m;
@@ -35,59 +38,6 @@ struct SlamArgs {
   std::vector<std::string> sets;
   bool quiet = false;
 };
-
-// --set NAME=VALUE: the tuning knobs of Options (see slam.h for their meaning).
-void ApplySets(const std::vector<std::string>& sets, Options* o) {
-  const std::vector<std::pair<std::string, double*>> knobs = {
-      {"field_sigma_cells", &o->log_odds.field_sigma_cells},
-      {"front_window_xy_m", &o->front_end.window_xy_m},
-      {"front_window_yaw_rad", &o->front_end.window_yaw_rad},
-      {"front_prior_weight", &o->front_end.prior_weight},
-      {"front_min_score", &o->front_end.min_score},
-      {"degenerate_ratio", &o->front_end.degenerate_ratio},
-      {"loop_min_score", &o->loop_match.min_score},
-      {"loop_window_xy_m", &o->loop_match.window_xy_m},
-      {"loop_search_radius_m", &o->loop_search_radius_m},
-      {"match_sigma_xy_m", &o->match_sigma_xy_m},
-      {"match_sigma_yaw_rad", &o->match_sigma_yaw_rad},
-      {"loop_sigma_xy_m", &o->loop_sigma_xy_m},
-      {"loop_sigma_yaw_rad", &o->loop_sigma_yaw_rad},
-      {"kernel_width", &o->optimizer.kernel_width},
-      {"insert_range_m", &o->insert_range_m},
-      {"match_range_m", &o->match_range_m},
-      {"jump_distance_m", &o->jump_distance_m},
-      {"jump_angle_rad", &o->jump_angle_rad},
-  };
-  const std::vector<std::pair<std::string, int*>> int_knobs = {
-      {"submap_keyframes", &o->submap_keyframes},
-      {"optimize_interval_keyframes", &o->optimize_interval_keyframes},
-      {"loop_max_candidates", &o->loop_max_candidates},
-      {"front_candidates", &o->front_end.candidates},
-      {"front_search_stride", &o->front_end.search_stride},
-      {"loop_search_stride", &o->loop_match.search_stride},
-  };
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('=');
-    const std::string name = s.substr(0, eq);
-    bool found = false;
-    try {
-      for (const auto& [n, p] : knobs) {
-        if (n == name && eq != std::string::npos) *p = std::stod(s.substr(eq + 1)), found = true;
-      }
-      for (const auto& [n, p] : int_knobs) {
-        if (n == name && eq != std::string::npos) *p = std::stoi(s.substr(eq + 1)), found = true;
-      }
-    } catch (const std::exception&) {
-      found = false;
-    }
-    if (!found) {
-      std::string all;
-      for (const auto& k : knobs) all += " " + k.first;
-      for (const auto& k : int_knobs) all += " " + k.first;
-      throw common::Error("--set " + s + ": expected NAME=NUMBER with NAME one of" + all);
-    }
-  }
-}
 
 // The map with the trajectory (blue) and keyframes (red) drawn on it.
 cv::Mat Picture(const map::OccupancyGrid& grid, const std::vector<TrajectoryPoint>& traj) {
@@ -109,7 +59,10 @@ cv::Mat Picture(const map::OccupancyGrid& grid, const std::vector<TrajectoryPoin
 
 void Run(const SlamArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  const log::CarmenLog carmen = log::ReadCarmenLog(a.log_path);
+  std::string cut_warning;
+  const log::CarmenLog carmen = ReadLogTolerant(a.log_path, &cut_warning);
+  if (!cut_warning.empty() && !a.quiet)
+    std::cerr << "navfeat slam: warning: " << cut_warning << "\n";
   const LogScans input = ScansFromLog(carmen);
   if (input.scans.empty()) {
     throw common::FileError(a.log_path, "", "no FLASER or ROBOTLASER1 scan in the log");
@@ -142,6 +95,7 @@ void Run(const SlamArgs& a) {
   sum.precision(6);
   sum << "log: " << a.log_path << "\n"
       << "laser_type: " << input.laser_type << "\n"
+      << "log_ends_mid_line: " << (cut_warning.empty() ? 0 : 1) << "\n"
       << "scans: " << st.scans << "\n"
       << "keyframes: " << st.keyframes << "\n"
       << "submaps: " << st.submaps << "\n"
@@ -165,7 +119,36 @@ void Run(const SlamArgs& a) {
         << "relations_used: " << r.used << "\n"
         << "trans_error_m: " << r.trans_mean_m << " +- " << r.trans_std_m << "\n"
         << "rot_error_deg: " << r.rot_mean_rad * 180 / M_PI << " +- " << r.rot_std_rad * 180 / M_PI
-        << "\n";
+        << "\n"
+        << "trans_median_p90_max_m: " << r.trans_median_m << " " << r.trans_p90_m << " "
+        << r.trans_max_m << "\n"
+        << "rot_median_p90_max_deg: " << r.rot_median_rad * 180 / M_PI << " "
+        << r.rot_p90_rad * 180 / M_PI << " " << r.rot_max_rad * 180 / M_PI << "\n"
+        << "short_relations: " << r.short_used << " (< 1 s) " << r.short_trans_mean_m << " m "
+        << r.short_rot_mean_rad * 180 / M_PI << " deg\n"
+        << "long_relations: " << r.used - r.short_used << " " << r.long_trans_mean_m << " m "
+        << r.long_rot_mean_rad * 180 / M_PI << " deg\n";
+  }
+  if (!a.truth_path.empty()) {
+    // Simulated run: ATE in the world frame (the known start maps the SLAM frame into it)
+    // and relations made from the true poses (sim_truth.h).
+    const std::vector<TrajectoryPoint> truth = ReadRunTruth(a.truth_path);
+    const AteStats ate = ComputeAte(traj, truth, slam.WorldFromMap(truth.front().pose));
+    const std::vector<Relation> rel = MakeTruthRelations(truth);
+    const RelationStats r = EvaluateRelations(traj, rel);
+    sum << "ate_matched: " << ate.matched << "\n"
+        << "ate_rms_m: " << ate.rms_m << "\n"
+        << "ate_mean_median_max_m: " << ate.mean_m << " " << ate.median_m << " " << ate.max_m
+        << "\n"
+        << "ate_final_m: " << ate.final_m << "\n"
+        << "sim_relations: " << r.used << " (" << r.short_used << " short, "
+        << r.used - r.short_used << " revisits)\n"
+        << "sim_trans_error_m: " << r.trans_mean_m << " +- " << r.trans_std_m << "\n"
+        << "sim_rot_error_deg: " << r.rot_mean_rad * 180 / M_PI << " +- "
+        << r.rot_std_rad * 180 / M_PI << "\n"
+        << "sim_trans_median_p90_max_m: " << r.trans_median_m << " " << r.trans_p90_m << " "
+        << r.trans_max_m << "\n"
+        << "sim_short_long_trans_m: " << r.short_trans_mean_m << " " << r.long_trans_mean_m << "\n";
   }
   common::WriteFileAtomically(a.out_dir + "/summary.txt", sum.str());
   if (!a.quiet) {
@@ -209,6 +192,10 @@ void RegisterCommands(CLI::App& app) {
   cmd->add_option("--relations", args->relations_path,
                   "Freiburg relations file (t1 t2 dx dy dz droll dpitch dyaw): adds the "
                   "Kuemmerle et al. 2009 errors to the summary")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--truth", args->truth_path,
+                  "run.json of a simulated run (navfeat sim run): adds the absolute trajectory "
+                  "error and relations made from the true poses to the summary")
       ->check(CLI::ExistingFile);
   cmd->add_option("--set", args->sets,
                   "NAME=VALUE tuning of the SLAM options (repeatable; sim/slam/slam.h "

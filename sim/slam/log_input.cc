@@ -1,5 +1,11 @@
 #include "sim/slam/log_input.h"
 
+#include <algorithm>
+#include <string>
+
+#include "sim/common/atomic_file.h"
+#include "sim/common/error.h"
+
 namespace navfeat::sim::slam {
 
 LogScans ScansFromLog(const log::CarmenLog& log) {
@@ -29,6 +35,28 @@ LogScans ScansFromLog(const log::CarmenLog& log) {
     out.scans.push_back(std::move(s));
   }
   return out;
+}
+
+log::CarmenLog ParseLogTolerant(const std::string& text, const std::string& name,
+                                std::string* warning) {
+  warning->clear();
+  try {
+    return log::ParseCarmenLog(text, name);
+  } catch (const common::Error&) {
+    const size_t last_newline = text.rfind('\n');
+    if (text.empty() || text.back() == '\n' || last_newline == std::string::npos) throw;
+    const std::string complete = text.substr(0, last_newline + 1);
+    // An earlier bad line throws here, naming that line: that one is the error to fix.
+    log::CarmenLog log = log::ParseCarmenLog(complete, name);
+    const long line = std::count(complete.begin(), complete.end(), '\n') + 1;
+    *warning = name + ": line " + std::to_string(line) +
+               ": the log ends mid-line; that incomplete line is ignored";
+    return log;
+  }
+}
+
+log::CarmenLog ReadLogTolerant(const std::string& path, std::string* warning) {
+  return ParseLogTolerant(common::ReadFile(path), path, warning);
 }
 
 }  // namespace navfeat::sim::slam

@@ -21,6 +21,14 @@ struct LogScans {
 
 LogScans ScansFromLog(const log::CarmenLog& log);
 
+// Reads a CARMEN log like log::ReadCarmenLog, except that a log ending mid-line (the
+// recorder died while writing: no final newline and a last line that does not parse)
+// loses only that line: *warning then says "FILE: line N: ..." (else it is cleared).
+// Any other malformed line throws as in ReadCarmenLog, naming the file and line.
+log::CarmenLog ReadLogTolerant(const std::string& path, std::string* warning);
+log::CarmenLog ParseLogTolerant(const std::string& text, const std::string& name,
+                                std::string* warning);
+
 }  // namespace navfeat::sim::slam
 
 #endif  // NAVFEAT_SIM_SLAM_LOG_INPUT_H_

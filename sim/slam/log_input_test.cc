@@ -53,5 +53,27 @@ TEST(LogInputTest, TruncatedLastLineIsReported) {
   }
 }
 
+TEST(LogInputTest, LogEndingMidLineLosesOnlyThatLine) {
+  const std::string good = "FLASER 3 1.0 2.5 81.91 10 20 0.5 10 20 0.5 100.5 b21 100.6\n";
+  std::string warning = "stale";
+  const log::CarmenLog log = ParseLogTolerant(good + good + "FLASER 3 1.0", "cut.log", &warning);
+  EXPECT_EQ(ScansFromLog(log).scans.size(), 2u);
+  EXPECT_NE(warning.find("cut.log: line 3"), std::string::npos) << warning;
+  // A complete log: no warning.
+  ParseLogTolerant(good, "ok.log", &warning);
+  EXPECT_TRUE(warning.empty());
+  // A bad line before the end is still an error naming that line.
+  try {
+    ParseLogTolerant(
+        "FLASER 3 1.0 oops 81.91 10 20 0.5 10 20 0.5 100.5 b21 100.6\n" + good + "FLASER 3",
+        "bad.log", &warning);
+    FAIL() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.log: line 1"), std::string::npos) << e.what();
+  }
+  // A bad last line that does end with a newline is not a cut: an error.
+  EXPECT_THROW(ParseLogTolerant(good + "FLASER 3 1.0\n", "nl.log", &warning), common::Error);
+}
+
 }  // namespace
 }  // namespace navfeat::sim::slam

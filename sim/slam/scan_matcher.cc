@@ -45,7 +45,12 @@ void KeepBest(std::vector<Candidate>* c, int k) {
 
 // LM on sum (1 - M(T p))^2; returns the pose and the J^T J of the final linearisation.
 Pose2 Refine(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points,
-             const Pose2& start, int iterations, Eigen::Matrix3d* hessian) {
+             const Pose2& start, const Pose2& seed, const MatchOptions& options,
+             Eigen::Matrix3d* hessian) {
+  const int iterations = options.lm_iterations;
+  const double n = static_cast<double>(points.size());
+  const Eigen::Vector3d prior(n * options.prior_xy_per_m2, n * options.prior_xy_per_m2,
+                              n * options.prior_yaw_per_rad2);
   const double res = grid.resolution_m(), inv_res = 1.0 / res;
   const Eigen::Vector2d origin = grid.origin_m();
   auto linearise = [&](const Pose2& pose, Eigen::Matrix3d* h, Eigen::Vector3d* b) {
@@ -64,6 +69,14 @@ Pose2 Refine(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points
       const Eigen::Vector3d j(gx, gy, gx * (-s * p.x() - c * p.y()) + gy * (c * p.x() - s * p.y()));
       *h += j * j.transpose();
       *b += j * r;
+    }
+    // The prior pulls towards the seed (its residual is seed - pose).
+    const Eigen::Vector3d d(seed.x_m - pose.x_m, seed.y_m - pose.y_m,
+                            NormalizeAngle(seed.yaw_rad - pose.yaw_rad));
+    for (int i = 0; i < 3; ++i) {
+      (*h)(i, i) += prior[i];
+      (*b)[i] += prior[i] * d[i];
+      cost += prior[i] * d[i] * d[i];
     }
     return cost;
   };
@@ -206,7 +219,23 @@ MatchResult MatchScan(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d
              seed.yaw_rad + best.dyaw_rad);
   result.search_score = best.score / n;
   if (options.refine) {
-    pose = Refine(grid, points, pose, options.lm_iterations, &result.hessian);
+    MatchOptions free = options;
+    free.prior_xy_per_m2 = free.prior_yaw_per_rad2 = 0.0;
+    const Pose2 unconstrained = Refine(grid, points, pose, seed, free, &result.hessian);
+    pose = unconstrained;
+    if (options.prior_xy_per_m2 > 0 || options.prior_yaw_per_rad2 > 0) {
+      // The prior is trusted only where the scan hardly cares (a flat score along a
+      // corridor): odometry that slipped (a fast turn) must not hold the scan off the
+      // map, so the constrained pose is kept only if it scores nearly as well.
+      Eigen::Matrix3d h;
+      const Pose2 constrained = Refine(grid, points, unconstrained, seed, options, &h);
+      if (ScorePose(grid, points, constrained, 0) >=
+          ScorePose(grid, points, unconstrained, 0) - options.prior_max_score_loss) {
+        pose = constrained;
+        result.hessian = h;
+        result.prior_used = true;
+      }
+    }
     // Degeneracy from the point-to-line Hessian sum n n^T of the scan's own surface
     // normals (rotated into the grid frame): the curvature the matching cost has on a
     // dense map. The field's J^T J is not used for this: far along a corridor wall the

@@ -39,6 +39,18 @@ struct MatchOptions {
   // already flags cluttered real corridors that still constrain the match).
   double degenerate_ratio = 0.02;
   bool refine = true;  // run LM after the search
+  // Motion prior of the LM refinement (Cartographer-style): adds
+  //   N * (prior_xy_per_m2 * |t - t_seed|^2 + prior_yaw_per_rad2 * (yaw - yaw_seed)^2)
+  // to the cost (N = number of points, so the balance does not depend on the beam count).
+  // Wheel odometry over one scan interval is good to millimetres in translation but
+  // slips in heading: a strong translation prior stops the match sliding along weakly
+  // constrained directions (corridors, open space), a weak one on heading lets the scan
+  // correct the odometry's rotation. 0 = none (loop closure: the seed is a guess).
+  double prior_xy_per_m2 = 0.0;
+  double prior_yaw_per_rad2 = 0.0;
+  // The constrained pose is kept only if its mean field score is at most this much below
+  // the unconstrained one (else the odometry is taken to have slipped).
+  double prior_max_score_loss = 0.03;
 };
 
 struct MatchResult {
@@ -48,6 +60,7 @@ struct MatchResult {
   bool ok = false;                           // score >= min_score
   bool degenerate = false;                   // the seed was kept along `weak_direction`
   Eigen::Vector2d weak_direction{0.0, 0.0};  // unit, grid frame
+  bool prior_used = false;                   // the motion prior's pose was kept
   double normal_ratio = 0.0;                 // smallest / largest eigenvalue of the normal Hessian
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();  // J^T J at the result (x, y in m)
 };

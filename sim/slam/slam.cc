@@ -51,6 +51,30 @@ Eigen::Matrix3d Information(double sigma_xy, double sigma_yaw) {
 
 }  // namespace
 
+long SplitReadings(const Scan& scan, const Options& options, std::vector<Eigen::Vector2d>* points,
+                   std::vector<Beam>* beams) {
+  points->clear();
+  beams->clear();
+  long dropped = 0;
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i], a = scan.angles_rad[i];
+    if (!std::isfinite(r) || !std::isfinite(a) || r < options.min_range_m ||
+        r >= options.no_return_range_m) {
+      ++dropped;
+      continue;
+    }
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const Eigen::Vector2d p = scan.sensor_offset.Apply(r * dir);
+    if (r <= options.match_range_m) points->push_back(p);
+    if (r > options.insert_range_m) {
+      beams->push_back({scan.sensor_offset.Apply(options.insert_range_m * dir), false});
+    } else {
+      beams->push_back({p, true});
+    }
+  }
+  return dropped;
+}
+
 Slam::Slam(const Options& options) : options_(options) {
   options_.log_odds.resolution_m = options.resolution_m;
   if (!(options.update_distance_m >= 0) || !(options.update_angle_rad >= 0)) {
@@ -67,24 +91,7 @@ void Slam::Warn(const std::string& message) {
 
 void Slam::Preprocess(const Scan& scan, std::vector<Eigen::Vector2d>* points,
                       std::vector<Beam>* beams) {
-  points->clear();
-  beams->clear();
-  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
-    const double r = scan.ranges_m[i], a = scan.angles_rad[i];
-    if (!std::isfinite(r) || !std::isfinite(a) || r < options_.min_range_m ||
-        r >= options_.no_return_range_m) {
-      ++stats_.dropped_readings;
-      continue;
-    }
-    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
-    const Eigen::Vector2d p = scan.sensor_offset.Apply(r * dir);
-    if (r <= options_.match_range_m) points->push_back(p);
-    if (r > options_.insert_range_m) {
-      beams->push_back({scan.sensor_offset.Apply(options_.insert_range_m * dir), false});
-    } else {
-      beams->push_back({p, true});
-    }
-  }
+  stats_.dropped_readings += SplitReadings(scan, options_, points, beams);
 }
 
 Pose2 Slam::SubmapCorrection(const Submap& s) const {
@@ -179,6 +186,16 @@ AddScanResult Slam::AddScan(const Scan& scan) {
         if (m.score > match.score) match = m;
       }
       ++stats_.retried_matches;
+    } else if (!match.ok && options_.slip_yaw_factor > 1) {
+      // The heading slips without a reported jump (a fast turn on a smooth floor): the
+      // motion priors hold the match near a wrong heading, so one retry searches a wider
+      // heading window without them.
+      MatchOptions slip = front;
+      slip.window_yaw_rad *= options_.slip_yaw_factor;
+      slip.prior_weight = slip.prior_xy_per_m2 = slip.prior_yaw_per_rad2 = 0.0;
+      const MatchResult m = MatchScan(target->grid, points, corr_inv * predicted, slip);
+      if (m.score > match.score) match = m;
+      ++stats_.retried_matches;
     }
     result.match_score = match.score;
     if (match.ok) {
@@ -189,7 +206,15 @@ AddScanResult Slam::AddScan(const Scan& scan) {
       if (match.degenerate) {
         ++stats_.degenerate_matches;
         result.degenerate = true;
+        // Said once per featureless stretch, not for every scan of it.
+        if (!last_degenerate_) {
+          std::ostringstream msg;
+          msg << where.str() << "featureless (corridor): odometry kept along ("
+              << match.weak_direction.x() << ", " << match.weak_direction.y() << ")";
+          Warn(msg.str());
+        }
       }
+      last_degenerate_ = match.degenerate;
     } else {
       ++stats_.failed_matches;
       std::ostringstream msg;

@@ -52,7 +52,7 @@ struct Options {
   double update_angle_rad = 0.5;
   // --- front end ---
   bool scan_matching = true;  // false: dead reckoning (the odometry floor of benchmarks)
-  MatchOptions front_end{};
+  MatchOptions front_end = FrontEndDefaults();
   // An odometry step beyond these between two scans (0.2 s apart in the Freiburg logs)
   // is a jump: the front end then also tries constant velocity and no motion as seeds,
   // with a jump_window_factor times wider window, and keeps the best score (real
@@ -64,6 +64,9 @@ struct Options {
   double jump_speed_mps = 2.5;
   double jump_turn_rate_radps = 2.5;
   double jump_window_factor = 3.0;
+  // A failed match without a jump is retried once with this times the heading window
+  // and no motion prior (1 = no retry).
+  double slip_yaw_factor = 1.0;
   // --- submaps ---
   int submap_keyframes = 20;
   // --- loop closure ---
@@ -81,6 +84,11 @@ struct Options {
   double loop_sigma_xy_m = 0.05, loop_sigma_yaw_rad = 0.01;
   OptimizeOptions optimizer{};
 
+  // Default: the search's mild prior only. `--set front_prior_weight=1 --set
+  // front_prior_xy=200 --set front_prior_loss=0.01 --set slip_yaw_factor=3` (odometry
+  // translation prior) gave 0.041 m / 0.46 deg on mit-csail (vs 0.049 m / 0.48 deg) but
+  // a worse closure on the synthetic loop test (3 % odometry scale error): opt-in.
+  static MatchOptions FrontEndDefaults() { return MatchOptions(); }
   static MatchOptions LoopMatchDefaults() {
     MatchOptions m;
     m.window_xy_m = 3.0;
@@ -102,6 +110,12 @@ struct Scan {
   std::vector<double> angles_rad;  // beam directions in the laser frame, same size
   Pose2 sensor_offset;             // laser pose in the robot frame
 };
+
+// The readings of a scan, robot frame: `points` for matching (range <= match_range_m),
+// `beams` for map insertion (clipped at insert_range_m, then no hit). Returns how many
+// readings were dropped (NaN, inf, < min_range_m, >= no_return_range_m).
+long SplitReadings(const Scan& scan, const Options& options, std::vector<Eigen::Vector2d>* points,
+                   std::vector<Beam>* beams);
 
 struct AddScanResult {
   bool map_updated = false;  // the scan became a keyframe (the map changed)
@@ -193,6 +207,7 @@ class Slam {
   double last_time_s_ = 0.0;
   Pose2 first_pose_;
   bool have_scan_ = false;
+  bool last_degenerate_ = false;  // the previous match was degenerate
   int pending_closures_ = 0;
   int last_optimized_keyframe_ = 0;
   SlamStats stats_;

@@ -4,13 +4,17 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 
 #include "sim/log/carmen.h"
+#include "sim/slam/local_map.h"
 #include "sim/slam/log_input.h"
 #include "sim/slam/slam.h"
 #include "sim/slam/trajectory_io.h"
+#include "sim/slam/tuning.h"
 
 namespace navfeat::sim::slam {
 namespace {
@@ -31,18 +35,33 @@ void RunMit(benchmark::State& state, double update_m, double update_rad, bool lo
     o.update_distance_m = update_m;
     o.update_angle_rad = update_rad;
     o.loop_closure = loops;
+    // NAVFEAT_SLAM_SET="name=value,...": the knobs of `navfeat slam --set` (tuning.h).
+    if (const char* sets = std::getenv("NAVFEAT_SLAM_SET")) ApplySets(SplitSets(sets), &o);
     Slam slam(o);
     for (const Scan& s : input.scans) slam.AddScan(s);
     benchmark::DoNotOptimize(slam.Map().width());
-    r = EvaluateRelations(slam.Trajectory(), rel);
+    slam.Flush();
+    const std::vector<TrajectoryPoint> traj = slam.Trajectory();
+    r = EvaluateRelations(traj, rel);
     // NAVFEAT_SLAM_TRAJ=path: keep the trajectory for a closer look.
-    if (const char* out = std::getenv("NAVFEAT_SLAM_TRAJ")) WriteTrajectory(out, slam.Trajectory());
+    if (const char* out = std::getenv("NAVFEAT_SLAM_TRAJ")) WriteTrajectory(out, traj);
     st = slam.stats();
+    // NAVFEAT_SLAM_PNG=path: the final map as an image.
+    if (const char* png = std::getenv("NAVFEAT_SLAM_PNG")) cv::imwrite(png, RenderMap(slam.Map()));
+    if (std::getenv("NAVFEAT_SLAM_WARN")) {
+      for (const std::string& w : slam.warnings()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
   }
   state.counters["trans_m"] = r.trans_mean_m;
   state.counters["trans_sd_m"] = r.trans_std_m;
   state.counters["rot_deg"] = r.rot_mean_rad * 180 / M_PI;
   state.counters["rot_sd_deg"] = r.rot_std_rad * 180 / M_PI;
+  state.counters["trans_med_m"] = r.trans_median_m;
+  state.counters["trans_p90_m"] = r.trans_p90_m;
+  state.counters["rot_med_deg"] = r.rot_median_rad * 180 / M_PI;
+  state.counters["short_m"] = r.short_trans_mean_m;
+  state.counters["long_m"] = r.long_trans_mean_m;
+  state.counters["down"] = st.closures_downweighted;
   state.counters["closures"] = st.loop_closures;
   state.counters["failed"] = st.failed_matches;
   state.counters["degenerate"] = st.degenerate_matches;

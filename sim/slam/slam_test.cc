@@ -102,6 +102,45 @@ TEST(SlamTest, SurvivesBadReadingsAndOdometryJump) {
   EXPECT_LT(std::abs(NormalizeAngle(p.yaw_rad - truth[119].yaw_rad)), 0.01);
 }
 
+// The classic failure: in a long featureless corridor the match can slide along it.
+// The estimate must keep to the odometry there (no worse than it along the corridor),
+// stay exact across it, and say so (counter and warning).
+TEST(SlamTest, FeaturelessCorridorFollowsOdometryAlongIt) {
+  map::MapInfo info;
+  info.resolution_m = 0.05;
+  map::OccupancyGrid world(1280, 60, info, map::kFree);  // 64 x 3 m
+  testing::FillBox(&world, 0, 0, 64, 0.2);
+  testing::FillBox(&world, 0, 2.8, 64, 3.0);
+  testing::FillBox(&world, 0, 0, 0.2, 3.0);
+  testing::FillBox(&world, 63.8, 0, 64, 3.0);
+  std::vector<Pose2> truth;
+  for (int i = 0; i <= 200; ++i) truth.push_back(Pose2(2.0 + 0.2 * i, 1.5, 0.0));
+  common::Rng rng(11);
+  // 5 % too long: after 40 m the odometry is 2 m ahead.
+  const std::vector<Pose2> odo = testing::DriftingOdometry(truth, 0.05, 0.0, 0.002, 0.001, &rng);
+  Options o;
+  o.match_range_m = o.insert_range_m = o.no_return_range_m = 6.0;  // the ends stay unseen
+  Slam slam(o);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    slam.AddScan(
+        testing::MakeScan(world, truth[i], odo[i], 0.1 * i, 271, 1.5 * M_PI, 6.0, 0.01, &rng));
+  }
+  slam.Flush();
+  const Pose2 p = slam.Trajectory().back().pose;
+  const double odo_along = std::abs(odo.back().x_m - truth.back().x_m);
+  std::printf("along: slam %.3f m, odometry %.3f m; across %.3f m; degenerate %d\n",
+              std::abs(p.x_m - truth.back().x_m), odo_along, p.y_m - truth.back().y_m,
+              slam.stats().degenerate_matches);
+  EXPECT_GT(slam.stats().degenerate_matches, 100);
+  EXPECT_LT(std::abs(p.x_m - truth.back().x_m), odo_along + 0.3);
+  EXPECT_GT(odo_along, 1.5);  // the test is meaningful: the odometry did drift
+  EXPECT_LT(std::abs(p.y_m - truth.back().y_m), 0.05);
+  EXPECT_LT(std::abs(NormalizeAngle(p.yaw_rad)), 0.01);
+  bool warned = false;
+  for (const std::string& w : slam.warnings()) warned |= w.find("featureless") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 TEST(SlamTest, MapLagsUntilTheMotionThreshold) {
   const map::OccupancyGrid world = testing::LoopBuilding();
   const std::vector<Pose2> truth = testing::LoopPath(0.2);

@@ -94,7 +94,8 @@ std::vector<Relation> ReadRelations(const std::string& path) {
 }
 
 RelationStats EvaluateRelations(const std::vector<TrajectoryPoint>& trajectory,
-                                const std::vector<Relation>& relations, double max_time_gap_s) {
+                                const std::vector<Relation>& relations, double max_time_gap_s,
+                                double long_relation_s) {
   std::vector<TrajectoryPoint> sorted = trajectory;
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
@@ -111,6 +112,7 @@ RelationStats EvaluateRelations(const std::vector<TrajectoryPoint>& trajectory,
   RelationStats s;
   s.relations = static_cast<int>(relations.size());
   std::vector<double> et, er;
+  double short_t = 0, short_r = 0, long_t = 0, long_r = 0;
   for (const Relation& r : relations) {
     const TrajectoryPoint* a = find(r.t1_s);
     const TrajectoryPoint* b = find(r.t2_s);
@@ -118,6 +120,14 @@ RelationStats EvaluateRelations(const std::vector<TrajectoryPoint>& trajectory,
     const Pose2 e = r.delta.Inverse() * a->pose.Between(b->pose);
     et.push_back(e.translation().norm());
     er.push_back(std::abs(e.yaw_rad));
+    if (std::abs(r.t2_s - r.t1_s) < long_relation_s) {
+      ++s.short_used;
+      short_t += et.back();
+      short_r += er.back();
+    } else {
+      long_t += et.back();
+      long_r += er.back();
+    }
   }
   s.used = static_cast<int>(et.size());
   auto mean_std = [](const std::vector<double>& v, double* mean, double* sd) {
@@ -132,6 +142,28 @@ RelationStats EvaluateRelations(const std::vector<TrajectoryPoint>& trajectory,
   };
   mean_std(et, &s.trans_mean_m, &s.trans_std_m);
   mean_std(er, &s.rot_mean_rad, &s.rot_std_rad);
+  // Nearest-rank quantiles: the q-quantile is the ceil(q n)-th smallest value.
+  auto quantiles = [](std::vector<double> v, double* median, double* p90, double* max) {
+    if (v.empty()) return;
+    std::sort(v.begin(), v.end());
+    auto rank = [&](double q) {
+      const size_t k = static_cast<size_t>(std::ceil(q * v.size()));
+      return v[std::clamp<size_t>(k, 1, v.size()) - 1];
+    };
+    *median = rank(0.5);
+    *p90 = rank(0.9);
+    *max = v.back();
+  };
+  quantiles(et, &s.trans_median_m, &s.trans_p90_m, &s.trans_max_m);
+  quantiles(er, &s.rot_median_rad, &s.rot_p90_rad, &s.rot_max_rad);
+  if (s.short_used > 0) {
+    s.short_trans_mean_m = short_t / s.short_used;
+    s.short_rot_mean_rad = short_r / s.short_used;
+  }
+  if (s.used > s.short_used) {
+    s.long_trans_mean_m = long_t / (s.used - s.short_used);
+    s.long_rot_mean_rad = long_r / (s.used - s.short_used);
+  }
   return s;
 }
 

@@ -38,11 +38,20 @@ struct RelationStats {
   int used = 0;       // both ends found in the trajectory
   double trans_mean_m = 0, trans_std_m = 0;
   double rot_mean_rad = 0, rot_std_rad = 0;
+  // The spread beyond mean +- std (the errors are far from Gaussian: a few long
+  // relations dominate the std): median and 90th percentile (nearest rank), maximum.
+  double trans_median_m = 0, trans_p90_m = 0, trans_max_m = 0;
+  double rot_median_rad = 0, rot_p90_rad = 0, rot_max_rad = 0;
+  // Relations spanning less than long_relation_s (neighbouring scans: the front end)
+  // and the others (their ends lie minutes apart: loop closures and drift).
+  int short_used = 0;
+  double short_trans_mean_m = 0, short_rot_mean_rad = 0;
+  double long_trans_mean_m = 0, long_rot_mean_rad = 0;
 };
 // Matches relation times to trajectory times within max_time_gap_s (nearest).
 RelationStats EvaluateRelations(const std::vector<TrajectoryPoint>& trajectory,
                                 const std::vector<Relation>& relations,
-                                double max_time_gap_s = 0.005);
+                                double max_time_gap_s = 0.005, double long_relation_s = 1.0);
 
 }  // namespace navfeat::sim::slam
 

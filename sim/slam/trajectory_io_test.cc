@@ -47,6 +47,17 @@ TEST(TrajectoryIoTest, RelationErrors) {
   EXPECT_NEAR(s.trans_std_m, std::abs(0.1 - t2) / 2, 1e-9);
   EXPECT_NEAR(s.rot_mean_rad, 0.05, 1e-9);
   EXPECT_NEAR(s.rot_std_rad, 0.05, 1e-9);
+  // Two errors: the median (nearest rank) is the smaller, p90 and max the larger.
+  EXPECT_NEAR(s.trans_median_m, std::min(0.1, t2), 1e-9);
+  EXPECT_NEAR(s.trans_p90_m, std::max(0.1, t2), 1e-9);
+  EXPECT_NEAR(s.trans_max_m, std::max(0.1, t2), 1e-9);
+  EXPECT_NEAR(s.rot_median_rad, 0.0, 1e-9);
+  EXPECT_NEAR(s.rot_max_rad, 0.1, 1e-9);
+  // Both relations span (nearly) 1 s: with a 1 s cut the first is long, the second short.
+  EXPECT_EQ(s.short_used, 1);
+  EXPECT_NEAR(s.short_trans_mean_m, t2, 1e-9);
+  EXPECT_NEAR(s.long_trans_mean_m, 0.1, 1e-9);
+  EXPECT_NEAR(s.long_rot_mean_rad, 0.1, 1e-9);
 }
 
 }  // namespace
