@@ -5,6 +5,7 @@
 
 #include "sim/common/error.h"
 #include "sim/plan/astar.h"
+#include "sim/plan/bridges.h"
 #include "sim/plan/corridor_graph.h"
 #include "sim/plan/free_space.h"
 #include "sim/plan/route.h"
@@ -46,15 +47,32 @@ PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const Plan
   } catch (const common::Error& e) {
     throw common::FileError(source, "", e.what());
   }
+  PlannedPath path;
+  if (options.passage_radius_m > 0.0 && options.passage_radius_m < options.footprint_radius_m) {
+    AStarOptions cost;
+    cost.wall_penalty = options.wall_penalty;
+    cost.comfort_clearance_m = options.comfort_clearance_m;
+    const BridgeReport bridged =
+        BridgeComponents(grid, ClearanceM(grid), options.passage_radius_m, cost, &graph);
+    path.bridges = bridged.bridges;
+    path.min_bridge_clearance_m = bridged.min_bridge_clearance_m;
+  }
+  ComponentIds(graph, &path.graph_components);
+  path.graph_components += path.bridges;  // count before joining
   const int start = DefaultStartNode(graph);
   const Route route = kind == RouteKind::kEveryEdgeTwice ? EveryEdgeTwiceRoute(graph, start)
                                                          : CoverageRoute(graph, start);
-  PlannedPath path;
   path.points_m = RemoveShortExcursions(route.path_m, options.max_excursion_m);
   path.graph_nodes = static_cast<int>(graph.nodes.size());
   path.graph_edges = static_cast<int>(graph.edges.size());
   const std::vector<int> counts = EdgeTraversalCounts(graph, route);
-  for (int c : counts) path.route_edges += c > 0;
+  double routed_m = 0.0;
+  for (size_t e = 0; e < counts.size(); ++e) {
+    path.route_edges += counts[e] > 0;
+    if (counts[e] > 0) routed_m += graph.edges[e].length_m;
+  }
+  path.unrouted_share = 1.0 - routed_m / graph.TotalLengthM();
+  if (path.unrouted_share < 1e-9) path.unrouted_share = 0.0;
   path.route_steps = static_cast<int>(route.edges.size());
   Finish(&path, std::nullopt);
   return path;

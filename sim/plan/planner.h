@@ -24,6 +24,11 @@ struct PlanOptions {
   // Automatic routes: out-and-back stubs and loops shorter than this are cut out (the
   // skeleton's leftovers around clutter; no corridor is that short).
   double max_excursion_m = 2.0;
+  // Automatic routes: parts of the corridor graph split by passages narrower than twice
+  // footprint_radius_m are joined through the free space of this smaller radius
+  // (bridges.h); 0 or >= footprint_radius_m: no joining. Default: the Husky's half-width
+  // 0.335 m + 0.1 m, so the box drives such a passage lengthwise but cannot turn in it.
+  double passage_radius_m = 0.435;
 };
 
 enum class RouteKind { kEveryEdgeTwice, kCoverage };
@@ -35,11 +40,17 @@ struct PlannedPath {
   // Automatic routes: the graph and how much of it the route drives.
   int graph_nodes = 0;
   int graph_edges = 0;
-  int route_edges = 0;  // edges in the route's component
-  int route_steps = 0;  // edge traversals
+  int route_edges = 0;       // edges in the route's component
+  int route_steps = 0;       // edge traversals
+  int graph_components = 0;  // before joining
+  int bridges = 0;           // narrow-passage edges added (bridges.h)
+  double min_bridge_clearance_m = 0.0;
+  // Share of the graph's total edge length outside the route's component (unreachable).
+  double unrouted_share = 0.0;
 };
 
-// A route over the corridor graph of `grid`, from DefaultStartNode(). Throws
+// A route over the corridor graph of `grid` (its components joined through narrow
+// passages, see PlanOptions::passage_radius_m), from DefaultStartNode(). Throws
 // common::Error (naming `source`) for a map without free space or corridors.
 PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const PlanOptions& options,
                       const std::string& source);

@@ -115,5 +115,33 @@ TEST(PlannerTest, ResampleSpacesPointsEvenly) {
   EXPECT_EQ(r[4], Eigen::Vector2d(1.0, 1.2));
 }
 
+// Two areas joined by a 1 m corridor: too narrow to turn in at 0.65 m, drivable at 0.435 m.
+TEST(PlannerTest, RouteVisitsBothAreasThroughANarrowCorridor) {
+  const auto grid = DumbbellGrid(10);
+  PlanOptions options;
+  options.footprint_radius_m = 0.65;
+  for (RouteKind kind : {RouteKind::kEveryEdgeTwice, RouteKind::kCoverage}) {
+    const PlannedPath p = PlanRoute(grid, kind, options, "dumbbell");
+    EXPECT_EQ(p.graph_components, 2);
+    EXPECT_EQ(p.bridges, 1);
+    EXPECT_EQ(p.route_edges, p.graph_edges);
+    EXPECT_EQ(p.unrouted_share, 0.0);
+    double min_x = 1e9, max_x = -1e9;
+    for (const auto& q : p.points_m) min_x = std::min(min_x, q.x()), max_x = std::max(max_x, q.x());
+    EXPECT_LT(min_x, 4.0);  // inside the left area (x < 4.1 m)
+    EXPECT_GT(max_x, 6.2);  // inside the right area (x > 6.1 m)
+  }
+  // Without joining, only one area is driven and the rest is reported.
+  options.passage_radius_m = 0.0;
+  const PlannedPath p = PlanRoute(grid, RouteKind::kEveryEdgeTwice, options, "dumbbell");
+  EXPECT_EQ(p.bridges, 0);
+  EXPECT_LT(p.route_edges, p.graph_edges);
+  EXPECT_GT(p.unrouted_share, 0.2);
+  EXPECT_LT(p.unrouted_share, 0.5);  // the part with the longer skeleton is routed
+  bool left = false, right = false;
+  for (const auto& q : p.points_m) left |= q.x()<4.0, right |= q.x()> 6.2;
+  EXPECT_NE(left, right);  // one area only
+}
+
 }  // namespace
 }  // namespace navfeat::sim::plan

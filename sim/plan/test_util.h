@@ -43,6 +43,23 @@ inline map::OccupancyGrid PlusGrid(int size, int width, double resolution_m) {
   return grid;
 }
 
+// Two areas joined by a corridor, 0.1 m cells, walls all round: the left area
+// 4 x 5 m (cells x 1..40), the corridor 2 m long (x 41..60) and `corridor_cells` wide
+// (rows 26 - corridor_cells / 2 up), the right area 3 x 5 m (x 61..90); rows 1..50.
+inline map::OccupancyGrid DumbbellGrid(int corridor_cells) {
+  map::MapInfo info;
+  info.resolution_m = 0.1;
+  map::OccupancyGrid grid(92, 52, info, map::kOccupied);
+  const int lo = 26 - corridor_cells / 2, hi = lo + corridor_cells;
+  for (int iy = 1; iy <= 50; ++iy) {
+    for (int ix = 1; ix <= 90; ++ix) {
+      const bool corridor = ix > 40 && ix <= 60;
+      if (!corridor || (iy >= lo && iy < hi)) grid.at(ix, iy) = map::kFree;
+    }
+  }
+  return grid;
+}
+
 }  // namespace navfeat::sim::plan
 
 #endif  // NAVFEAT_SIM_PLAN_TEST_UTIL_H_
