@@ -1,6 +1,7 @@
 #include "sim/run/trajectory.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sim/plan/waypoints.h"
 
@@ -43,11 +44,19 @@ plan::PlannedPath PlanTrajectory(const world::World& world, const std::string& t
                                  const plan::PlanOptions& options, const std::string& source,
                                  bool enter_rooms) {
   const map::OccupancyGrid grid = GridWithPanels(world, !enter_rooms);
-  if (trajectory == "auto" || trajectory == "every-edge") {
-    return plan::PlanRoute(grid, plan::RouteKind::kEveryEdgeTwice, options, source);
-  }
-  if (trajectory == "coverage") {
-    return plan::PlanRoute(grid, plan::RouteKind::kCoverage, options, source);
+  const bool every = trajectory == "auto" || trajectory == "every-edge";
+  if (every || trajectory == "coverage") {
+    const plan::PlannedPath path =
+        plan::PlanRoute(grid, every ? plan::RouteKind::kEveryEdgeTwice : plan::RouteKind::kCoverage,
+                        options, source);
+    // Not an error: the reachable part is still a valid run, but the dataset misses the rest.
+    if (path.unrouted_share > 0.0) {
+      std::fprintf(stderr,
+                   "warning: %s: %.1f %% of the corridor graph (by length) is not reachable "
+                   "from the route's start, even through passages of %.3f m clearance\n",
+                   source.c_str(), 100.0 * path.unrouted_share, options.passage_radius_m);
+    }
+    return path;
   }
   return plan::PlanThroughWaypoints(grid, plan::LoadWaypoints(trajectory), options, trajectory);
 }

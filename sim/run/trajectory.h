@@ -21,7 +21,9 @@ namespace navfeat::sim::run {
 map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways = false);
 
 // `source` names the map in errors. Throws common::Error (FileError for waypoint files).
-// Rooms behind labelled doorways are entered only with `enter_rooms`.
+// Rooms behind labelled doorways are entered only with `enter_rooms`. Automatic routes
+// join the graph's parts through narrow passages (plan::PlanOptions::passage_radius_m)
+// and print a warning to stderr naming the share of the graph still left out.
 plan::PlannedPath PlanTrajectory(const world::World& world, const std::string& trajectory,
                                  const plan::PlanOptions& options, const std::string& source,
                                  bool enter_rooms = false);
