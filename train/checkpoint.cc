@@ -8,13 +8,12 @@
 #include "dataset/crc32.h"
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
+#include "train/byte_reader.h"
 
 namespace navfeat::train {
 namespace {
 
 using sim::common::FileError;
-
-void PutU32(std::string& s, uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
 
 void PutTensor(std::string& s, const std::string& name, const Tensor& t) {
   PutU32(s, static_cast<uint32_t>(name.size()));
@@ -31,31 +30,6 @@ std::string Hex(double v) {
   return buf;
 }
 
-// Sequential reads that report truncation with the place being read.
-struct Reader {
-  const std::string& path;
-  const std::string& bytes;
-  size_t pos = 0;
-  void Take(void* dst, size_t n, const std::string& where) {
-    if (bytes.size() - pos < n) {
-      throw FileError(path, where, "file truncated (" + std::to_string(bytes.size()) + " bytes)");
-    }
-    std::memcpy(dst, bytes.data() + pos, n);
-    pos += n;
-  }
-  uint32_t U32(const std::string& where) {
-    uint32_t v;
-    Take(&v, 4, where);
-    return v;
-  }
-  std::string Str(const std::string& where) {
-    const uint32_t n = U32(where);
-    if (n > bytes.size() - pos) throw FileError(path, where, "file truncated or corrupt");
-    std::string s(n, '\0');
-    Take(s.data(), n, where);
-    return s;
-  }
-};
 
 double ParseHex(const std::string& path, const std::string& key, const std::string& v) {
   char* end = nullptr;
@@ -117,7 +91,7 @@ void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network
 CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Network& net,
                               Adadelta& opt, Network& best) {
   const std::string bytes = sim::common::ReadFile(path);
-  Reader r{path, bytes};
+  ByteReader r{path, bytes};
   char magic[4];
   r.Take(magic, 4, "header");
   if (std::memcmp(magic, "NVCK", 4) != 0)

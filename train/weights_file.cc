@@ -7,6 +7,7 @@
 #include "dataset/crc32.h"
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
+#include "train/byte_reader.h"
 
 namespace navfeat::train {
 namespace {
@@ -14,34 +15,6 @@ namespace {
 using sim::common::Error;
 using sim::common::FileError;
 
-void PutU32(std::string& s, uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
-
-// Sequential reads that report truncation with the place being read.
-struct Reader {
-  const std::string& path;
-  const std::string& bytes;
-  size_t pos = 0;
-  void Take(void* dst, size_t n, const std::string& where) {
-    if (bytes.size() - pos < n) {
-      throw FileError(path, where, "file truncated (" + std::to_string(bytes.size()) + " bytes)");
-    }
-    std::memcpy(dst, bytes.data() + pos, n);
-    pos += n;
-  }
-  uint32_t U32(const std::string& where) {
-    uint32_t v;
-    Take(&v, 4, where);
-    return v;
-  }
-  std::string Str(const std::string& where) {
-    const uint32_t n = U32(where);
-    if (n > bytes.size())
-      throw FileError(path, where, "file truncated or corrupt (length " + std::to_string(n) + ")");
-    std::string s(n, '\0');
-    Take(s.data(), n, where);
-    return s;
-  }
-};
 
 struct Parsed {
   std::string description;
@@ -51,7 +24,7 @@ struct Parsed {
 
 Parsed Parse(const std::string& path) {
   const std::string bytes = sim::common::ReadFile(path);
-  Reader r{path, bytes};
+  ByteReader r{path, bytes};
   char magic[4];
   r.Take(magic, 4, "header");
   if (std::memcmp(magic, "NVWT", 4) != 0)
