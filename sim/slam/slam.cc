@@ -26,6 +26,7 @@ struct Slam::Submap {
   int first_keyframe = 0, last_keyframe = 0, count = 0;
   bool finished = false;
   Eigen::Vector2d centre_sum{0.0, 0.0};  // of keyframe positions, grid frame
+  Pose2 last_keyframe_pose;              // the newest keyframe inserted, grid frame
 };
 
 namespace {
@@ -99,7 +100,11 @@ Pose2 Slam::SubmapCorrection(const Submap& s) const {
 }
 
 void Slam::InsertIntoSubmap(Submap& s, const Keyframe& kf) {
-  const Pose2 g = SubmapCorrection(s).Inverse() * graph_.node(kf.node);
+  // Along the front end's chain (the submap's first keyframe at the anchor pose, each
+  // next one at the previous one times the measured motion), not at the graph poses: a
+  // submap stays the rigid, self-consistent picture the front end matched against.
+  const Pose2 g = s.count == 0 ? s.anchor_at_build : s.last_keyframe_pose * rel_;
+  s.last_keyframe_pose = g;
   std::vector<Beam> beams = kf.beams;
   for (Beam& b : beams) b.end_m = g.Apply(b.end_m);
   s.grid.InsertScan(g.Apply(kf.sensor_m), beams);
@@ -156,7 +161,10 @@ AddScanResult Slam::AddScan(const Scan& scan) {
         << delta.yaw_rad << " rad; also trying the previous motion and no motion";
     Warn(msg.str());
   }
-  const Pose2 predicted = pose_ * delta;
+  // The front end works in the target submap's own frame, chained from the last
+  // keyframe's pose there (the frame the submap was built in): after an optimisation the
+  // submap (rigid with its anchor) and the last keyframe's graph pose need not agree,
+  // and mixing the two frames would put that disagreement into the next motion.
   Submap* target = nullptr;
   for (auto& s : submaps_) {
     if (!s->finished) {
@@ -164,15 +172,17 @@ AddScanResult Slam::AddScan(const Scan& scan) {
       break;
     }
   }
+  const Pose2 previous_rel = rel_;
+  const Pose2 predicted_rel = rel_ * delta;
   MatchResult match;
   bool matched = false;
-  const Pose2 previous = pose_;
-  pose_ = predicted;
+  rel_ = predicted_rel;
   if (target != nullptr && !points.empty() && options_.scan_matching) {
     PhaseTimer timer(&stats_.match_s);
-    const Pose2 corr = SubmapCorrection(*target);
-    const Pose2 corr_inv = corr.Inverse();
-    match = MatchScan(target->grid, points, corr_inv * predicted, front);
+    const Pose2 kf_local = target->last_keyframe_pose;
+    const Pose2 predicted = kf_local * predicted_rel;
+    const Pose2 previous = kf_local * previous_rel;
+    match = MatchScan(target->grid, points, predicted, front);
     // Odometry stalls and catches up in real logs: after a jump, constant velocity and
     // standing still are tried too, wider, and the best-scoring result wins. (Retrying
     // every poor match this way does harm: in clutter the wide window finds wrong poses.)
@@ -182,7 +192,7 @@ AddScanResult Slam::AddScan(const Scan& scan) {
       wide.window_yaw_rad *= options_.jump_window_factor;
       wide.start_level = std::min(front.start_level + 1, options_.log_odds.pyramid_levels);
       for (const Pose2& seed : {previous * last_motion_, previous, predicted}) {
-        const MatchResult m = MatchScan(target->grid, points, corr_inv * seed, wide);
+        const MatchResult m = MatchScan(target->grid, points, seed, wide);
         if (m.score > match.score) match = m;
       }
       ++stats_.retried_matches;
@@ -193,24 +203,28 @@ AddScanResult Slam::AddScan(const Scan& scan) {
       MatchOptions slip = front;
       slip.window_yaw_rad *= options_.slip_yaw_factor;
       slip.prior_weight = slip.prior_xy_per_m2 = slip.prior_yaw_per_rad2 = 0.0;
-      const MatchResult m = MatchScan(target->grid, points, corr_inv * predicted, slip);
+      const MatchResult m = MatchScan(target->grid, points, predicted, slip);
       if (m.score > match.score) match = m;
       ++stats_.retried_matches;
     }
     result.match_score = match.score;
     if (match.ok) {
       matched = true;
-      pose_ = corr * match.pose;
+      rel_ = kf_local.Between(match.pose);
+      // Weak direction in the robot frame of the matched pose (what the edge needs).
       match.weak_direction =
-          Eigen::Vector2d(Eigen::Rotation2Dd(corr.yaw_rad) * match.weak_direction);
+          Eigen::Vector2d(Eigen::Rotation2Dd(-match.pose.yaw_rad) * match.weak_direction);
       if (match.degenerate) {
         ++stats_.degenerate_matches;
         result.degenerate = true;
         // Said once per featureless stretch, not for every scan of it.
         if (!last_degenerate_) {
+          const Eigen::Vector2d w =
+              Eigen::Rotation2Dd(graph_.node(keyframes_.back()->node).yaw_rad + rel_.yaw_rad) *
+              match.weak_direction;
           std::ostringstream msg;
-          msg << where.str() << "featureless (corridor): odometry kept along ("
-              << match.weak_direction.x() << ", " << match.weak_direction.y() << ")";
+          msg << where.str() << "featureless (corridor): odometry kept along (" << w.x() << ", "
+              << w.y() << ")";
           Warn(msg.str());
         }
       }
@@ -223,15 +237,15 @@ AddScanResult Slam::AddScan(const Scan& scan) {
     }
   }
   result.match_ok = matched;
-  last_motion_ = previous.Between(pose_);
+  last_motion_ = previous_rel.Between(rel_);
   const Keyframe& last = *keyframes_.back();
-  const Pose2 rel = graph_.node(last.node).Between(pose_);
-  if (rel.translation().norm() >= options_.update_distance_m ||
-      std::abs(rel.yaw_rad) >= options_.update_angle_rad) {
+  pose_ = graph_.node(last.node) * rel_;
+  if (rel_.translation().norm() >= options_.update_distance_m ||
+      std::abs(rel_.yaw_rad) >= options_.update_angle_rad) {
     AddKeyframe(scan, match, matched, std::move(points), std::move(beams), &result);
     scans_.push_back({scan.time_s, static_cast<int>(keyframes_.size()) - 1, Pose2(), true});
   } else {
-    scans_.push_back({scan.time_s, static_cast<int>(keyframes_.size()) - 1, rel, false});
+    scans_.push_back({scan.time_s, static_cast<int>(keyframes_.size()) - 1, rel_, false});
   }
   return result;
 }
@@ -249,12 +263,12 @@ void Slam::AddKeyframe(const Scan& scan, const MatchResult& match, bool matched,
     GraphEdge e;
     e.from = keyframes_.back()->node;
     e.to = kf->node;
-    e.measurement = graph_.node(e.from).Between(pose_);
+    e.measurement = rel_;
     if (matched) {
       e.information = Information(options_.match_sigma_xy_m, options_.match_sigma_yaw_rad);
       if (match.degenerate) {
         // Along the corridor only odometry speaks: its (weaker) information there.
-        const Eigen::Vector2d w = Eigen::Rotation2Dd(-pose_.yaw_rad) * match.weak_direction;
+        const Eigen::Vector2d& w = match.weak_direction;  // robot frame
         const double strong = 1 / (options_.match_sigma_xy_m * options_.match_sigma_xy_m);
         const double weak = 1 / (options_.odom_sigma_xy_m * options_.odom_sigma_xy_m);
         e.information.topLeftCorner<2, 2>() =
@@ -288,6 +302,7 @@ void Slam::AddKeyframe(const Scan& scan, const MatchResult& match, bool matched,
       s->grid.FreezeField();
     }
   }
+  rel_ = Pose2();  // the next scans are relative to this keyframe
   result->map_updated = true;
   map_stale_ = true;
   if (options_.loop_closure && options_.scan_matching) {
@@ -324,15 +339,8 @@ void Slam::OptimizeNow() {
          " loop closure(s) now down-weighted as inconsistent");
   }
   stats_.closures_downweighted = low;
-  // The current pose follows its keyframe (the scan just added is the keyframe, or the
-  // pose is expressed relative to the last one).
-  const ScanRecord* last = scans_.empty() ? nullptr : &scans_.back();
-  const int kf = static_cast<int>(keyframes_.size()) - 1;
-  if (last != nullptr && last->keyframe == kf) {
-    pose_ = graph_.node(keyframes_[kf]->node) * last->relative;
-  } else {
-    pose_ = graph_.node(keyframes_[kf]->node);
-  }
+  // The current pose follows its keyframe.
+  pose_ = graph_.node(keyframes_.back()->node) * rel_;
   map_rebuild_ = true;
 }
 

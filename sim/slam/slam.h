@@ -1,7 +1,9 @@
 // Slam: our GMapping stand-in, a graph SLAM with a log-odds occupancy grid map.
 //
 //  - Front end: every scan is matched (scan_matcher.h) against the most complete active
-//    submap, seeded by the odometry increment since the previous scan.
+//    submap, seeded by the odometry increment since the previous scan, in that submap's
+//    own frame: the scan's pose is kept relative to the last keyframe's pose there, so
+//    motion estimates never mix submap and (later optimised) graph frames.
 //  - Keyframes: when the estimate has moved update_distance_m or turned update_angle_rad
 //    since the last keyframe (GMapping's linearUpdate / angularUpdate, 1 m / 0.5 rad by
 //    default), the scan becomes a pose-graph node and is inserted into the submaps and
@@ -202,8 +204,9 @@ class Slam {
   };
   std::vector<ScanRecord> scans_;
   Pose2 pose_;
+  Pose2 rel_;  // the current scan's pose in the frame of the last keyframe
   Pose2 last_odometry_;
-  Pose2 last_motion_;  // estimated motion between the last two scans
+  Pose2 last_motion_;  // estimated motion between the last two scans (keyframe frame)
   double last_time_s_ = 0.0;
   Pose2 first_pose_;
   bool have_scan_ = false;
