@@ -55,6 +55,8 @@ struct Scratch {
   std::vector<int> phase_taps;
   std::vector<int64_t> phase_woff;
   std::vector<std::vector<Block>> phase_blocks;
+  // Winograd forward (train/conv_winograd.h): per-thread transform buffers.
+  Tensor wino;
 };
 
 // Weights packed for the forward kernel, for callers that reuse them (inference).

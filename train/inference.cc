@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "sim/common/error.h"
+#include "train/conv_winograd.h"
 
 namespace navfeat::train {
 
@@ -26,8 +27,22 @@ InferenceEngine::FoldedConv InferenceEngine::Fold(const Parameter& w, const Batc
       wf[co * per + i] = static_cast<float>(wf[co * per + i] * scale);
     f.bias[co] = static_cast<float>(shift);
   }
-  conv::PackForward(f.geom, wf.data(), &f.packed, scratch_);
+  f.winograd = winograd_ && conv_winograd::Worthwhile(f.geom);
+  if (f.winograd) {
+    conv_winograd::Pack(f.geom, wf.data(), &f.packed);
+  } else {
+    conv::PackForward(f.geom, wf.data(), &f.packed, scratch_);
+  }
   return f;
+}
+
+void InferenceEngine::RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e,
+                              float* y) {
+  if (c.winograd) {
+    conv_winograd::Forward(c.geom, n, x, c.packed.data(), e, y, scratch_);
+  } else {
+    conv::ForwardPacked(c.geom, n, x, c.packed.data(), e, y, scratch_);
+  }
 }
 
 InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int size, int& out_size) {
@@ -45,8 +60,8 @@ InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int si
   return k;
 }
 
-InferenceEngine::InferenceEngine(Network& net, int max_batch)
-    : config_(net.config()), max_batch_(max_batch) {
+InferenceEngine::InferenceEngine(Network& net, int max_batch, bool winograd)
+    : config_(net.config()), max_batch_(max_batch), winograd_(winograd) {
   int size = 0;
   for (auto& br : net.branch_blocks()) {
     branches_.emplace_back();
@@ -62,15 +77,15 @@ InferenceEngine::InferenceEngine(Network& net, int max_batch)
 
 void InferenceEngine::RunBlock(Block& b, int n, const float* x, float* out) {
   conv::Epilogue e1{b.conv1.bias.data(), nullptr, true};
-  conv::ForwardPacked(b.conv1.geom, n, x, b.conv1.packed.data(), e1, b.h.data(), scratch_);
+  RunConv(b.conv1, n, x, e1, b.h.data());
   const float* resid = x;
   if (b.projection) {
     conv::Epilogue es{b.shortcut.bias.data(), nullptr, false};
-    conv::ForwardPacked(b.shortcut.geom, n, x, b.shortcut.packed.data(), es, b.s.data(), scratch_);
+    RunConv(b.shortcut, n, x, es, b.s.data());
     resid = b.s.data();
   }
   conv::Epilogue e2{b.conv2.bias.data(), resid, true};
-  conv::ForwardPacked(b.conv2.geom, n, b.h.data(), b.conv2.packed.data(), e2, out, scratch_);
+  RunConv(b.conv2, n, b.h.data(), e2, out);
 }
 
 const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
@@ -110,7 +125,7 @@ const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
     x = b.out.data();
   }
   conv::Epilogue eh{head_.bias.data(), nullptr, false};
-  conv::ForwardPacked(head_.geom, n, x, head_.packed.data(), eh, output_.data(), scratch_);
+  RunConv(head_, n, x, eh, output_.data());
   output_.Resize({n, config_.outputs, head_.geom.ho(), head_.geom.wo()});
   return output_;
 }

@@ -4,8 +4,11 @@
 //   w' = w * gamma / sqrt(var + eps)   (per output channel),  b' = beta - mean * that,
 // and the bias, the residual add and the ReLUs run in the convolution kernel's epilogue:
 //   h = relu(conv1'(x) + b1'),  out = relu(conv2'(h) + b2' + shortcut'(x) or x).
-// Weights are packed for the kernel once. Output [N,6,G,G], raw (no sigmoid / softmax).
-// Re-create the engine after the network's weights change.
+// Weights are packed for the kernel once. The stride-1 3x3 convolutions (the second of
+// every block, ~2/3 of the multiply-adds) run as Winograd F(2x2, 3x3)
+// (train/conv_winograd.h) unless disabled; the others as direct tap convolutions.
+// Output [N,6,G,G], raw (no sigmoid / softmax). Re-create the engine after the
+// network's weights change.
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
 #define NAVFEAT_TRAIN_INFERENCE_H_
 
@@ -18,7 +21,8 @@ namespace navfeat::train {
 
 class InferenceEngine {
  public:
-  InferenceEngine(Network& net, int max_batch = 1);
+  // winograd = false: every convolution direct (the reference of the tests and benchmarks).
+  InferenceEngine(Network& net, int max_batch = 1, bool winograd = true);
   InferenceEngine(const InferenceEngine&) = delete;
   InferenceEngine& operator=(const InferenceEngine&) = delete;
 
@@ -30,6 +34,7 @@ class InferenceEngine {
   struct FoldedConv {
     conv::ConvGeom geom;
     Tensor packed, bias;
+    bool winograd = false;  // packed by conv_winograd::Pack
   };
   struct Block {
     FoldedConv conv1, conv2, shortcut;
@@ -41,8 +46,11 @@ class InferenceEngine {
   Block MakeBlock(const ResidualBlock& b, int size, int& out_size);
   void RunBlock(Block& b, int n, const float* x, float* out);
 
+  void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y);
+
   NetworkConfig config_;
   int max_batch_;
+  bool winograd_;
   std::vector<std::vector<Block>> branches_;
   std::vector<Block> trunk_;
   FoldedConv head_;

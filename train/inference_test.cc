@@ -1,6 +1,10 @@
 #include "train/inference.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
 
 #include "sim/common/random.h"
 #include "train/fixture.h"
@@ -48,6 +52,30 @@ TEST(InferenceEngine, OneBranchMatchesTapeAndRepeats) {
   const Tensor b = engine.Run({&x});
   EXPECT_TRUE(Compare("engine vs tape", a, t.value(y), 1e-5, 1e-4).within);
   for (int64_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]);
+}
+
+// The reference one-branch network (244 x 244): Winograd against the all-direct engine,
+// and the same bytes at 1 and 2 threads.
+TEST(InferenceEngine, WinogradMatchesDirectAndIsThreadInvariant) {
+  Network net(NetworkConfig::Reference(1));
+  net.Init(7);
+  sim::common::Rng rng(8);
+  Tensor x(1, 1, 244, 244);
+  for (int64_t i = 0; i < x.size(); ++i) x[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
+  InferenceEngine direct(net, 1, /*winograd=*/false), wino(net, 1);
+  const Tensor want = direct.Run({&x});
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Tensor one = wino.Run({&x});
+  omp_set_num_threads(2);
+  const Tensor two = wino.Run({&x});
+  omp_set_num_threads(threads);
+  ASSERT_EQ(one.shape(), want.shape());
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), sizeof(float) * one.size()), 0);
+  double scale = 0;
+  for (int64_t i = 0; i < want.size(); ++i) scale = std::max(scale, double{std::fabs(want[i])});
+  ASSERT_GT(scale, 0.0);
+  EXPECT_TRUE(Compare("winograd vs direct", one, want, 1e-4 * scale, 1e-3).within);
 }
 
 }  // namespace

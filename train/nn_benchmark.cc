@@ -1,6 +1,7 @@
 // Benchmarks of the engine on the reference networks (../shared/reference/ANCHORS.md):
 // a training step (forward + loss + backward + Adadelta) at batch 60 and batch-1 folded
-// inference, for the one-branch (Laser / Map) and Combined models. Threads come from
+// inference (Winograd on the stride-1 3x3 layers; BM_InferenceDirect: all direct), for the
+// one-branch (Laser / Map) and Combined models. Threads come from
 // OMP_NUM_THREADS. Counter "GFLOPs" = 2 x multiply-adds (training: 3 x forward) / time.
 // scripts/bench-nn runs this beside PyTorch and prints the ratios.
 #include <benchmark/benchmark.h>
@@ -12,6 +13,7 @@
 #include "train/adadelta.h"
 #include "train/conv.h"
 #include "train/conv_kernels.h"
+#include "train/conv_winograd.h"
 #include "train/inference.h"
 #include "train/loss.h"
 #include "train/network.h"
@@ -59,22 +61,29 @@ constexpr int kLayers[][6] = {
     {128, 128, 3, 2, 1, 16}, {128, 128, 3, 1, 1, 8},  {128, 128, 1, 2, 0, 16},
     {128, 6, 4, 1, 0, 8}};
 
-// range(0): layer, range(1): 0 forward, 1 input gradient, 2 weight gradient; range(2): batch.
+// range(0): layer, range(1): 0 forward, 1 input gradient, 2 weight gradient, 3 Winograd
+// forward (stride-1 3x3 layers only); range(2): batch.
 void BM_ConvLayer(benchmark::State& state) {
   const int* l = kLayers[state.range(0)];
   const conv::ConvGeom g{l[0], l[1], l[2], l[3], l[4], l[5], l[5]};
   const int pass = static_cast<int>(state.range(1)), batch = static_cast<int>(state.range(2));
+  if (pass == 3 && !conv_winograd::Applies(g)) {
+    state.SkipWithError("not a 3x3 stride-1 layer");
+    return;
+  }
   sim::common::Rng rng(5);
   Tensor x(batch, g.cin, g.h, g.w), w(g.cout, g.cin, g.k, g.k), y(batch, g.cout, g.ho(), g.wo());
   for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
   for (int64_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(rng.Uniform());
   for (int64_t i = 0; i < y.size(); ++i) y[i] = static_cast<float>(rng.Uniform());
-  Tensor dw(w.shape());
+  Tensor dw(w.shape()), packed;
   conv::Scratch s;
+  if (pass == 3) conv_winograd::Pack(g, w.data(), &packed);
   auto run = [&] {
     if (pass == 0) conv::Forward(g, batch, x.data(), w.data(), {}, y.data(), s);
     if (pass == 1) conv::BackwardData(g, batch, y.data(), w.data(), x.data(), false, s);
     if (pass == 2) conv::BackwardWeights(g, batch, x.data(), y.data(), dw.data(), nullptr, s);
+    if (pass == 3) conv_winograd::Forward(g, batch, x.data(), packed.data(), {}, y.data(), s);
   };
   run();
   for (auto _ : state) run();
@@ -82,7 +91,8 @@ void BM_ConvLayer(benchmark::State& state) {
   std::snprintf(label, sizeof(label), "%d->%d k%d s%d %d %s", g.cin, g.cout, g.k, g.stride, g.h,
                 pass == 0   ? "fwd"
                 : pass == 1 ? "bwd-data"
-                            : "bwd-w");
+                : pass == 2 ? "bwd-w"
+                            : "fwd-winograd");
   state.SetLabel(label);
   state.counters["GFLOPs"] = benchmark::Counter(2.0 * g.Macs() * batch * 1e-9,
                                                 benchmark::Counter::kIsIterationInvariantRate);
@@ -143,11 +153,12 @@ void BM_TrainStep(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_Inference(benchmark::State& state) {
+// Batch-1 inference; RunInference(state, false) is the all-direct engine (BM_InferenceDirect).
+void RunInference(benchmark::State& state, bool winograd) {
   const int branches = static_cast<int>(state.range(0));
   Network net(NetworkConfig::Reference(branches));
   net.Init(1);
-  InferenceEngine engine(net, 1);
+  InferenceEngine engine(net, 1, winograd);
   std::vector<Tensor> x;
   std::vector<const Tensor*> in;
   for (int b = 0; b < branches; ++b) x.push_back(RandomInput(1, net.config().input_size, 20 + b));
@@ -158,11 +169,15 @@ void BM_Inference(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+void BM_Inference(benchmark::State& state) { RunInference(state, true); }
+void BM_InferenceDirect(benchmark::State& state) { RunInference(state, false); }
+
 BENCHMARK(BM_FmaPeak)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ConvLayer)
     ->ArgNames({"layer", "pass", "batch"})
     ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0, 1, 2}, {60}})
     ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0}, {1}})
+    ->ArgsProduct({{1, 4, 7, 10, 13}, {3}, {1, 60}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)
     ->ArgName("branches")
@@ -172,6 +187,13 @@ BENCHMARK(BM_TrainStep)
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_Inference)
+    ->ArgName("branches")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_InferenceDirect)
     ->ArgName("branches")
     ->Arg(1)
     ->Arg(2)
