@@ -253,6 +253,46 @@ void LogOddsGrid::FreezeField() {
   std::vector<float>().swap(log_odds_);
   std::vector<uint32_t>().swap(stamp_);
   std::vector<int>().swap(changed_);
+  if (levels_.empty() || levels_[0].cells.empty()) return;
+  // Crop every level to the box where the field is non-zero: the growth margins and the
+  // free space the beams crossed beyond the last wall are zeros that only cost memory.
+  // The box is aligned to the coarsest pooling block, so every pooled cell (and hence
+  // every score) is the same as before the crop.
+  const Level& f = levels_[0];
+  int x0 = f.width, y0 = f.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < f.height; ++y) {
+    const float* row = &f.cells[static_cast<size_t>(y) * f.width];
+    for (int x = 0; x < f.width; ++x) {
+      if (row[x] == 0.0f) continue;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  if (x1 < 0) return;
+  const int block = 1 << (levels_.size() - 1);
+  // One cell of zeros around the box keeps bilinear lookups at its edge as they were.
+  x0 = std::max(0, x0 - 1) / block * block;
+  y0 = std::max(0, y0 - 1) / block * block;
+  const int w = std::min(width_, (x1 + 2 + block - 1) / block * block) - x0;
+  const int h = std::min(height_, (y1 + 2 + block - 1) / block * block) - y0;
+  for (size_t k = 0; k < levels_.size(); ++k) {
+    Level& l = levels_[k];
+    Level c;
+    c.width = (w + (1 << k) - 1) >> k;
+    c.height = (h + (1 << k) - 1) >> k;
+    c.cells.resize(static_cast<size_t>(c.width) * c.height);
+    const int ox = x0 >> k, oy = y0 >> k;
+    for (int y = 0; y < c.height; ++y) {
+      std::copy_n(&l.cells[static_cast<size_t>(y + oy) * l.width + ox], c.width,
+                  &c.cells[static_cast<size_t>(y) * c.width]);
+    }
+    l = std::move(c);
+  }
+  origin_m_ += Eigen::Vector2d(x0, y0) * options_.resolution_m;
+  width_ = w;
+  height_ = h;
 }
 
 size_t LogOddsGrid::MemoryBytes() const {

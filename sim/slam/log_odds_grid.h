@@ -73,8 +73,10 @@ class LogOddsGrid {
     return l.cells[static_cast<size_t>(iy) * l.width + ix];
   }
   int pyramid_levels() const { return static_cast<int>(levels_.size()); }
-  // Drops what only insertion needs (log-odds, stamps) to save memory once a submap is
-  // finished; the field stays usable for matching.
+  // Drops what only insertion needs (log-odds, stamps) and crops the field and pyramid
+  // to where the field is non-zero (aligned to the coarsest pooling block, so every
+  // lookup returns what it did before), to save memory once a submap is finished; the
+  // field stays usable for matching. The origin moves by whole blocks.
   void FreezeField();
   size_t MemoryBytes() const;
 

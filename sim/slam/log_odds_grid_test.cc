@@ -88,5 +88,44 @@ TEST(LogOddsGridTest, FieldPeaksOnAWallAndPyramidPoolsMax) {
   EXPECT_FLOAT_EQ(g.PooledAt(4, wx, wy), m);
 }
 
+// Freezing crops the field to where it is non-zero, block-aligned: smaller, and every
+// field and pooled lookup at a metric position returns what it did before.
+TEST(LogOddsGridTest, FreezeCropsAndKeepsEveryLookup) {
+  LogOddsGrid g(Opts(true));
+  // A short wall at x = 1.05 seen from the origin, plus a long no-return beam whose free
+  // space (and the growth margin) the crop may drop.
+  std::vector<Beam> beams;
+  for (double y = -0.5; y <= 0.5; y += 0.05) beams.push_back({{1.05, y}, true});
+  beams.push_back({{-12.0, 0.0}, false});
+  g.InsertScan({0.0, 0.0}, beams);
+  struct Probe {
+    Eigen::Vector2d p_m;
+    float field;
+    float pooled[5];
+  };
+  std::vector<Probe> probes;
+  auto cell = [&](const Eigen::Vector2d& p, int axis) {
+    return static_cast<int>(std::floor((p[axis] - g.origin_m()[axis]) / 0.1));
+  };
+  for (double x = -13.0; x <= 8.0; x += 0.37) {
+    for (double y = -8.0; y <= 8.0; y += 0.23) {
+      Probe pr{{x, y}, g.FieldAt((Eigen::Vector2d(x, y) - g.origin_m()) / 0.1, nullptr), {}};
+      for (int k = 0; k <= 4; ++k) pr.pooled[k] = g.PooledAt(k, cell(pr.p_m, 0), cell(pr.p_m, 1));
+      probes.push_back(pr);
+    }
+  }
+  const size_t before = g.MemoryBytes();
+  const int width_before = g.width();
+  g.FreezeField();
+  EXPECT_LT(g.width(), width_before);
+  EXPECT_LT(g.MemoryBytes(), before / 4);
+  for (const Probe& pr : probes) {
+    EXPECT_FLOAT_EQ(g.FieldAt((pr.p_m - g.origin_m()) / 0.1, nullptr), pr.field);
+    for (int k = 0; k <= 4; ++k) {
+      EXPECT_FLOAT_EQ(g.PooledAt(k, cell(pr.p_m, 0), cell(pr.p_m, 1)), pr.pooled[k]) << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navfeat::sim::slam

@@ -68,7 +68,7 @@ struct Options {
   double jump_window_factor = 3.0;
   // A failed match without a jump is retried once with this times the heading window
   // and no motion prior (1 = no retry).
-  double slip_yaw_factor = 1.0;
+  double slip_yaw_factor = 3.0;
   // --- submaps ---
   int submap_keyframes = 20;
   // --- loop closure ---
@@ -86,11 +86,20 @@ struct Options {
   double loop_sigma_xy_m = 0.05, loop_sigma_yaw_rad = 0.01;
   OptimizeOptions optimizer{};
 
-  // Default: the search's mild prior only. `--set front_prior_weight=1 --set
-  // front_prior_xy=200 --set front_prior_loss=0.01 --set slip_yaw_factor=3` (odometry
-  // translation prior) gave 0.041 m / 0.46 deg on mit-csail (vs 0.049 m / 0.48 deg) but
-  // a worse closure on the synthetic loop test (3 % odometry scale error): opt-in.
-  static MatchOptions FrontEndDefaults() { return MatchOptions(); }
+  // The front end trusts the wheel odometry's translation over one scan interval (good
+  // to millimetres, but it slips in heading): a search prior 10x the matcher's default
+  // and an LM translation prior (N * 200 / m^2, kept only if the scan loses at most 0.01
+  // of mean score by it, else the odometry is taken to have slipped). It stops matches
+  // sliding along weakly constrained directions (a corridor seen end-on, open space)
+  // that the degeneracy test does not flag. (`--set front_prior_weight=0.1 --set
+  // front_prior_xy=0 --set slip_yaw_factor=1` gives the scan-only front end.)
+  static MatchOptions FrontEndDefaults() {
+    MatchOptions m;
+    m.prior_weight = 1.0;
+    m.prior_xy_per_m2 = 200.0;
+    m.prior_max_score_loss = 0.01;
+    return m;
+  }
   static MatchOptions LoopMatchDefaults() {
     MatchOptions m;
     m.window_xy_m = 3.0;

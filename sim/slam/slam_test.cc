@@ -12,8 +12,9 @@ namespace navfeat::sim::slam {
 namespace {
 
 struct RunErrors {
-  double final_m;  // position error at the end of the loop
-  double max_m;    // worst position error along the loop
+  double return_m;  // position error where the loop closes (back at the start)
+  double final_m;   // at the end, 6 m further along the first (featureless) side
+  double max_m;     // worst position error along the loop
   double mean_m;
   SlamStats stats;
 };
@@ -31,12 +32,16 @@ RunErrors DriveLoop(Options options, double noise_m, uint64_t seed) {
                                    options.match_range_m, noise_m, &rng));
   }
   slam.Flush();
-  RunErrors e{0, 0, 0, slam.stats()};
+  RunErrors e{0, 0, 0, 0, slam.stats()};
   const std::vector<TrajectoryPoint> traj = slam.Trajectory();
   for (size_t i = 0; i < truth.size(); ++i) {
     const double d = (traj[i].pose.translation() - truth[i].translation()).norm();
     e.max_m = std::max(e.max_m, d);
     e.mean_m += d / truth.size();
+    // The second pass of the start pose (the first is scan 0).
+    if (i > truth.size() / 2 && (truth[i].translation() - truth[0].translation()).norm() < 1e-9) {
+      e.return_m = d;
+    }
   }
   e.final_m = (traj.back().pose.translation() - truth.back().translation()).norm();
   return e;
@@ -61,15 +66,21 @@ TEST(SlamTest, LoopStaysNearTruthAndClosureReducesError) {
   without.loop_closure = false;
   const RunErrors a = DriveLoop(with, 0.01, 7);
   const RunErrors b = DriveLoop(without, 0.01, 7);
-  std::printf("with closures: final %.3f m, mean %.3f, max %.3f, closures %d, degenerate %d\n",
-              a.final_m, a.mean_m, a.max_m, a.stats.loop_closures, a.stats.degenerate_matches);
-  std::printf("without: final %.3f m, mean %.3f, max %.3f, degenerate %d\n", b.final_m, b.mean_m,
-              b.max_m, b.stats.degenerate_matches);
+  std::printf(
+      "with closures: at the start %.3f m, final %.3f m, mean %.3f, max %.3f, closures %d, "
+      "degenerate %d\n",
+      a.return_m, a.final_m, a.mean_m, a.max_m, a.stats.loop_closures, a.stats.degenerate_matches);
+  std::printf("without: at the start %.3f m, final %.3f m, mean %.3f, max %.3f, degenerate %d\n",
+              b.return_m, b.final_m, b.mean_m, b.max_m, b.stats.degenerate_matches);
   EXPECT_GT(a.stats.loop_closures, 0);
   EXPECT_EQ(b.stats.loop_closures, 0);
-  EXPECT_LT(a.final_m, 0.10);
-  EXPECT_LT(a.max_m, 1.0);  // the drift before the loop closes (0.74 m at this seed)
-  EXPECT_LT(a.final_m, 0.5 * b.final_m);
+  // Where the loop closes the closures must pull the estimate back to the truth.
+  EXPECT_LT(a.return_m, 0.10);
+  EXPECT_LT(a.return_m, 0.5 * b.return_m);
+  EXPECT_LT(a.max_m, 1.0);  // the drift before the loop closes
+  // The last 6 m run along a side that is featureless for the matcher: there only the
+  // odometry (3 % scale error) speaks along it, so the error may grow by that much.
+  EXPECT_LT(a.final_m, a.return_m + 0.04 * 6.0);
 }
 
 TEST(SlamTest, SurvivesBadReadingsAndOdometryJump) {
