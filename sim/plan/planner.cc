@@ -30,6 +30,27 @@ void Finish(PlannedPath* path, std::optional<double> yaw) {
   }
 }
 
+// The 4-connected part of the grid's free cells that holds `seed` (4-connected, so a
+// doorway blocked by a one-cell line does not leak diagonally).
+CellMask FreeRegion(const map::OccupancyGrid& grid, const Eigen::Vector2i& seed) {
+  CellMask region(grid.width(), grid.height());
+  if (!grid.Contains(seed.x(), seed.y()) || !grid.IsFree(seed.x(), seed.y())) return region;
+  std::vector<Eigen::Vector2i> stack{seed};
+  region.set(seed.x(), seed.y(), true);
+  static const int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+  while (!stack.empty()) {
+    const Eigen::Vector2i c = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 4; ++k) {
+      const int x = c.x() + kDx[k], y = c.y() + kDy[k];
+      if (!grid.Contains(x, y) || region.at(x, y) || !grid.IsFree(x, y)) continue;
+      region.set(x, y, true);
+      stack.emplace_back(x, y);
+    }
+  }
+  return region;
+}
+
 std::string Describe(size_t i, const Eigen::Vector2d& p) {
   std::ostringstream s;
   s << "waypoints[" << i << "] (" << p.x() << ", " << p.y() << ")";
@@ -66,12 +87,20 @@ PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const Plan
   path.graph_nodes = static_cast<int>(graph.nodes.size());
   path.graph_edges = static_cast<int>(graph.edges.size());
   const std::vector<int> counts = EdgeTraversalCounts(graph, route);
-  double routed_m = 0.0;
+  // What the route should have reached: the graph within the start's part of the free
+  // space. Other parts (rooms behind blocked doorways, closed-off areas) are no loss.
+  const CellMask region = FreeRegion(grid, graph.nodes[start].cell);
+  double routed_m = 0.0, region_m = 0.0;
   for (size_t e = 0; e < counts.size(); ++e) {
     path.route_edges += counts[e] > 0;
-    if (counts[e] > 0) routed_m += graph.edges[e].length_m;
+    const GraphEdge& edge = graph.edges[e];
+    const Eigen::Vector2i mid = grid.WorldToCell(edge.points[edge.points.size() / 2]);
+    if (counts[e] == 0 && !region.at(mid.x(), mid.y())) continue;
+    region_m += edge.length_m;
+    if (counts[e] > 0) routed_m += edge.length_m;
   }
-  path.unrouted_share = 1.0 - routed_m / graph.TotalLengthM();
+  path.region_graph_m = region_m;
+  path.unrouted_share = region_m > 0.0 ? 1.0 - routed_m / region_m : 0.0;
   if (path.unrouted_share < 1e-9) path.unrouted_share = 0.0;
   path.route_steps = static_cast<int>(route.edges.size());
   Finish(&path, std::nullopt);

@@ -45,8 +45,12 @@ struct PlannedPath {
   int graph_components = 0;  // before joining
   int bridges = 0;           // narrow-passage edges added (bridges.h)
   double min_bridge_clearance_m = 0.0;
-  // Share of the graph's total edge length outside the route's component (unreachable).
+  // Share of the graph's edge length the route leaves out, counted only in the grid's
+  // free-space part (4-connected free cells) that holds the start: corridors there the
+  // robot cannot reach even through narrow passages. The graphs of other parts (rooms
+  // behind the blocked doorways, areas cut off by closed doors) do not count.
   double unrouted_share = 0.0;
+  double region_graph_m = 0.0;  // graph length in that part (the share's denominator)
 };
 
 // A route over the corridor graph of `grid` (its components joined through narrow

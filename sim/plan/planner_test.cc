@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/common/error.h"
+#include "sim/plan/corridor_graph.h"
 #include "sim/plan/free_space.h"
 #include "sim/plan/test_util.h"
 
@@ -141,6 +142,30 @@ TEST(PlannerTest, RouteVisitsBothAreasThroughANarrowCorridor) {
   bool left = false, right = false;
   for (const auto& q : p.points_m) left |= q.x()<4.0, right |= q.x()> 6.2;
   EXPECT_NE(left, right);  // one area only
+}
+
+// The unrouted share counts only corridors in the start's free space: a walled-off area
+// (a room behind a blocked doorway) is no loss, a passage too narrow to drive is.
+TEST(PlannerTest, UnroutedShareCountsOnlyTheStartsFreeSpace) {
+  PlanOptions options;
+  options.footprint_radius_m = 0.65;
+  // No corridor at all: two separate areas, one routed.
+  const PlannedPath walled = PlanRoute(DumbbellGrid(0), RouteKind::kEveryEdgeTwice, options, "w");
+  EXPECT_EQ(walled.graph_components, 2);
+  EXPECT_LT(walled.route_edges, walled.graph_edges);
+  EXPECT_EQ(walled.unrouted_share, 0.0);
+  // A 0.8 m corridor (clearance 0.35 m < the 0.435 m passage radius): the other area is
+  // in the same free space, but out of reach: its share of the graph is reported.
+  const auto grid = DumbbellGrid(8);
+  const PlannedPath narrow = PlanRoute(grid, RouteKind::kEveryEdgeTwice, options, "n");
+  EXPECT_EQ(narrow.bridges, 0);
+  const CorridorGraph graph = BuildCorridorGraph(grid, {0.65, 0.5});
+  double left_m = 0.0, right_m = 0.0;
+  for (const GraphEdge& e : graph.edges) (e.points[0].x() < 5.0 ? left_m : right_m) += e.length_m;
+  // The area with the longer skeleton is routed (here the right one: 1.9 vs 0.9 m).
+  ASSERT_GT(right_m, left_m);
+  EXPECT_NEAR(narrow.region_graph_m, left_m + right_m, 1e-9);
+  EXPECT_NEAR(narrow.unrouted_share, left_m / (left_m + right_m), 1e-12);
 }
 
 }  // namespace

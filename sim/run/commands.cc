@@ -49,6 +49,14 @@ void DoRun(RunArgs& a) {
       a.out.c_str(), s.frames, s.duration_s, wall_s, s.duration_s / std::max(wall_s, 1e-9),
       s.path_length_m, s.distance_m, s.collisions, s.doors, s.open_doors, s.final_odom_error_m,
       s.final_odom_yaw_error_rad);
+  if (s.labels.labels > 0) {
+    const LabelCoverage& c = s.labels;
+    std::printf(
+        "%s: %d of %d labels within %.0f m of the driven trajectory; train %d/%d, val "
+        "%d/%d, test %d/%d\n",
+        a.out.c_str(), c.seen, c.labels, c.radius_m, c.split_seen[0], c.split_labels[0],
+        c.split_seen[1], c.split_labels[1], c.split_seen[2], c.split_labels[2]);
+  }
 }
 
 }  // namespace

@@ -73,7 +73,18 @@ ordered_json ConfigJson(const RunOptions& o, const plan::PlanOptions& plan) {
   j["plan"] = {{"footprint_radius_m", plan.footprint_radius_m},
                {"min_spur_m", plan.min_spur_m},
                {"wall_penalty", plan.wall_penalty},
-               {"comfort_clearance_m", plan.comfort_clearance_m}};
+               {"comfort_clearance_m", plan.comfort_clearance_m},
+               {"max_excursion_m", plan.max_excursion_m},
+               {"passage_radius_m", plan.passage_radius_m}};
+  return j;
+}
+
+ordered_json CoverageJson(const LabelCoverage& c) {
+  ordered_json j = {{"radius_m", c.radius_m}, {"total", c.labels}, {"seen", c.seen}};
+  for (map::Split s : {map::Split::kTrain, map::Split::kVal, map::Split::kTest}) {
+    const int k = static_cast<int>(s);
+    j[map::ToString(s)] = {{"total", c.split_labels[k]}, {"seen", c.split_seen[k]}};
+  }
   return j;
 }
 
@@ -83,6 +94,7 @@ plan::PlanOptions EffectivePlanOptions(const RunOptions& options) {
   plan::PlanOptions p = options.plan;
   // The footprint's circumradius plus a margin: the box can turn on the spot anywhere.
   if (p.footprint_radius_m <= 0.0) p.footprint_radius_m = options.sim.robot.circumradius_m() + 0.05;
+  if (p.passage_radius_m < 0.0) p.passage_radius_m = 0.5 * options.sim.robot.width_m + 0.1;
   return p;
 }
 
@@ -122,9 +134,11 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   carmen.Comment("FLASER poses are the noisy odometry; true poses are in " +
                  std::string(kSidecarFile));
   ordered_json frames = ordered_json::array();
+  std::vector<Eigen::Vector2d> driven;
   Frame f;
   do {
     f = sim.Step();
+    driven.push_back(f.true_pose.head<2>());
     carmen.AddFlaser(f.scan.ranges_m, f.scan.angle_min_rad, f.scan.angle_increment_rad,
                      f.scan.max_range_m, f.odom_pose, f.time_s);
     frames.push_back({{"t", f.time_s},
@@ -145,6 +159,8 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   summary.final_odom_yaw_error_rad = std::abs(robot::AngleDiff(f.odom_pose.z(), f.true_pose.z()));
   summary.graph_nodes = path.graph_nodes;
   summary.graph_edges = path.graph_edges;
+  summary.unrouted_share = path.unrouted_share;
+  summary.labels = LabelsNearTrajectory(run_labels, driven, 4.0);
 
   ordered_json collisions = ordered_json::array();
   for (const robot::Collision& c : sim.collisions()) {
@@ -177,7 +193,11 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
                   {"final_odom_error_m", summary.final_odom_error_m},
                   {"final_odom_yaw_error_rad", summary.final_odom_yaw_error_rad},
                   {"graph_nodes", summary.graph_nodes},
-                  {"graph_edges", summary.graph_edges}};
+                  {"graph_edges", summary.graph_edges},
+                  {"graph_components", path.graph_components},
+                  {"bridges", path.bridges},
+                  {"unrouted_share", summary.unrouted_share},
+                  {"labels", CoverageJson(summary.labels)}};
   j["doors"] = doors;
   j["collisions"] = collisions;
   // One frame per line keeps the sidecar readable and diffable.

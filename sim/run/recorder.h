@@ -16,6 +16,7 @@
 #include <string>
 
 #include "sim/plan/planner.h"
+#include "sim/run/coverage.h"
 #include "sim/run/simulator.h"
 #include "sim/world/world.h"
 
@@ -26,6 +27,15 @@ inline constexpr char kSidecarFile[] = "run.json";
 inline constexpr char kRunLabelsFile[] = "labels.yaml";
 inline constexpr char kTrajectoryFile[] = "trajectory.yaml";
 
+// PlanOptions whose robot-dependent radii EffectivePlanOptions() fills in: footprint
+// radius 0 and passage radius -1 (see there).
+inline plan::PlanOptions AutoPlanOptions() {
+  plan::PlanOptions p;
+  p.footprint_radius_m = 0.0;
+  p.passage_radius_m = -1.0;
+  return p;
+}
+
 struct RunOptions {
   std::string map_path;             // map_server YAML
   std::string labels_path;          // "" = no labels, so no doors
@@ -34,7 +44,7 @@ struct RunOptions {
   bool enter_rooms = false;  // plan through labelled doorways too
   SimConfig sim;
   world::WorldConfig world;
-  plan::PlanOptions plan{0.0};  // footprint_radius_m <= 0: circumradius + 0.05 m
+  plan::PlanOptions plan = AutoPlanOptions();
 };
 
 struct RunSummary {
@@ -49,12 +59,17 @@ struct RunSummary {
   int open_doors = 0;
   int graph_nodes = 0;  // automatic routes only
   int graph_edges = 0;
+  double unrouted_share = 0.0;  // see plan::PlannedPath
+  LabelCoverage labels;         // of the run's labels, within 4 m of the true trajectory
 };
 
 // Plans and records a whole run into `out_dir` (created if missing).
 RunSummary RecordRun(const RunOptions& options, const std::string& out_dir);
 
-// The planning options a run uses (fills in the default footprint radius).
+// The planning options a run uses: footprint_radius_m <= 0 becomes the footprint's
+// circumradius + 0.05 m (the box turns on the spot anywhere on its path), a negative
+// passage_radius_m its half-width + 0.1 m (it drives a narrow passage lengthwise with
+// 0.1 m to spare on each side; 0.435 m for the Husky).
 plan::PlanOptions EffectivePlanOptions(const RunOptions& options);
 
 }  // namespace navfeat::sim::run

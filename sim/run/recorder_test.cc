@@ -91,6 +91,11 @@ TEST_F(RecorderTest, LogSidecarAndLabelsAgree) {
   EXPECT_EQ(labels.features[0].cls,
             open ? map::FeatureClass::kOpenRoom : map::FeatureClass::kClosedRoom);
   EXPECT_EQ(labels.map, "../maps/building.yaml");
+  // Label coverage: the room's doorway (10, 3.1) lies 1.1 m from the driven corridor.
+  EXPECT_EQ(s.labels.labels, 1);
+  EXPECT_EQ(s.labels.seen, 1);
+  EXPECT_EQ(j["summary"]["labels"]["seen"], 1);
+  EXPECT_NEAR(j["config"]["plan"]["passage_radius_m"].get<double>(), 0.435, 1e-12);
   // The trajectory file plans again.
   EXPECT_GE(plan::LoadWaypoints((dir_ / "r" / kTrajectoryFile).string()).points_m.size(), 10u);
 }
@@ -108,6 +113,20 @@ TEST_F(RecorderTest, AWaypointInAWallIsReportedWithTheFile) {
               o.trajectory + ": waypoints[1] (2, 5): inside a wall (cell (20, 50) is occupied)");
   }
   EXPECT_FALSE(fs::exists(dir_ / "bad" / kLogFile));
+}
+
+TEST(RecorderOptionsTest, RadiiFollowTheRobotsFootprint) {
+  RunOptions o;  // the Husky: 0.99 x 0.67 m
+  plan::PlanOptions p = EffectivePlanOptions(o);
+  EXPECT_NEAR(p.footprint_radius_m, std::hypot(0.495, 0.335) + 0.05, 1e-12);
+  EXPECT_NEAR(p.passage_radius_m, 0.435, 1e-12);  // half-width + 0.1 m
+  o.sim.robot.width_m = 0.5;
+  EXPECT_NEAR(EffectivePlanOptions(o).passage_radius_m, 0.35, 1e-12);
+  o.plan.passage_radius_m = 0.0;  // given: kept (0 = no joining)
+  o.plan.footprint_radius_m = 0.3;
+  p = EffectivePlanOptions(o);
+  EXPECT_EQ(p.passage_radius_m, 0.0);
+  EXPECT_EQ(p.footprint_radius_m, 0.3);
 }
 
 }  // namespace

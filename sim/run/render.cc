@@ -12,6 +12,7 @@
 #include "sim/map/labels.h"
 #include "sim/map/map_io.h"
 #include "sim/map/render.h"
+#include "sim/plan/waypoints.h"
 #include "sim/run/recorder.h"
 #include "sim/world/lidar.h"
 
@@ -54,12 +55,20 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
     throw common::FileError(sidecar_path, "key 'frames'", "expected at least one frame");
   const fs::path labels_path = dir / kRunLabelsFile;
   if (fs::exists(labels_path)) labels = map::LoadLabels(labels_path.string());
+  // The planned path, when the run folder has it: what the robot was asked to drive.
+  std::vector<Eigen::Vector3d> planned;
+  const fs::path plan_path = dir / kTrajectoryFile;
+  if (fs::exists(plan_path)) {
+    for (const Eigen::Vector2d& p : plan::LoadWaypoints(plan_path.string()).points_m) {
+      planned.emplace_back(p.x(), p.y(), 0.0);
+    }
+  }
   const log::CarmenLog carmen = log::ReadCarmenLog((dir / kLogFile).string());
   const std::vector<const log::LaserRecord*> lasers = carmen.Lasers("FLASER");
 
   // View: the trajectories' box plus margin, in grid units, clipped to the map.
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto* poses : {&truth, &odom}) {
+  for (const auto* poses : {&truth, &odom, &planned}) {
     for (const Eigen::Vector3d& p : *poses) {
       const Eigen::Vector2d g = grid.WorldToGrid(p.head<2>());
       x0 = std::min(x0, g.x()), y0 = std::min(y0, g.y());
@@ -158,6 +167,12 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
     for (const auto& p : poses) pts.push_back(fix(px(p.head<2>())));
     cv::polylines(img, pts, false, color, thick, cv::LINE_AA, shift);
   };
+  if (!planned.empty()) {  // thin, under the trajectories: uncovered parts stand out
+    std::vector<cv::Point> pts;
+    for (const auto& p : planned) pts.push_back(fix(px(p.head<2>())));
+    cv::polylines(img, pts, false, cv::Scalar(0, 200, 240), std::max(1, thick / 2), cv::LINE_AA,
+                  shift);
+  }
   draw_path(odom, cv::Scalar(200, 80, 0));
   draw_path(truth, cv::Scalar(0, 170, 0));
   for (const json& c : j.value("collisions", json::array())) {
@@ -175,11 +190,11 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
   img.copyTo(canvas(cv::Rect(0, 28, w, h)));
   const json& sum = j.at("summary");
   char text[256];
-  std::snprintf(
-      text, sizeof text,
-      "true (green)  odometry (blue)  scans (red)   %d frames, %.0f s, %.0f m, %d collisions",
-      sum.value("frames", 0), sum.value("duration_s", 0.0), sum.value("distance_m", 0.0),
-      sum.value("collisions", 0));
+  std::snprintf(text, sizeof text,
+                "planned (yellow)  true (green)  odometry (blue)  scans (red)   %d frames, %.0f s, "
+                "%.0f m, %d collisions",
+                sum.value("frames", 0), sum.value("duration_s", 0.0), sum.value("distance_m", 0.0),
+                sum.value("collisions", 0));
   cv::putText(canvas, text, cv::Point(6, 19), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);
   return canvas;

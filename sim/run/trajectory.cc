@@ -52,9 +52,11 @@ plan::PlannedPath PlanTrajectory(const world::World& world, const std::string& t
     // Not an error: the reachable part is still a valid run, but the dataset misses the rest.
     if (path.unrouted_share > 0.0) {
       std::fprintf(stderr,
-                   "warning: %s: %.1f %% of the corridor graph (by length) is not reachable "
-                   "from the route's start, even through passages of %.3f m clearance\n",
-                   source.c_str(), 100.0 * path.unrouted_share, options.passage_radius_m);
+                   "warning: %s: the route leaves out %.1f %% (%.1f m) of the corridor graph "
+                   "in the free space around its start (outside rooms): too narrow even for "
+                   "passages of %.3f m clearance\n",
+                   source.c_str(), 100.0 * path.unrouted_share,
+                   path.unrouted_share * path.region_graph_m, options.passage_radius_m);
     }
     return path;
   }

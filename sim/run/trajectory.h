@@ -23,7 +23,8 @@ map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways
 // `source` names the map in errors. Throws common::Error (FileError for waypoint files).
 // Rooms behind labelled doorways are entered only with `enter_rooms`. Automatic routes
 // join the graph's parts through narrow passages (plan::PlanOptions::passage_radius_m)
-// and print a warning to stderr naming the share of the graph still left out.
+// and print a warning to stderr naming the share of the graph left out in the free
+// space around the start (plan::PlannedPath::unrouted_share; rooms do not count).
 plan::PlannedPath PlanTrajectory(const world::World& world, const std::string& trajectory,
                                  const plan::PlanOptions& options, const std::string& source,
                                  bool enter_rooms = false);

@@ -34,6 +34,7 @@ TEST(TrajectoryTest, DoorwaysAreBlockedUnlessRoomsAreEntered) {
   // Corridor only: the room is a separate component the route leaves out.
   EXPECT_EQ(corridor.route_edges, 1);
   EXPECT_EQ(corridor.graph_edges, 2);
+  EXPECT_EQ(corridor.unrouted_share, 0.0);  // a room: not what the route should reach
   EXPECT_GE(rooms.route_edges, 3);
   double max_y = 0.0;
   for (const auto& p : rooms.points_m) max_y = std::max(max_y, p.y());
