@@ -2,6 +2,7 @@
 // whole run per iteration, with the Kümmerle et al. relation errors as counters. Peer:
 // GMapping's figures in ../shared/reference/ANCHORS.md (55.7 s default, 4 min 43 s every scan).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
@@ -73,12 +74,38 @@ void RunMit(benchmark::State& state, double update_m, double update_rad, bool lo
   state.counters["map_s"] = st.map_s;
 }
 
+// Memory on the largest log (outdoor, 2008 scans, 1450 keyframes): what the SLAM holds
+// (Slam::MemoryBytes) and the process's peak resident set so far.
+void BM_FreiburgCampusMemory(benchmark::State& state) {
+  const std::string log =
+      std::string(NAVFEAT_SHARED_DIR) + "/real-logs/fr-campus/freiburg-campus-corrected.log";
+  if (!std::filesystem::exists(log)) {
+    state.SkipWithError("../shared/real-logs/fr-campus is absent");
+    return;
+  }
+  const LogScans input = ScansFromLog(log::ReadCarmenLog(log));
+  for (auto _ : state) {
+    Options o;
+    if (const char* sets = std::getenv("NAVFEAT_SLAM_SET")) ApplySets(SplitSets(sets), &o);
+    Slam slam(o);
+    for (const Scan& s : input.scans) slam.AddScan(s);
+    benchmark::DoNotOptimize(slam.Map().width());
+    state.counters["slam_mib"] = slam.MemoryBytes() / 1048576.0;
+    state.counters["keyframes"] = slam.stats().keyframes;
+    state.counters["submaps"] = slam.stats().submaps;
+  }
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  state.counters["peak_rss_mib"] = u.ru_maxrss / 1024.0;
+}
+
 void BM_MitCsailDefault(benchmark::State& state) { RunMit(state, 1.0, 0.5); }
 void BM_MitCsailFine(benchmark::State& state) { RunMit(state, 0.25, 0.15); }
 void BM_MitCsailNoLoop(benchmark::State& state) { RunMit(state, 1.0, 0.5, false); }
 BENCHMARK(BM_MitCsailNoLoop)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_MitCsailDefault)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_MitCsailFine)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FreiburgCampusMemory)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace navfeat::sim::slam
