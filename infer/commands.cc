@@ -73,7 +73,7 @@ void Run(const RunArgs& a) {
   NetworkDetectorOptions dopt;
   dopt.threshold = a.threshold;
   dopt.threads = a.threads;
-  if (!a.model.empty()) dopt.kind = ParseModelKind(a.model);
+  if (!a.model.empty()) dopt.kind = ParseKnownModelKind(a.model);
   NetworkDetector detector(a.weights_path, dopt);
 
   PipelineOptions options;

@@ -12,26 +12,13 @@
 
 namespace navfeat::infer {
 
-const char* ModelKindName(ModelKind kind) {
-  switch (kind) {
-    case ModelKind::kLaser:
-      return "laser";
-    case ModelKind::kMap:
-      return "map";
-    case ModelKind::kCombined:
-      return "combined";
+ModelKind ParseKnownModelKind(const std::string& text, const std::string& option) {
+  const std::optional<ModelKind> k = ParseModelKind(text);
+  if (!k || *k == ModelKind::kUnknown) {
+    throw sim::common::Error(option + " " + text + ": expected laser, map or combined");
   }
-  return "?";
+  return *k;
 }
-
-std::optional<ModelKind> ParseModelKind(const std::string& name) {
-  for (ModelKind k : {ModelKind::kLaser, ModelKind::kMap, ModelKind::kCombined}) {
-    if (name == ModelKindName(k)) return k;
-  }
-  return std::nullopt;
-}
-
-int BranchesOf(ModelKind kind) { return kind == ModelKind::kCombined ? 2 : 1; }
 
 DetectorInput InputFromFrame(const dataset::Frame& frame) {
   DetectorInput in;
@@ -99,14 +86,22 @@ NetworkDetector::NetworkDetector(const std::string& weights_path,
                                  const NetworkDetectorOptions& options)
     : options_(options) {
   const train::NetworkConfig config = train::ReadWeightsConfig(weights_path);
+  // Recorded by the trainer (weights version >= 2); kUnknown in older files.
+  const ModelKind recorded = train::ReadWeightsModel(weights_path);
+  if (options_.kind == ModelKind::kUnknown) {
+    throw sim::common::Error("NetworkDetector: the model kind must be laser, map or combined");
+  }
+  if (options_.kind && recorded != ModelKind::kUnknown && recorded != *options_.kind) {
+    throw sim::common::FileError(weights_path, "model kind",
+                                 std::string("the file holds the ") + ModelKindName(recorded) +
+                                     " model, not the " + ModelKindName(*options_.kind) + " one");
+  }
   if (!options_.kind) {
     if (config.branches == 2) {
       options_.kind = ModelKind::kCombined;
+    } else if (recorded != ModelKind::kUnknown) {
+      options_.kind = recorded;
     } else {
-      // Recorded by the trainer (weights version >= 2); "unknown" parses to nothing.
-      options_.kind = ParseModelKind(train::ModelKindName(train::ReadWeightsModel(weights_path)));
-    }
-    if (!options_.kind) {
       throw sim::common::FileError(weights_path, "architecture",
                                    "a one-branch network without a recorded model kind: "
                                    "say whether it is the laser or the map model (--model)");
@@ -128,7 +123,10 @@ NetworkDetector::NetworkDetector(std::unique_ptr<train::Network> network,
                                  const NetworkDetectorOptions& options)
     : options_(options), network_(std::move(network)) {
   if (!network_) throw sim::common::Error("NetworkDetector: no network");
-  if (!options_.kind) throw sim::common::Error("NetworkDetector: the model kind is required");
+  if (!options_.kind || *options_.kind == ModelKind::kUnknown) {
+    throw sim::common::Error(
+        "NetworkDetector: the model kind (laser, map or combined) is required");
+  }
   if (BranchesOf(*options_.kind) != network_->config().branches) {
     throw sim::common::Error("NetworkDetector: the " + std::string(ModelKindName(*options_.kind)) +
                              " model does not fit a network with " +

@@ -30,11 +30,10 @@
 #include "dataset/targets.h"
 #include "sim/map/labels.h"
 #include "sim/slam/pose2.h"
+#include "train/weights_file.h"
 
 namespace navfeat::train {
-class Network;
 class InferenceEngine;
-struct NetworkConfig;
 }  // namespace navfeat::train
 
 namespace navfeat::infer {
@@ -42,14 +41,15 @@ namespace navfeat::infer {
 using sim::map::FeatureClass;
 using sim::slam::Pose2;
 
-enum class ModelKind { kLaser = 0, kMap = 1, kCombined = 2 };
+// The model kinds are train's (train/weights_file.h: laser, map, combined, unknown).
+using train::BranchesOf;
+using train::ModelKind;
+using train::ModelKindName;
+using train::ParseModelKind;
 
-// "laser", "map", "combined".
-const char* ModelKindName(ModelKind kind);
-// The inverse; nullopt for anything else.
-std::optional<ModelKind> ParseModelKind(const std::string& name);
-// Network branches a kind needs (1, 1, 2).
-int BranchesOf(ModelKind kind);
+// A kind the user names (--model): laser, map or combined; anything else, "unknown"
+// included, throws common::Error naming `option` and the text.
+ModelKind ParseKnownModelKind(const std::string& text, const std::string& option = "--model");
 
 // One detector frame.
 struct DetectorInput {
@@ -90,8 +90,9 @@ class FeatureDetector {
 
 struct NetworkDetectorOptions {
   float threshold = 0.5f;  // on P(class) = P(class | object) * P(object)
-  // The model kind; nullopt = from the weights file (a combined network has two branches;
-  // a one-branch file must record its kind, else this must be given).
+  // The model kind (not kUnknown); nullopt = from the weights file (a combined network has
+  // two branches; a one-branch file must record its kind, else this must be given). A kind
+  // given here that differs from the one the file records is an error.
   std::optional<ModelKind> kind;
   double crop_m = 8.0;  // the side of the square the network sees (dataset::InputOptions)
   // OpenMP threads of the network (0: OpenMP's default). One is best for small networks and

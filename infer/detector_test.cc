@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <type_traits>
 
 #include "dataset/augment.h"
 #include "sim/common/error.h"
@@ -93,6 +94,18 @@ TEST(ModelKind, NamesAndBranches) {
   EXPECT_STREQ(ModelKindName(ModelKind::kMap), "map");
   EXPECT_EQ(BranchesOf(ModelKind::kCombined), 2);
   EXPECT_EQ(BranchesOf(ModelKind::kMap), 1);
+  // One enum for training and the runtime: the kind a weights file records is the kind
+  // the detector reports.
+  static_assert(std::is_same_v<ModelKind, train::ModelKind>);
+  EXPECT_EQ(ParseModelKind("unknown"), ModelKind::kUnknown);
+  EXPECT_EQ(ParseKnownModelKind("map"), ModelKind::kMap);
+  try {
+    ParseKnownModelKind("unknown", "--model");
+    FAIL() << "unknown is not a model to run";
+  } catch (const sim::common::Error& e) {
+    EXPECT_STREQ(e.what(), "--model unknown: expected laser, map or combined");
+  }
+  EXPECT_THROW(ParseKnownModelKind("Laser"), sim::common::Error);
 }
 
 // A frame with a scan of 4 beams and a small GMap holding a wall.
@@ -204,6 +217,18 @@ TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   } catch (const sim::common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("map.nvw"), std::string::npos) << e.what();
   }
+  // A kind that contradicts the recorded one, or kUnknown, is refused.
+  o.kind = ModelKind::kLaser;
+  try {
+    NetworkDetector bad(dir + "/map.nvw", o);
+    FAIL() << "laser on a file recording map";
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds the map model, not the laser one"),
+              std::string::npos)
+        << e.what();
+  }
+  o.kind = ModelKind::kUnknown;
+  EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw", o), sim::common::Error);
   EXPECT_THROW(NetworkDetector(dir + "/missing.nvw"), sim::common::Error);
 }
 

@@ -1,5 +1,7 @@
 #include "infer/pipeline.h"
 
+#include <time.h>
+
 #include <chrono>
 
 #include "infer/frame_input.h"
@@ -19,23 +21,36 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// This thread's CPU time: a run's cost on a loaded machine, where wall time mostly measures
+// the other processes.
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 Pipeline::Pipeline(FeatureDetector& detector, const PipelineOptions& options)
-    : detector_(detector),
-      options_(options),
-      slam_(options.slam),
-      tracker_(options.tracker),
-      describer_(options.describe) {
+    : Pipeline(std::vector<FeatureDetector*>{&detector}, options) {}
+
+Pipeline::Pipeline(const std::vector<FeatureDetector*>& detectors, const PipelineOptions& options)
+    : options_(options), slam_(options.slam) {
   if (!(options.detect_interval_s >= 0)) {
     throw sim::common::Error("pipeline: detect_interval_s must be >= 0");
   }
-  result_.detector = detector.Name();
+  if (detectors.empty()) throw sim::common::Error("pipeline: no detector");
+  lanes_.reserve(detectors.size());
+  for (FeatureDetector* d : detectors) {
+    if (!d) throw sim::common::Error("pipeline: null detector");
+    lanes_.emplace_back(d, options);
+    lanes_.back().result.detector = d->Name();
+  }
 }
 
 const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const dataset::LaserScan& laser,
                                        const std::optional<Pose2>& true_pose) {
-  PipelineStats& st = result_.stats;
+  PipelineStats& st = shared_;
   if (st.scans == 0) first_time_s_ = scan.time_s;
   last_time_s_ = scan.time_s;
   ++st.scans;
@@ -45,14 +60,16 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
   st.slam_wall_s += SecondsSince(t0);
 
   // A graph optimisation moved the poses: move the stored detections with the latest
-  // detection frame's pose.
+  // detection frame's pose (the same frame, so the same correction, for every detector).
+  std::vector<PipelineFrame>& frames0 = lanes_[0].result.frames;
   if (slam_.stats().optimizations != last_optimizations_) {
     last_optimizations_ = slam_.stats().optimizations;
-    if (!result_.frames.empty()) {
-      const PipelineFrame& last = result_.frames.back();
+    if (!frames0.empty()) {
+      const PipelineFrame& last = frames0.back();
       const std::vector<sim::slam::TrajectoryPoint> traj = slam_.Trajectory();
       const Pose2 now = traj[last.scan_index].pose;
-      tracker_.ApplyCorrection(now * last.slam_pose.Inverse());
+      const Pose2 correction = now * last.slam_pose.Inverse();
+      for (Lane& lane : lanes_) lane.tracker.ApplyCorrection(correction);
       ++st.corrections;
     }
   }
@@ -69,6 +86,7 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
   frame.true_pose = true_pose;
   frame.map_update = r.map_updated;
 
+  // The input is the same for every detector: built once.
   t0 = Clock::now();
   DetectorInput in;
   in.time_s = scan.time_s;
@@ -76,60 +94,109 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
   in.scan = laser;
   in.gmap = LocalMapOf(slam_.Map(), frame.slam_pose, options_.local_map_m);
   st.input_wall_s += SecondsSince(t0);
-
-  t0 = Clock::now();
-  frame.detections = detector_.Detect(in);
-  st.detect_wall_s += SecondsSince(t0);
-
-  t0 = Clock::now();
-  const std::vector<TrackedFeature>& features =
-      tracker_.Update(scan.time_s, frame.slam_pose, ToDatasetDetections(frame.detections));
-  frame.sentences = describer_.Update(scan.time_s, frame.slam_pose, features);
-  st.track_wall_s += SecondsSince(t0);
-
   ++st.detector_frames;
-  st.detections += static_cast<int>(frame.detections.size());
-  st.sentences += static_cast<int>(frame.sentences.size());
-  result_.sentences.insert(result_.sentences.end(), frame.sentences.begin(), frame.sentences.end());
   if (options_.explored) frame_scans_.push_back(laser);
-  result_.frames.push_back(std::move(frame));
-  if (callback_) callback_(result_.frames.back());
-  return &result_.frames.back();
+
+  for (Lane& lane : lanes_) {
+    PipelineStats& ls = lane.result.stats;
+    PipelineFrame f = frame;
+    t0 = Clock::now();
+    f.detections = lane.detector->Detect(in);
+    ls.detect_wall_s += SecondsSince(t0);
+
+    t0 = Clock::now();
+    const std::vector<TrackedFeature>& features =
+        lane.tracker.Update(scan.time_s, f.slam_pose, ToDatasetDetections(f.detections));
+    f.sentences = lane.describer.Update(scan.time_s, f.slam_pose, features);
+    ls.track_wall_s += SecondsSince(t0);
+
+    ls.detections += static_cast<int>(f.detections.size());
+    ls.sentences += static_cast<int>(f.sentences.size());
+    lane.result.sentences.insert(lane.result.sentences.end(), f.sentences.begin(),
+                                 f.sentences.end());
+    lane.result.frames.push_back(std::move(f));
+  }
+  if (callback_) callback_(frames0.back());
+  return &frames0.back();
 }
 
 void Pipeline::RunExploredPass() {
   const std::vector<sim::slam::TrajectoryPoint> traj = slam_.Trajectory();
   const sim::map::OccupancyGrid& map = slam_.Map();
-  Tracker tracker(options_.tracker);
-  for (size_t i = 0; i < result_.frames.size(); ++i) {
-    const PipelineFrame& f = result_.frames[i];
+  std::vector<Tracker> trackers(lanes_.size(), Tracker(options_.tracker));
+  const std::vector<PipelineFrame>& frames0 = lanes_[0].result.frames;
+  for (size_t i = 0; i < frames0.size(); ++i) {
+    const PipelineFrame& f = frames0[i];
+    auto t0 = Clock::now();
     DetectorInput in;
     in.time_s = f.time_s;
     in.robot_pose = traj[f.scan_index].pose;
     in.scan = frame_scans_[i];
     in.gmap = LocalMapOf(map, in.robot_pose, options_.local_map_m);
-    tracker.Update(f.time_s, in.robot_pose, ToDatasetDetections(detector_.Detect(in)));
+    shared_.input_wall_s += SecondsSince(t0);
+    for (size_t k = 0; k < lanes_.size(); ++k) {
+      PipelineStats& ls = lanes_[k].result.stats;
+      t0 = Clock::now();
+      const std::vector<Detection> d = lanes_[k].detector->Detect(in);
+      ls.detect_wall_s += SecondsSince(t0);
+      t0 = Clock::now();
+      trackers[k].Update(f.time_s, in.robot_pose, ToDatasetDetections(d));
+      ls.track_wall_s += SecondsSince(t0);
+    }
   }
-  // The explored map is read after the robot has left: every feature is final.
-  tracker.Update(last_time_s_, Pose2(1e9, 1e9, 0), {});
-  result_.explored_features = tracker.Map();
+  for (size_t k = 0; k < lanes_.size(); ++k) {
+    // The explored map is read after the robot has left: every feature is final.
+    trackers[k].Update(last_time_s_, Pose2(1e9, 1e9, 0), {});
+    lanes_[k].result.explored_features = trackers[k].Map();
+  }
+}
+
+std::vector<RunResult> Pipeline::FinishAll() {
+  const auto t0 = Clock::now();
+  slam_.Flush();
+  shared_.slam_wall_s += SecondsSince(t0);
+  shared_.duration_s = last_time_s_ - first_time_s_;
+  if (options_.explored) RunExploredPass();
+  const std::vector<sim::slam::TrajectoryPoint> trajectory = slam_.Trajectory();
+  std::vector<RunResult> out;
+  out.reserve(lanes_.size());
+  for (Lane& lane : lanes_) {
+    RunResult& r = lane.result;
+    r.features = lane.tracker.Map();
+    r.trajectory = trajectory;
+    r.slam_map = slam_.Map();
+    // The shared counts and times, with this detector's own.
+    PipelineStats st = shared_;
+    st.detections = r.stats.detections;
+    st.sentences = r.stats.sentences;
+    st.detect_wall_s = r.stats.detect_wall_s;
+    st.track_wall_s = r.stats.track_wall_s;
+    r.stats = st;
+    out.push_back(std::move(r));
+  }
+  lanes_.clear();
+  return out;
 }
 
 RunResult Pipeline::Finish() {
-  const auto t0 = Clock::now();
-  slam_.Flush();
-  result_.stats.slam_wall_s += SecondsSince(t0);
-  result_.features = tracker_.Map();
-  result_.trajectory = slam_.Trajectory();
-  result_.slam_map = slam_.Map();
-  result_.stats.duration_s = last_time_s_ - first_time_s_;
-  if (options_.explored) RunExploredPass();
-  return std::move(result_);
+  if (lanes_.size() != 1) {
+    throw sim::common::Error("pipeline: Finish() is for one detector, use FinishAll()");
+  }
+  return std::move(FinishAll().front());
 }
 
 RunResult RunSimulation(const SimSource& source, FeatureDetector& detector,
                         const PipelineOptions& options, const FrameCallback& callback) {
+  return std::move(
+      RunSimulation(source, std::vector<FeatureDetector*>{&detector}, options, callback).front());
+}
+
+std::vector<RunResult> RunSimulation(const SimSource& source,
+                                     const std::vector<FeatureDetector*>& detectors,
+                                     const PipelineOptions& options,
+                                     const FrameCallback& callback) {
   const auto start = Clock::now();
+  const double cpu_start_s = ThreadCpuSeconds();
   source.sim.Validate();
   const sim::map::OccupancyGrid grid = sim::map::LoadMap(source.map_yaml);
   sim::map::MapLabels labels;
@@ -144,44 +211,61 @@ RunResult RunSimulation(const SimSource& source, FeatureDetector& detector,
   const Eigen::Vector3d mount = source.sim.lidar.mount_offset;
   sim::run::Simulator simulator(std::move(world), path.points_m, path.start_yaw_rad, source.sim,
                                 source.seed);
-  Pipeline pipeline(detector, options);
+  Pipeline pipeline(detectors, options);
   pipeline.set_callback(callback);
-  RunResult& partial = pipeline.result();
-  partial.label_in_view.assign(run_labels.features.size(), false);
+  std::vector<bool> label_in_view(run_labels.features.size(), false);
+  std::vector<Eigen::Vector3d> true_trajectory;
   Eigen::Vector3d first_true(0, 0, 0);
   double sim_wall_s = 0.0;
+  std::string ended_early;
   do {
     auto t0 = Clock::now();
-    const sim::run::Frame f = simulator.Step();
+    sim::run::Frame f;
+    try {
+      f = simulator.Step();
+    } catch (const sim::common::Error& e) {
+      if (!options.end_on_sim_error) throw;
+      ended_early = e.what();
+      break;
+    }
     sim_wall_s += SecondsSince(t0);
     if (f.index == 0) first_true = f.true_pose;
     if (options.max_time_s > 0 && f.time_s > options.max_time_s) break;
-    partial.true_trajectory.push_back(f.true_pose);
+    true_trajectory.push_back(f.true_pose);
     const sim::slam::Scan scan = SlamScanOf(f, mount);
     const Pose2 true_pose(f.true_pose);
     const PipelineFrame* frame =
         pipeline.AddScan(scan, LaserScanOf(scan, f.scan.max_range_m), true_pose);
     if (frame) {
       for (size_t i = 0; i < run_labels.features.size(); ++i) {
-        if (!partial.label_in_view[i] &&
+        if (!label_in_view[i] &&
             InFieldOfView(options.tracker.view, true_pose, run_labels.features[i].position_m)) {
-          partial.label_in_view[i] = true;
+          label_in_view[i] = true;
         }
       }
     }
   } while (!simulator.done());
-  RunResult result = pipeline.Finish();
-  result.world_from_map = pipeline.slam().WorldFromMap(Pose2(first_true));
-  if (!source.labels_path.empty()) result.labels = run_labels;
-  result.source = source.map_yaml;
-  result.stats.sim_wall_s = sim_wall_s;
-  result.stats.wall_s = SecondsSince(start);
-  return result;
+  std::vector<RunResult> results = pipeline.FinishAll();
+  const Pose2 world_from_map = pipeline.slam().WorldFromMap(Pose2(first_true));
+  const double wall_s = SecondsSince(start), cpu_s = ThreadCpuSeconds() - cpu_start_s;
+  for (RunResult& result : results) {
+    result.true_trajectory = true_trajectory;
+    result.label_in_view = label_in_view;
+    result.world_from_map = world_from_map;
+    if (!source.labels_path.empty()) result.labels = run_labels;
+    result.source = source.map_yaml;
+    result.ended_early = ended_early;
+    result.stats.sim_wall_s = sim_wall_s;
+    result.stats.wall_s = wall_s;
+    result.stats.cpu_s = cpu_s;
+  }
+  return results;
 }
 
 RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
                  const PipelineOptions& options, const FrameCallback& callback) {
   const auto start = Clock::now();
+  const double cpu_start_s = ThreadCpuSeconds();
   const sim::log::CarmenLog log = sim::log::ReadCarmenLog(log_path);
   const sim::slam::LogScans scans = sim::slam::ScansFromLog(log);
   if (scans.scans.empty()) {
@@ -201,6 +285,7 @@ RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
   RunResult result = pipeline.Finish();
   result.source = log_path;
   result.stats.wall_s = SecondsSince(start);
+  result.stats.cpu_s = ThreadCpuSeconds() - cpu_start_s;
   return result;
 }
 

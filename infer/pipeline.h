@@ -14,6 +14,11 @@
 // the same detection frames, with the final (optimised) SLAM poses and local maps cut from
 // the final SLAM map, into a fresh tracker: what the detector finds on an already built map.
 //
+// Several detectors on one run (Experiment Two scores four): the scan source, the SLAM and
+// the detector frames (where and when) do not depend on the detector, so one Pipeline can
+// feed every detector the same frames, each with its own tracker and describer. Each
+// detector's result is exactly what a run with that detector alone gives (tested).
+//
 // Frames: all tracked positions and poses are in the SLAM map frame (its origin is the
 // first odometry pose, sim/slam/slam.h). Simulated runs also give world_from_map, the
 // transform to the world (labels') frame: p_world = world_from_map.Apply(p_map).
@@ -44,6 +49,10 @@ struct PipelineOptions {
   double local_map_m = 16.0;  // the GMap input's side (the dataset's)
   bool explored = false;      // also run the explored second pass
   double max_time_s = 0.0;    // stop the run at this scan time (0: the whole run / log)
+  // Simulation: a simulator failure (the robot stuck, the time limit) ends the run at the
+  // last good scan instead of throwing; RunResult::ended_early says why. Experiments use it:
+  // the run is scored on what the robot saw until then.
+  bool end_on_sim_error = false;
   TrackerOptions tracker;
   DescribeOptions describe;
   sim::slam::Options slam;
@@ -77,14 +86,17 @@ struct PipelineStats {
   int detector_frames = 0;
   int detections = 0;
   int sentences = 0;
-  int corrections = 0;         // loop-closure corrections handed to the tracker
-  double duration_s = 0.0;     // scan time covered (first to last scan)
-  double wall_s = 0.0;         // the whole run (simulation included)
-  double sim_wall_s = 0.0;     // simulator steps
-  double slam_wall_s = 0.0;    // SLAM AddScan + map access
-  double input_wall_s = 0.0;   // local map + input images
-  double detect_wall_s = 0.0;  // detector (inputs built inside included)
-  double track_wall_s = 0.0;   // tracker + describer
+  int corrections = 0;      // loop-closure corrections handed to the tracker
+  double duration_s = 0.0;  // scan time covered (first to last scan)
+  // Shared by every detector of the run:
+  double wall_s = 0.0;        // the whole run (simulation included)
+  double cpu_s = 0.0;         // CPU time of the calling thread over the whole run
+  double sim_wall_s = 0.0;    // simulator steps
+  double slam_wall_s = 0.0;   // SLAM AddScan + map access
+  double input_wall_s = 0.0;  // local maps (both passes)
+  // This detector's own:
+  double detect_wall_s = 0.0;  // detector (inputs built inside included), both passes
+  double track_wall_s = 0.0;   // tracker + describer, both passes
   double real_time_factor() const { return wall_s > 0 ? duration_s / wall_s : 0.0; }
 };
 
@@ -101,8 +113,9 @@ struct RunResult {
   // Per label feature: it was in the field of view (true pose) at some detector frame.
   std::vector<bool> label_in_view;
   PipelineStats stats;
-  std::string source;    // the map or log path
-  std::string detector;  // FeatureDetector::Name()
+  std::string ended_early;  // the simulator's error if end_on_sim_error ended the run
+  std::string source;       // the map or log path
+  std::string detector;     // FeatureDetector::Name()
 };
 
 // Called for each detector frame as it happens (sentences are in frame.sentences).
@@ -112,30 +125,42 @@ using FrameCallback = std::function<void(const PipelineFrame& frame)>;
 class Pipeline {
  public:
   Pipeline(FeatureDetector& detector, const PipelineOptions& options);
+  // Every detector on the same frames (at least one; not owned, must outlive the pipeline).
+  Pipeline(const std::vector<FeatureDetector*>& detectors, const PipelineOptions& options);
 
   // One scan; `laser` is the same scan as the detector reads it (dataset::LaserScan).
-  // Returns the detector frame if one was made at this scan.
+  // Returns the first detector's frame if one was made at this scan.
   const PipelineFrame* AddScan(const sim::slam::Scan& scan, const dataset::LaserScan& laser,
                                const std::optional<Pose2>& true_pose = std::nullopt);
-  // Ends the run: flushes the SLAM, runs the explored pass if asked, fills the result.
+  // Ends the run: flushes the SLAM, runs the explored pass if asked, fills the results
+  // (one per detector, in the constructor's order). Call once.
+  std::vector<RunResult> FinishAll();
+  // FinishAll() of a one-detector pipeline.
   RunResult Finish();
 
   sim::slam::Slam& slam() { return slam_; }
-  const Tracker& tracker() const { return tracker_; }
-  PipelineStats& stats() { return result_.stats; }
-  RunResult& result() { return result_; }
+  const Tracker& tracker(size_t detector = 0) const { return lanes_.at(detector).tracker; }
+  size_t num_detectors() const { return lanes_.size(); }
+  // Called with the first detector's frames.
   void set_callback(FrameCallback callback) { callback_ = std::move(callback); }
 
  private:
+  // One detector and what it keeps of the run.
+  struct Lane {
+    Lane(FeatureDetector* d, const PipelineOptions& o)
+        : detector(d), tracker(o.tracker), describer(o.describe) {}
+    FeatureDetector* detector;
+    Tracker tracker;
+    Describer describer;
+    RunResult result;
+  };
   void RunExploredPass();
 
-  FeatureDetector& detector_;
   PipelineOptions options_;
   sim::slam::Slam slam_;
-  Tracker tracker_;
-  Describer describer_;
+  std::vector<Lane> lanes_;
   FrameCallback callback_;
-  RunResult result_;
+  PipelineStats shared_;                         // the detector-independent counts and times
   std::vector<dataset::LaserScan> frame_scans_;  // kept for the explored pass
   int scan_index_ = 0;
   int last_optimizations_ = 0;
@@ -147,6 +172,13 @@ class Pipeline {
 // Simulates `source` with the pipeline in the loop (frames are timed as in sim/run).
 RunResult RunSimulation(const SimSource& source, FeatureDetector& detector,
                         const PipelineOptions& options, const FrameCallback& callback = {});
+// One simulation and SLAM for several detectors: one result per detector, in order, each
+// the same as RunSimulation with that detector alone (timings aside). `callback` gets the
+// first detector's frames.
+std::vector<RunResult> RunSimulation(const SimSource& source,
+                                     const std::vector<FeatureDetector*>& detectors,
+                                     const PipelineOptions& options,
+                                     const FrameCallback& callback = {});
 
 // Replays a CARMEN log (sim/slam/log_input.h: FLASER, else ROBOTLASER1) with the pipeline.
 RunResult RunLog(const std::string& log_path, FeatureDetector& detector,

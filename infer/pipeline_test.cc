@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "infer/feature_map.h"
@@ -43,6 +44,22 @@ class OracleDetector : public FeatureDetector {
 
  private:
   sim::map::MapLabels labels_;
+};
+
+// A corridor 1 m ahead in every frame: a detector that differs from the oracle.
+class AheadDetectorForTest : public FeatureDetector {
+ public:
+  std::vector<Detection> Detect(const DetectorInput& in) override {
+    ++calls;
+    dataset::Detection d;
+    d.cls = FeatureClass::kCorridor;
+    d.probability = 0.9f;
+    d.class_probability = {0, 0, 0.9f};
+    d.position_m = {1.0, 0.0};
+    return PlaceDetections({d}, in.robot_pose);
+  }
+  std::string Name() const override { return "ahead"; }
+  int calls = 0;
 };
 
 // The labels of the run (door classes follow the doors the world draws from the seed).
@@ -154,6 +171,92 @@ TEST(Pipeline, DetectionAtMapUpdatesOnly) {
   EXPECT_LT(run.stats.detector_frames, 60);
   o.detect_interval_s = -1;
   EXPECT_THROW(RunSimulation(src, oracle, o), sim::common::Error);
+}
+
+// Everything a detector's result says about the run, timings aside, exactly (%.17g).
+std::string Fingerprint(const RunResult& run) {
+  std::string out;
+  char buf[160];
+  auto features = [&](const std::vector<TrackedFeature>& fs) {
+    for (const TrackedFeature& f : fs) {
+      std::snprintf(buf, sizeof buf, "%d %d %.17g %.17g %.17g %d %d %d|", f.id,
+                    static_cast<int>(f.cls), f.position_m.x(), f.position_m.y(),
+                    f.class_probability[static_cast<int>(f.cls)], f.num_points, f.num_frames,
+                    f.final ? 1 : 0);
+      out += buf;
+    }
+    out += "\n";
+  };
+  features(run.features);
+  features(run.explored_features);
+  for (const PipelineFrame& f : run.frames) {
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g %zu;", f.scan_index, f.time_s,
+                  f.slam_pose.x_m, f.slam_pose.y_m, f.detections.size());
+    out += buf;
+    for (const Detection& d : f.detections) {
+      std::snprintf(buf, sizeof buf, "%.17g %.17g ", d.position_map_m.x(), d.position_map_m.y());
+      out += buf;
+    }
+  }
+  for (const Sentence& s : run.sentences) out += s.text + "\n";
+  for (bool b : run.label_in_view) out += b ? '1' : '0';
+  std::snprintf(buf, sizeof buf, " %d %d %d %d", run.stats.scans, run.stats.detector_frames,
+                run.stats.detections, run.stats.corrections);
+  return out + buf;
+}
+
+// One simulation for two detectors gives each exactly its own run: same frames, same
+// tracked features (both passes), same sentences; the detectors see every frame once per pass.
+TEST(Pipeline, SharedRunEqualsSeparateRuns) {
+  const SimSource src = Office();
+  PipelineOptions o;
+  o.explored = true;
+  o.max_time_s = 30.0;
+  OracleDetector alone_a(RunLabels(src));
+  AheadDetectorForTest alone_b;
+  const RunResult ra = RunSimulation(src, alone_a, o), rb = RunSimulation(src, alone_b, o);
+  OracleDetector shared_a(RunLabels(src));
+  AheadDetectorForTest shared_b;
+  int callbacks = 0;
+  const std::vector<RunResult> both =
+      RunSimulation(src, std::vector<FeatureDetector*>{&shared_a, &shared_b}, o,
+                    [&](const PipelineFrame& f) { callbacks += f.detections.empty() ? 0 : 1; });
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].detector, "oracle");
+  EXPECT_EQ(both[1].detector, "ahead");
+  ASSERT_FALSE(ra.features.empty());
+  ASSERT_FALSE(rb.features.empty());
+  EXPECT_EQ(Fingerprint(both[0]), Fingerprint(ra));
+  EXPECT_EQ(Fingerprint(both[1]), Fingerprint(rb));
+  EXPECT_NE(Fingerprint(ra), Fingerprint(rb));
+  EXPECT_EQ(shared_a.calls, 2 * both[0].stats.detector_frames);
+  EXPECT_EQ(shared_b.calls, 2 * both[1].stats.detector_frames);
+  EXPECT_GT(callbacks, 0);
+  EXPECT_EQ(both[0].slam_map.cells(), ra.slam_map.cells());
+  EXPECT_EQ(both[1].world_from_map->vector(), rb.world_from_map->vector());
+  EXPECT_GT(both[0].stats.cpu_s, 0.0);
+  EXPECT_THROW(Pipeline(std::vector<FeatureDetector*>{}, o), sim::common::Error);
+  Pipeline two(std::vector<FeatureDetector*>{&shared_a, &shared_b}, o);
+  EXPECT_THROW(two.Finish(), sim::common::Error);  // two results: FinishAll()
+}
+
+// A simulator failure (here its time limit, as a stuck robot would) throws by default;
+// with end_on_sim_error the run ends at the last good scan and says why.
+TEST(Pipeline, SimulatorFailureEndsTheRunWhenAsked) {
+  SimSource src = Source(TestDir("limit"));
+  src.sim.max_time_s = 5.0;  // the route needs far longer
+  OracleDetector oracle(RunLabels(src));
+  PipelineOptions o;
+  EXPECT_THROW(RunSimulation(src, oracle, o), sim::common::Error);
+  o.end_on_sim_error = true;
+  const RunResult run = RunSimulation(src, oracle, o);
+  EXPECT_NE(run.ended_early.find("time limit"), std::string::npos) << run.ended_early;
+  // Scans at 0.0 .. 5.0 s (10 Hz); the one past the limit is not used.
+  EXPECT_EQ(run.stats.scans, 51);
+  EXPECT_NEAR(run.stats.duration_s, 5.0, 1e-9);
+  EXPECT_EQ(run.true_trajectory.size(), 51u);
+  o.max_time_s = 3.0;  // a cut before the failure: a complete run
+  EXPECT_TRUE(RunSimulation(src, oracle, o).ended_early.empty());
 }
 
 // The whole chain with a real (tiny, untrained) network from a weights file.

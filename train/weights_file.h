@@ -21,7 +21,10 @@ namespace navfeat::train {
 
 inline constexpr uint32_t kWeightsVersion = 2;
 
-enum class ModelKind { kUnknown, kLaser, kMap, kCombined };
+// The one model-kind enum of the project (infer/ and infer/eval/ use it too). The values
+// are not stored (the file stores the name); laser, map, combined are 0, 1, 2 so that
+// benchmarks can take the known kinds as a range.
+enum class ModelKind { kLaser = 0, kMap = 1, kCombined = 2, kUnknown = 3 };
 // "laser", "map", "combined", "unknown".
 const char* ModelKindName(ModelKind kind);
 // The inverse of ModelKindName; nullopt for any other text.

@@ -88,7 +88,8 @@ ClassicalOptions ParseClassical(const std::vector<std::string>& set) {
   return o;
 }
 
-// The detector, with its own floor at `floor` (the sweep's lowest threshold).
+// The detector, with its own floor at `floor` (the sweep's lowest threshold). Networks run
+// on one OpenMP thread: the experiments parallelise over runs instead (--threads).
 std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a, float floor) {
   if (a.detector == "classical") {
     if (!a.weights.empty()) throw Error("--weights is for --detector network only");
@@ -100,11 +101,46 @@ std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a, float floor
   if (!a.set.empty()) throw Error("--set is for --detector classical only");
   NetworkDetectorOptions o;
   o.threshold = floor;
-  if (!a.model.empty()) {
-    o.kind = ParseModelKind(a.model);
-    if (!o.kind) throw Error("--model " + a.model + ": expected laser, map or combined");
-  }
+  o.threads = 1;
+  if (!a.model.empty()) o.kind = ParseKnownModelKind(a.model);
   return std::make_unique<NetworkDetector>(a.weights, o);
+}
+
+// One entry of --detectors: "classical", or NAME=WEIGHTS (NAME laser / map / combined is
+// also the model kind the file must hold).
+struct NamedDetector {
+  std::string name;
+  DetectorArgs args;
+};
+
+std::vector<NamedDetector> ParseDetectorList(const std::vector<std::string>& list,
+                                             const DetectorArgs& common) {
+  std::vector<NamedDetector> out;
+  for (const std::string& e : list) {
+    NamedDetector d;
+    d.args = common;
+    if (e == "classical") {
+      d.name = "classical";
+      d.args.detector = "classical";
+      d.args.weights.clear();
+    } else {
+      const size_t eq = e.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == e.size()) {
+        throw Error("--detectors " + e + ": expected classical or NAME=WEIGHTS");
+      }
+      d.name = e.substr(0, eq);
+      d.args.detector = "network";
+      d.args.weights = e.substr(eq + 1);
+      d.args.set.clear();
+      const std::optional<ModelKind> k = ParseModelKind(d.name);
+      d.args.model = k && *k != ModelKind::kUnknown ? d.name : "";
+    }
+    for (const NamedDetector& x : out) {
+      if (x.name == d.name) throw Error("--detectors: " + d.name + " given twice");
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
 }
 
 std::optional<sim::map::Split> ParseSplit(const std::string& s) {
@@ -182,9 +218,9 @@ void RunFrames(const FramesArgs& a) {
 }
 
 struct MapArgs {
-  std::vector<std::string> labels;
+  std::vector<std::string> labels, detectors;
   std::string split = "test", out, name, trajectory = "coverage";
-  int runs = 30;
+  int runs = 30, threads = 1;
   uint64_t seed = 1;
   double max_time_s = 0.0;
   bool no_explored = false, only_final = false;
@@ -208,8 +244,45 @@ std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
   return out;
 }
 
+void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o, const MapArgs& a,
+                    const std::string& name, const std::string& dir) {
+  sim::common::WriteFileAtomically(dir + "/map.json", ExperimentJson(r, o, name).dump(1) + "\n");
+  std::string md = "Map-level (tracked), " + name + ", split " + a.split + ", " +
+                   std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
+                   std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
+                   (r.ended_early ? "; " + std::to_string(r.ended_early) + " of " +
+                                        std::to_string(r.runs.size()) +
+                                        " runs ended early (robot stuck: scored until then)"
+                                  : std::string()) +
+                   "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
+  if (o.explored) md += "\nExplored:\n\n" + SummaryTable(r.explored_summary);
+  sim::common::WriteFileAtomically(dir + "/map.md", md);
+  std::cout << md;
+}
+
 void RunMap(const MapArgs& a) {
-  std::unique_ptr<FeatureDetector> det = MakeDetector(a.det, static_cast<float>(a.det.threshold));
+  if (a.threads < 1) throw Error("--threads must be >= 1");
+  // The detectors under test and their output folders: one (--weights / --detector, OUT)
+  // or a list (--detectors, OUT/<name>).
+  std::vector<NamedDetector> list;
+  if (a.detectors.empty()) {
+    list.push_back({a.name, a.det});
+  } else {
+    if (!a.det.weights.empty() || !a.name.empty() || !a.det.model.empty() ||
+        a.det.detector != "network") {
+      throw Error("--detectors replaces --weights, --detector, --model and --name");
+    }
+    list = ParseDetectorList(a.detectors, a.det);
+  }
+  // One detector set per worker (a detector is not shared between threads).
+  std::vector<std::vector<std::unique_ptr<FeatureDetector>>> owned(a.threads);
+  DetectorSets sets(a.threads);
+  for (int w = 0; w < a.threads; ++w) {
+    for (const NamedDetector& d : list) {
+      owned[w].push_back(MakeDetector(d.args, static_cast<float>(d.args.threshold)));
+      sets[w].push_back(owned[w].back().get());
+    }
+  }
   MapExperimentOptions o;
   o.runs = a.runs;
   o.first_seed = a.seed;
@@ -218,22 +291,24 @@ void RunMap(const MapArgs& a) {
   o.score.split = ParseSplit(a.split);
   o.score.only_final = a.only_final;
   o.pipeline.max_time_s = a.max_time_s;
-  const MapExperimentResult r = RunMapExperiment(
-      ExpandLabels(a.labels), *det, o, [](int done, int total, const MapRunRecord& rec) {
+  const std::vector<MapExperimentResult> results = RunMapExperiments(
+      ExpandLabels(a.labels), sets, o, [](int done, int total, const MapRunRecord& rec) {
         std::cerr << "run " << done << " / " << total << ": "
                   << std::filesystem::path(rec.labels_path).stem().string() << " seed " << rec.seed
                   << " (" << rec.stats.detector_frames << " detector frames, "
-                  << FormatMetric(rec.stats.wall_s, 1) << " s)\n";
+                  << FormatMetric(rec.stats.duration_s, 0) << " s simulated, "
+                  << FormatMetric(rec.stats.cpu_s, 1) << " s CPU, "
+                  << FormatMetric(rec.stats.wall_s, 1) << " s wall)"
+                  << (rec.ended_early.empty() ? "" : " ended early: " + rec.ended_early) << "\n";
       });
-  const std::string name = a.name.empty() ? det->Name() : a.name;
-  sim::common::WriteFileAtomically(a.out + "/map.json", ExperimentJson(r, o, name).dump(1) + "\n");
-  std::string md = "Map-level (tracked), " + name + ", split " + a.split + ", " +
-                   std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
-                   std::to_string(r.maps.size()) + " maps, mean ± std over seeds\n\n" +
-                   "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
-  if (o.explored) md += "\nExplored:\n\n" + SummaryTable(r.explored_summary);
-  sim::common::WriteFileAtomically(a.out + "/map.md", md);
-  std::cout << md;
+  for (size_t d = 0; d < list.size(); ++d) {
+    const std::string name = list[d].name.empty() ? sets[0][d]->Name() : list[d].name;
+    const std::string dir = a.detectors.empty() ? a.out : a.out + "/" + list[d].name;
+    WriteMapResult(results[d], o, a, name, dir);
+  }
+  std::cerr << "eval map: " << list.size() << " detector(s), " << results[0].runs.size()
+            << " runs, " << FormatMetric(results[0].cpu_s, 0) << " s CPU, "
+            << FormatMetric(results[0].wall_s, 0) << " s wall on " << a.threads << " worker(s)\n";
 }
 
 }  // namespace
@@ -266,7 +341,8 @@ void RegisterCommands(CLI::App& app) {
       "with SLAM, the detector and the tracker (unexplored), then again over the built map "
       "(explored); score the tracked feature map against the labels seen (0.5 m, "
       "one-to-one), per seed summed over the maps; mean ± std over --runs seeds. Writes "
-      "OUT/map.json and OUT/map.md.");
+      "OUT/map.json and OUT/map.md; with --detectors, one simulation and SLAM per run "
+      "feeds every detector listed and each writes OUT/<name>/map.json and map.md.");
   m->add_option("--labels", ma->labels, "labels files or folders (their maps from `map:`)")
       ->required();
   m->add_option("--runs", ma->runs, "seeds (the paper: 30)")->capture_default_str();
@@ -282,6 +358,16 @@ void RegisterCommands(CLI::App& app) {
               "score only features that left the view (not those live at the run's end)");
   m->add_option("--out", ma->out, "output folder")->required();
   m->add_option("--name", ma->name, "the detector's name in the tables");
+  m->add_option("--detectors", ma->detectors,
+                "several detectors on the same runs, comma-separated: classical or NAME=WEIGHTS "
+                "(NAME laser, map or combined is also the kind the file must hold), e.g. "
+                "laser=weights/laser.nvw,map=weights/map.nvw,classical; replaces --weights, "
+                "--detector, --model, --name")
+      ->delimiter(',');
+  m->add_option("--threads", ma->threads,
+                "worker threads, each running whole (seed, map) runs; the results do not "
+                "depend on it")
+      ->capture_default_str();
   AddDetectorOptions(m, ma->det);
   m->callback([ma] { RunMap(*ma); });
 

@@ -1,7 +1,10 @@
 #include "infer/eval/experiment.h"
 
+#include <omp.h>
+
 #include <chrono>
 #include <filesystem>
+#include <mutex>
 
 #include "sim/common/error.h"
 
@@ -45,47 +48,104 @@ void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& 
   }
 }
 
-MapExperimentResult RunMapExperiment(
-    const std::vector<std::string>& labels_files, FeatureDetector& detector,
-    const MapExperimentOptions& options,
-    const std::function<void(int, int, const MapRunRecord&)>& progress) {
+MapExperimentResult RunMapExperiment(const std::vector<std::string>& labels_files,
+                                     FeatureDetector& detector, const MapExperimentOptions& options,
+                                     const ExperimentProgress& progress) {
+  return std::move(RunMapExperiments(labels_files, {{&detector}}, options, progress).front());
+}
+
+std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string>& labels_files,
+                                                   const DetectorSets& sets,
+                                                   const MapExperimentOptions& options,
+                                                   const ExperimentProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  MapExperimentResult r;
-  r.maps = MapsWithSplit(labels_files, options.score);
-  if (r.maps.empty()) throw sim::common::Error("eval map: no labels file has labels in the split");
+  if (sets.empty() || sets[0].empty()) throw sim::common::Error("eval map: no detector");
+  const size_t num_det = sets[0].size();
+  for (const std::vector<FeatureDetector*>& set : sets) {
+    if (set.size() != num_det) throw sim::common::Error("eval map: unequal detector sets");
+  }
+  const std::vector<std::string> maps = MapsWithSplit(labels_files, options.score);
+  if (maps.empty()) throw sim::common::Error("eval map: no labels file has labels in the split");
   PipelineOptions po = options.pipeline;
   po.explored = options.explored;
-  const int total = options.runs * static_cast<int>(r.maps.size());
+  // A robot stuck in one run must not throw away the others: that run is scored on what
+  // it saw until then, and counted.
+  po.end_on_sim_error = true;
+  const int num_maps = static_cast<int>(maps.size());
+  const int total = options.runs * num_maps;
+  // records[j][d]: job j = seed index * maps + map index, detector d. Filled in any order,
+  // read in job order: the results do not depend on the schedule.
+  std::vector<std::vector<MapRunRecord>> records(total);
+  std::vector<std::string> errors(total);
+  std::mutex mu;
   int done = 0;
-  for (int s = 0; s < options.runs; ++s) {
-    ClassCounts sum_u{}, sum_e{};
-    for (size_t k = 0; k < r.maps.size(); ++k) {
-      MapRunRecord rec;
-      rec.labels_path = r.maps[k];
-      rec.seed = options.first_seed + s;
-      rec.sim_seed = rec.seed * 1000 + k;
+  const int workers = static_cast<int>(sets.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(workers)
+  for (int j = 0; j < total; ++j) {
+    const int s = j / num_maps, k = j % num_maps;
+    try {
+      int w = omp_get_thread_num();
+      if (w >= workers) w = 0;  // never: num_threads bounds the team
       SimSource src;
-      src.map_yaml = MapOfLabels(r.maps[k]);
-      src.labels_path = r.maps[k];
+      src.map_yaml = MapOfLabels(maps[k]);
+      src.labels_path = maps[k];
       src.trajectory = options.trajectory;
-      src.seed = rec.sim_seed;
-      const RunResult run = RunSimulation(src, detector, po);
-      ScoreRun(run, options.score, rec);
-      rec.stats = run.stats;
-      for (int c = 0; c < kNumClasses; ++c) {
-        sum_u[c] += rec.unexplored[c];
-        sum_e[c] += rec.explored[c];
+      src.seed = (options.first_seed + s) * 1000 + k;
+      const std::vector<RunResult> runs = RunSimulation(src, sets[w], po);
+      std::vector<MapRunRecord>& recs = records[j];
+      recs.resize(num_det);
+      for (size_t d = 0; d < num_det; ++d) {
+        recs[d].labels_path = maps[k];
+        recs[d].seed = options.first_seed + s;
+        recs[d].sim_seed = src.seed;
+        ScoreRun(runs[d], options.score, recs[d]);
+        recs[d].stats = runs[d].stats;
+        recs[d].ended_early = runs[d].ended_early;
       }
-      r.runs.push_back(rec);
-      if (progress) progress(++done, total, rec);
+    } catch (const std::exception& e) {
+      errors[j] = e.what();
     }
-    r.unexplored.push_back(sum_u);
-    r.explored.push_back(sum_e);
+    std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    if (progress && errors[j].empty()) progress(done, total, records[j][0]);
   }
-  r.unexplored_summary = SummariseRuns(r.unexplored);
-  r.explored_summary = SummariseRuns(r.explored);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+  for (int j = 0; j < total; ++j) {
+    if (!errors[j].empty()) {
+      throw sim::common::Error("eval map: " + maps[j % num_maps] + " seed " +
+                               std::to_string(options.first_seed + j / num_maps) + ": " +
+                               errors[j]);
+    }
+  }
+  std::vector<std::string> names;
+  for (const FeatureDetector* d : sets[0]) names.push_back(d->Name());
+  std::vector<MapExperimentResult> out(num_det);
+  for (size_t d = 0; d < num_det; ++d) {
+    MapExperimentResult& r = out[d];
+    r.maps = maps;
+    r.shared_with = names;
+    r.workers = workers;
+    for (int s = 0; s < options.runs; ++s) {
+      ClassCounts sum_u{}, sum_e{};
+      for (int k = 0; k < num_maps; ++k) {
+        const MapRunRecord& rec = records[s * num_maps + k][d];
+        for (int c = 0; c < kNumClasses; ++c) {
+          sum_u[c] += rec.unexplored[c];
+          sum_e[c] += rec.explored[c];
+        }
+        r.runs.push_back(rec);
+        r.cpu_s += rec.stats.cpu_s;
+        r.ended_early += !rec.ended_early.empty();
+      }
+      r.unexplored.push_back(sum_u);
+      r.explored.push_back(sum_e);
+    }
+    r.unexplored_summary = SummariseRuns(r.unexplored);
+    r.explored_summary = SummariseRuns(r.explored);
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (MapExperimentResult& r : out) r.wall_s = wall_s;
+  return out;
 }
 
 nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentOptions& o,
@@ -105,7 +165,10 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
                     {"explored", e},
                     {"detector_frames", x.stats.detector_frames},
                     {"duration_s", x.stats.duration_s},
-                    {"wall_s", x.stats.wall_s}});
+                    {"wall_s", x.stats.wall_s},
+                    {"cpu_s", x.stats.cpu_s},
+                    {"detect_wall_s", x.stats.detect_wall_s},
+                    {"ended_early", x.ended_early.empty() ? nlohmann::json() : x.ended_early}});
   }
   return {{"experiment", "map"},
           {"detector", detector},
@@ -119,7 +182,11 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
           {"unexplored", SummaryJson(r.unexplored_summary)},
           {"explored", o.explored ? SummaryJson(r.explored_summary) : nlohmann::json()},
           {"per_run", runs},
-          {"wall_s", r.wall_s}};
+          {"ended_early", r.ended_early},
+          {"shared_with", r.shared_with},
+          {"workers", r.workers},
+          {"wall_s", r.wall_s},
+          {"cpu_s", r.cpu_s}};
 }
 
 }  // namespace navfeat::infer::eval

@@ -7,6 +7,11 @@
 // summed into that seed's precision / recall / F1, and the seeds give mean ± std (report.h).
 // A seed changes the doors (open / closed, angles), the sensor noise and the odometry.
 // Map k of seed s runs with the simulator seed s * 1000 + k (recorded in the results).
+//
+// Cost: one simulation and SLAM per (seed, map) feeds every detector under test the same
+// frames (infer::RunSimulation with several detectors, each its own tracker), and the
+// (seed, map) runs are spread over worker threads (OpenMP). The results do not depend on
+// the number of workers or on which detectors share a run (tested): only timings differ.
 #ifndef NAVFEAT_INFER_EVAL_EXPERIMENT_H_
 #define NAVFEAT_INFER_EVAL_EXPERIMENT_H_
 
@@ -30,20 +35,31 @@ struct MapExperimentOptions {
   PipelineOptions pipeline;
 };
 
+// One detector set per worker: sets[w][d] is detector d of worker w. Every set must hold
+// the same detectors (equal options) in the same order; detectors are not shared between
+// threads. A network detector should run with one OpenMP thread (NetworkDetectorOptions::
+// threads = 1): the workers are the parallelism.
+using DetectorSets = std::vector<std::vector<FeatureDetector*>>;
+
 struct MapRunRecord {
   std::string labels_path;
   uint64_t seed = 0;      // the experiment's seed
   uint64_t sim_seed = 0;  // the simulator's
   ClassCounts unexplored{}, explored{};
-  PipelineStats stats;
+  PipelineStats stats;      // wall_s / cpu_s: the whole shared run (all detectors of it)
+  std::string ended_early;  // the simulator's error if the robot got stuck (scored until then)
 };
 
 struct MapExperimentResult {
   std::vector<MapRunRecord> runs;                 // per seed and map
   std::vector<ClassCounts> unexplored, explored;  // per seed, summed over the maps
   std::array<ClassSummary, kNumClasses> unexplored_summary, explored_summary;
-  std::vector<std::string> maps;  // the labels files that took part
-  double wall_s = 0.0;
+  std::vector<std::string> maps;         // the labels files that took part
+  std::vector<std::string> shared_with;  // every detector of the shared runs, in order
+  int ended_early = 0;                   // runs the simulator ended early (robot stuck)
+  int workers = 1;
+  double wall_s = 0.0;  // the whole experiment (all detectors)
+  double cpu_s = 0.0;   // summed CPU time of the runs (all detectors)
 };
 
 // Labels files with at least one label in the options' split (a map with none is skipped).
@@ -53,11 +69,20 @@ std::vector<std::string> MapsWithSplit(const std::vector<std::string>& labels_fi
 // The map YAML a labels file names (its `map:`, relative to the labels file's folder).
 std::string MapOfLabels(const std::string& labels_path);
 
-// Runs the experiment. `progress(done, total, record)` after each map run.
-MapExperimentResult RunMapExperiment(
-    const std::vector<std::string>& labels_files, FeatureDetector& detector,
-    const MapExperimentOptions& options,
-    const std::function<void(int, int, const MapRunRecord&)>& progress = {});
+using ExperimentProgress = std::function<void(int done, int total, const MapRunRecord& first)>;
+
+// Runs the experiment for one detector, sequentially. `progress(done, total, record)`
+// after each map run.
+MapExperimentResult RunMapExperiment(const std::vector<std::string>& labels_files,
+                                     FeatureDetector& detector, const MapExperimentOptions& options,
+                                     const ExperimentProgress& progress = {});
+
+// Runs it for every detector of the sets at once, sets.size() workers: one result per
+// detector, in order. `progress` (serialised) gets the first detector's record of each run.
+std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string>& labels_files,
+                                                   const DetectorSets& sets,
+                                                   const MapExperimentOptions& options,
+                                                   const ExperimentProgress& progress = {});
 
 // Scores one finished run (both passes when explored features exist).
 void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& record);

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "sim/common/error.h"
+
 namespace navfeat::infer::eval {
 namespace {
 
@@ -56,19 +58,37 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
   EXPECT_EQ(r.explored[1], (Counts{0, 1, 1}));
 }
 
-// A detector that sees one corridor 1 m ahead of the robot in every frame.
+// A detector that sees one feature of class `cls` at `ahead_m` ahead of the robot in every
+// frame.
 class AheadDetector : public FeatureDetector {
  public:
+  explicit AheadDetector(FeatureClass cls = FeatureClass::kCorridor, double ahead_m = 1.0)
+      : cls_(cls), ahead_m_(ahead_m) {}
   std::vector<Detection> Detect(const DetectorInput& in) override {
     dataset::Detection d;
-    d.cls = FeatureClass::kCorridor;
+    d.cls = cls_;
     d.probability = 0.9f;
-    d.class_probability = {0, 0, 0.9f};
-    d.position_m = {1.0, 0.0};
+    d.class_probability[static_cast<int>(cls_)] = 0.9f;
+    d.position_m = {ahead_m_, 0.0};
     return PlaceDetections({d}, in.robot_pose);
   }
-  std::string Name() const override { return "ahead"; }
+  std::string Name() const override {
+    return cls_ == FeatureClass::kCorridor && ahead_m_ == 1.0 ? "ahead" : "other";
+  }
+
+ private:
+  FeatureClass cls_;
+  double ahead_m_;
 };
+
+// The JSON without the timings (wall / CPU time, workers, detectors sharing the runs).
+nlohmann::json WithoutTimings(nlohmann::json j) {
+  for (const char* k : {"wall_s", "cpu_s", "workers", "shared_with"}) j.erase(k);
+  for (nlohmann::json& r : j["per_run"]) {
+    for (const char* k : {"wall_s", "cpu_s", "detect_wall_s"}) r.erase(k);
+  }
+  return j;
+}
 
 TEST(ExperimentTest, ShortSimulatedRunsAreScoredPerSeed) {
   MapExperimentOptions o;
@@ -96,6 +116,42 @@ TEST(ExperimentTest, ShortSimulatedRunsAreScoredPerSeed) {
   const nlohmann::json j = ExperimentJson(r, o, det.Name());
   EXPECT_EQ(j["per_run"].size(), 2u);
   EXPECT_EQ(j["split"], "all");
+}
+
+// Two detectors sharing each run, on two workers, give each the result of its own
+// sequential experiment, byte for byte (timings aside).
+TEST(ExperimentTest, SharedRunsOnTwoWorkersEqualSeparateExperiments) {
+  MapExperimentOptions o;
+  o.runs = 2;
+  o.pipeline.max_time_s = 12.0;
+  o.score.split.reset();
+  const std::vector<std::string> maps = {kSource + "/labels/gen_office_c.yaml",
+                                         kSource + "/labels/gen_hall_a.yaml"};
+  AheadDetector a1, a2, b1(FeatureClass::kOpenRoom, 2.0), b2(FeatureClass::kOpenRoom, 2.0);
+  int calls = 0;
+  const std::vector<MapExperimentResult> both = RunMapExperiments(
+      maps, {{&a1, &b1}, {&a2, &b2}}, o, [&](int, int total, const MapRunRecord&) {
+        ++calls;
+        EXPECT_EQ(total, 4);
+      });
+  EXPECT_EQ(calls, 4);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].workers, 2);
+  EXPECT_EQ(both[1].shared_with, (std::vector<std::string>{"ahead", "other"}));
+  AheadDetector a, b(FeatureClass::kOpenRoom, 2.0);
+  const MapExperimentResult ra = RunMapExperiment(maps, a, o), rb = RunMapExperiment(maps, b, o);
+  ASSERT_EQ(both[0].runs.size(), 4u);
+  // Job order, whatever the schedule: seed 1 maps 0, 1, then seed 2.
+  EXPECT_EQ(both[0].runs[1].sim_seed, 1001u);
+  EXPECT_EQ(both[0].runs[2].sim_seed, 2000u);
+  const std::string ja = WithoutTimings(ExperimentJson(both[0], o, "a")).dump();
+  const std::string jb = WithoutTimings(ExperimentJson(both[1], o, "b")).dump();
+  EXPECT_EQ(ja, WithoutTimings(ExperimentJson(ra, o, "a")).dump());
+  EXPECT_EQ(jb, WithoutTimings(ExperimentJson(rb, o, "b")).dump());
+  EXPECT_NE(ja, jb);
+  EXPECT_GT(both[0].cpu_s, 0.0);
+  EXPECT_THROW(RunMapExperiments(maps, {{&a1, &b1}, {&a2}}, o), sim::common::Error);
+  EXPECT_THROW(RunMapExperiments(maps, {}, o), sim::common::Error);
 }
 
 }  // namespace
