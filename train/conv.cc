@@ -3,16 +3,21 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 
 #include "sim/common/error.h"
 #include "train/conv_kernels.h"
 #include "train/conv_layout.h"
+#include "train/conv_winograd.h"
 
 namespace navfeat::train::conv {
 namespace {
 namespace ck = conv_kernels;
+std::atomic<bool> g_winograd{true};
 }  // namespace
+
+void UseWinograd(bool on) { g_winograd.store(on, std::memory_order_relaxed); }
 
 void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& /*s*/) {
   const int taps = g.k * g.k, ncob = (g.cout + 7) / 8;
@@ -29,6 +34,12 @@ void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& /*s
 
 void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
              float* y, Scratch& s) {
+  if (g_winograd.load(std::memory_order_relaxed) &&
+      conv_winograd::Worthwhile(g)) {  // 3x3 stride 1 on planes >= 12 x 12: 2.25x fewer FMAs
+    conv_winograd::Pack(g, w, &s.packed);
+    conv_winograd::Forward(g, batch, x, s.packed.data(), e, y, s);
+    return;
+  }
   PackForward(g, w, &s.packed, s);
   ForwardPacked(g, batch, x, s.packed.data(), e, y, s);
 }

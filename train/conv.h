@@ -62,9 +62,14 @@ struct Scratch {
 // Weights packed for the forward kernel, for callers that reuse them (inference).
 void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& s);
 
+// Stride-1 3x3 pad-1 layers on planes of at least 12 x 12 run as Winograd F(2x2, 3x3)
+// (train/conv_winograd.h), the others direct.
 void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
              float* y, Scratch& s);
-// As Forward, with weights from PackForward.
+// Process-wide switch of Forward's Winograd path (default on), for benchmarks and tests
+// that compare it with the direct kernel.
+void UseWinograd(bool on);
+// As Forward, direct, with weights from PackForward.
 void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,
                    const Epilogue& e, float* y, Scratch& s);
 // dx (=, or += when accumulate) the gradient with respect to x.

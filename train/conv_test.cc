@@ -106,6 +106,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          Case{2, 3, 3, 2, 1, 31, 18, 1},   // odd rows, 2 vectors
                                          Case{4, 9, 1, 2, 0, 16, 17, 2},   // 1x1, even / odd
                                          Case{3, 4, 3, 1, 1, 8, 8, 2},     // one row per vector
+                                         Case{5, 9, 3, 1, 1, 13, 12, 2},   // Winograd forward
                                          Case{2, 3, 5, 3, 2, 11, 14, 1}),  // stride 3, 5x5
                        ::testing::Bool()));
 

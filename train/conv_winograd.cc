@@ -34,6 +34,7 @@ struct Plan {
   int ncob, cobs, ncg;    // 8-channel output blocks, blocks per group, groups
   int64_t cs;             // tiles per (f, channel) plane in V and M (padded)
   int rowlen;             // floats of one even / odd deinterleaved input row
+  int64_t vfs, mfs;       // floats between the f planes of V / M
   int64_t v_floats, m_floats, per_thread;
 };
 
@@ -62,9 +63,14 @@ Plan MakePlan(const conv::ConvGeom& g, int batch) {
   p.cobs = (p.ncob + want_groups - 1) / want_groups;
   p.ncg = (p.ncob + p.cobs - 1) / p.cobs;
   p.cs = RoundUp(p.band_rows * p.tw, kVw) + 8;  // + 8: row passes may write past tw
+  // Strides of 2^k bytes put the 16 streams of a row pass (or the channel rows of a
+  // product) in the same L1 sets: 1 KB rows made the 122 x 122 layer 1.5x slower.
+  if (p.cs % 64 == 0) p.cs += 8;
+  p.vfs = g.cin * p.cs + 16;
+  p.mfs = int64_t{p.cobs} * 8 * p.cs + 16;
   p.rowlen = RoundUp(p.tw + 9, 8);
-  p.v_floats = kF * g.cin * p.cs;
-  p.m_floats = kF * int64_t{p.cobs} * 8 * p.cs;
+  p.v_floats = kF * p.vfs;
+  p.m_floats = kF * p.mfs;
   const int64_t rows = 2 * (2 * p.band_rows + 2) * int64_t{p.rowlen};
   p.per_thread = RoundUp(static_cast<int>(p.v_floats + p.m_floats + rows), 16);
   return p;
@@ -175,13 +181,13 @@ void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* pa
         }
         a.tw = p.tw;
         a.v = v + ci * p.cs + int64_t{ty - ty0} * p.tw;
-        a.fstride = g.cin * p.cs;
+        a.fstride = p.vfs;
         input_row(a);
       }
     }
     // 16 products [cout x cin] x [cin x tiles]: the tap kernel with a single tap.
     const int cob0 = cg * p.cobs, cob1 = std::min(p.ncob, cob0 + p.cobs);
-    const int64_t mfs = int64_t{p.cobs} * 8 * p.cs;  // M: [f][channel of group][tile]
+    const int64_t mfs = p.mfs;  // M: [f][channel of group][tile]
     GemmArgs a;
     a.cin = g.cin;
     a.v_cstride = p.cs;
@@ -193,7 +199,7 @@ void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* pa
         for (int c = 0; c < Chunks(nvec); ++c) {
           const int v0 = ChunkStart(nvec, c);
           a.nv = ChunkStart(nvec, c + 1) - v0;
-          a.v = v + f * g.cin * p.cs + int64_t{v0} * kVw;
+          a.v = v + f * p.vfs + int64_t{v0} * kVw;
           a.m = m + f * mfs + (cob - cob0) * 8 * p.cs + int64_t{v0} * kVw;
           gemm(a);
         }

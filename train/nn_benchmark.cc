@@ -124,7 +124,10 @@ void BM_FmaPeak(benchmark::State& state) {
       benchmark::Counter(kIters * 10 * 16 * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_TrainStep(benchmark::State& state) {
+// A training step; RunTrainStep(state, false): every forward convolution direct
+// (BM_TrainStepDirect), as before Winograd.
+void RunTrainStep(benchmark::State& state, bool winograd) {
+  conv::UseWinograd(winograd);
   const int branches = static_cast<int>(state.range(0)), batch = 60;
   Network net(NetworkConfig::Reference(branches));
   net.Init(1);
@@ -151,7 +154,11 @@ void BM_TrainStep(benchmark::State& state) {
   for (auto _ : state) step();
   state.counters["GFLOPs"] = benchmark::Counter(3 * 2 * ForwardMacs(net) * batch * 1e-9,
                                                 benchmark::Counter::kIsIterationInvariantRate);
+  conv::UseWinograd(true);
 }
+
+void BM_TrainStep(benchmark::State& state) { RunTrainStep(state, true); }
+void BM_TrainStepDirect(benchmark::State& state) { RunTrainStep(state, false); }
 
 // Batch-1 inference; RunInference(state, false) is the all-direct engine (BM_InferenceDirect).
 void RunInference(benchmark::State& state, bool winograd) {
@@ -180,6 +187,13 @@ BENCHMARK(BM_ConvLayer)
     ->ArgsProduct({{1, 4, 7, 10, 13}, {3}, {1, 60}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)
+    ->ArgName("branches")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK(BM_TrainStepDirect)
     ->ArgName("branches")
     ->Arg(1)
     ->Arg(2)
