@@ -36,11 +36,18 @@ std::vector<int> ComponentIds(const CorridorGraph& graph, int* count) {
 
 BridgeReport BridgeComponents(const map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
                               double passage_radius_m, const AStarOptions& cost,
-                              CorridorGraph* graph) {
+                              CorridorGraph* graph, double min_part_m) {
   BridgeReport report;
   std::vector<int> comp = ComponentIds(*graph, &report.components_before);
   report.components_after = report.components_before;
   if (report.components_before < 2) return report;
+  std::vector<double> part_m(report.components_before, 0.0);
+  for (const GraphEdge& e : graph->edges) part_m[comp[e.a]] += e.length_m;
+  std::vector<uint8_t> small(report.components_before, 0);
+  for (int k = 0; k < report.components_before; ++k) {
+    small[k] = part_m[k] < min_part_m;
+    report.small_parts += small[k];
+  }
   const int w = grid.width(), h = grid.height();
   const size_t n = static_cast<size_t>(w) * h;
   std::vector<uint8_t> open(n, 0);
@@ -61,7 +68,7 @@ BridgeReport BridgeComponents(const map::OccupancyGrid& grid, const std::vector<
     const Eigen::Vector2i c = graph->nodes[v].cell;
     if (!grid.Contains(c.x(), c.y())) continue;
     const size_t i = static_cast<size_t>(c.y()) * w + c.x();
-    if (!open[i] || dist[i] == 0.0) continue;  // first node on a shared cell wins
+    if (!open[i] || dist[i] == 0.0 || small[comp[v]]) continue;  // first node on a cell wins
     dist[i] = 0.0, label[i] = comp[v], source[i] = static_cast<int>(v);
     queue.emplace(0.0, static_cast<int64_t>(i));
   }
@@ -138,7 +145,7 @@ BridgeReport BridgeComponents(const map::OccupancyGrid& grid, const std::vector<
     graph->edges.push_back(edge);
     ++report.bridges;
   }
-  report.components_after = report.components_before - report.bridges;
+  report.components_after = report.components_before - report.bridges;  // small ones too
   report.min_bridge_clearance_m = report.bridges > 0 ? min_clear : 0.0;
   return report;
 }

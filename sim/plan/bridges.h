@@ -29,15 +29,19 @@ struct BridgeReport {
   int components_before = 0;  // of the graph as given
   int bridges = 0;            // edges added
   int components_after = 0;
+  int small_parts = 0;                  // components left out for being shorter than min_part_m
   double min_bridge_clearance_m = 0.0;  // narrowest cell on any bridge (0 without bridges)
 };
 
 // Adds bridge edges to `graph` (see above). `clearance_m` is ClearanceM(grid); cost
 // options as in AStarOptions (its clearance_m pointer is ignored). Components that no
-// passage reaches stay separate.
+// passage reaches stay separate, and so do components whose edges total less than
+// `min_part_m`: a scrap of corridor behind clutter, where the robot would squeeze
+// through the passage only to turn round in a tight corner and get stuck (seen in
+// gen_hall_a: a speck 0.2 m off a dead end's centreline).
 BridgeReport BridgeComponents(const map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
                               double passage_radius_m, const AStarOptions& cost,
-                              CorridorGraph* graph);
+                              CorridorGraph* graph, double min_part_m = 0.0);
 
 // Component id per node (0, 1, ... in order of their first node).
 std::vector<int> ComponentIds(const CorridorGraph& graph, int* count = nullptr);

@@ -45,6 +45,20 @@ TEST(BridgesTest, NarrowCorridorJoinsTheTwoAreas) {
   EXPECT_EQ(count, 1);
 }
 
+TEST(BridgesTest, PartsShorterThanTheMinimumAreNotBridged) {
+  const auto grid = DumbbellGrid(10);
+  CorridorGraph graph = BuildCorridorGraph(grid, {0.65, 0.5});
+  const size_t edges_before = graph.edges.size();
+  // The two areas' graphs are 0.9 and 1.9 m long: one of them is below 1 m.
+  BridgeReport r = BridgeComponents(grid, ClearanceM(grid), 0.435, {}, &graph, 1.0);
+  EXPECT_EQ(r.small_parts, 1);
+  EXPECT_EQ(r.bridges, 0);
+  EXPECT_EQ(graph.edges.size(), edges_before);
+  r = BridgeComponents(grid, ClearanceM(grid), 0.435, {}, &graph, 0.85);  // both longer
+  EXPECT_EQ(r.small_parts, 0);
+  EXPECT_EQ(r.bridges, 1);
+}
+
 TEST(BridgesTest, TooNarrowCorridorStaysSplit) {
   const auto grid = DumbbellGrid(8);  // 0.8 m wide: clearance 0.35 m < 0.435 m
   CorridorGraph graph;

@@ -73,8 +73,8 @@ PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const Plan
     AStarOptions cost;
     cost.wall_penalty = options.wall_penalty;
     cost.comfort_clearance_m = options.comfort_clearance_m;
-    const BridgeReport bridged =
-        BridgeComponents(grid, ClearanceM(grid), options.passage_radius_m, cost, &graph);
+    const BridgeReport bridged = BridgeComponents(grid, ClearanceM(grid), options.passage_radius_m,
+                                                  cost, &graph, options.min_bridged_part_m);
     path.bridges = bridged.bridges;
     path.min_bridge_clearance_m = bridged.min_bridge_clearance_m;
   }

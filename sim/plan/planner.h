@@ -29,6 +29,9 @@ struct PlanOptions {
   // (bridges.h); 0 or >= footprint_radius_m: no joining. Default: the Husky's half-width
   // 0.335 m + 0.1 m, so the box drives such a passage lengthwise but cannot turn in it.
   double passage_radius_m = 0.435;
+  // Parts of the graph shorter than this (total edge length) are not bridged to (see
+  // BridgeComponents).
+  double min_bridged_part_m = 4.0;
 };
 
 enum class RouteKind { kEveryEdgeTwice, kCoverage };

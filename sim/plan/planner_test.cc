@@ -121,6 +121,7 @@ TEST(PlannerTest, RouteVisitsBothAreasThroughANarrowCorridor) {
   const auto grid = DumbbellGrid(10);
   PlanOptions options;
   options.footprint_radius_m = 0.65;
+  options.min_bridged_part_m = 0.0;  // the areas' graphs are 0.9 and 1.9 m long
   for (RouteKind kind : {RouteKind::kEveryEdgeTwice, RouteKind::kCoverage}) {
     const PlannedPath p = PlanRoute(grid, kind, options, "dumbbell");
     EXPECT_EQ(p.graph_components, 2);
@@ -132,6 +133,14 @@ TEST(PlannerTest, RouteVisitsBothAreasThroughANarrowCorridor) {
     EXPECT_LT(min_x, 4.0);  // inside the left area (x < 4.1 m)
     EXPECT_GT(max_x, 6.2);  // inside the right area (x > 6.1 m)
   }
+  // A part shorter than min_bridged_part_m is not worth the squeeze: the left area's
+  // 0.9 m graph is left out, the 1.9 m one kept.
+  options.min_bridged_part_m = 1.0;
+  const PlannedPath skip = PlanRoute(grid, RouteKind::kEveryEdgeTwice, options, "dumbbell");
+  EXPECT_EQ(skip.bridges, 0);
+  EXPECT_LT(skip.route_edges, skip.graph_edges);
+  for (const auto& q : skip.points_m) EXPECT_GT(q.x(), 6.1);
+  options.min_bridged_part_m = 0.0;
   // Without joining, only one area is driven and the rest is reported.
   options.passage_radius_m = 0.0;
   const PlannedPath p = PlanRoute(grid, RouteKind::kEveryEdgeTwice, options, "dumbbell");
@@ -157,6 +166,7 @@ TEST(PlannerTest, UnroutedShareCountsOnlyTheStartsFreeSpace) {
   // A 0.8 m corridor (clearance 0.35 m < the 0.435 m passage radius): the other area is
   // in the same free space, but out of reach: its share of the graph is reported.
   const auto grid = DumbbellGrid(8);
+  options.min_bridged_part_m = 0.0;
   const PlannedPath narrow = PlanRoute(grid, RouteKind::kEveryEdgeTwice, options, "n");
   EXPECT_EQ(narrow.bridges, 0);
   const CorridorGraph graph = BuildCorridorGraph(grid, {0.65, 0.5});

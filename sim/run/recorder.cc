@@ -75,7 +75,8 @@ ordered_json ConfigJson(const RunOptions& o, const plan::PlanOptions& plan) {
                {"wall_penalty", plan.wall_penalty},
                {"comfort_clearance_m", plan.comfort_clearance_m},
                {"max_excursion_m", plan.max_excursion_m},
-               {"passage_radius_m", plan.passage_radius_m}};
+               {"passage_radius_m", plan.passage_radius_m},
+               {"min_bridged_part_m", plan.min_bridged_part_m}};
   return j;
 }
 
