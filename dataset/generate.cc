@@ -272,11 +272,22 @@ GenerateSummary Generate(const GenerateOptions& o,
     ++p.runs_done;
     report();
   }
+  // Every failed run is named (not only the first): the complete shards stay and a rerun
+  // resumes, so the user needs the whole list to decide what to fix.
+  std::string failed;
+  size_t num_failed = 0;
   for (size_t i = 0; i < jobs.size(); ++i) {
-    if (!errors[i].empty()) {
-      throw sim::common::Error("run " + std::to_string(i) + " (" + jobs[i].labels_path +
-                               "): " + errors[i]);
-    }
+    if (errors[i].empty()) continue;
+    ++num_failed;
+    failed += "\n  run " + std::to_string(i) + " (" + jobs[i].labels_path + ", " +
+              jobs[i].shard + "): " + errors[i];
+  }
+  if (num_failed > 0) {
+    throw sim::common::Error(std::to_string(num_failed) + " of " + std::to_string(jobs.size()) +
+                             " runs failed (their shards were not written; the " +
+                             std::to_string(jobs.size() - num_failed) +
+                             " others are complete and a rerun keeps them; no manifest "
+                             "written):" + failed);
   }
   WriteManifest(o.out_dir, shards);
   summary.frames = p.frames;

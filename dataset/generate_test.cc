@@ -183,6 +183,31 @@ TEST(GenerateTest, ResumingWithOtherOptionsIsRefused) {
   EXPECT_EQ(Generate(o).resumed, 1u);  // the original options still resume
 }
 
+TEST(GenerateTest, EveryFailedRunIsNamedAndTheOthersAreKept) {
+  testing::TempDir dir;
+  const GenerateOptions o = SmallBuilding(dir);
+  // A second building that is solid wall: nowhere to drive, so both of its runs fail.
+  sim::map::MapInfo info;
+  info.resolution_m = 0.1;
+  sim::map::SaveMap(sim::map::OccupancyGrid(220, 80, info, sim::map::kOccupied),
+                    dir.path() + "/maps/solid.yaml");
+  sim::map::SaveLabels(sim::run::TestBuildingLabels("../maps/solid.yaml"),
+                       dir.path() + "/labels/broken.yaml");
+  try {
+    Generate(o);
+    FAIL() << "expected an error";
+  } catch (const sim::common::Error& e) {
+    const std::string what = e.what();
+    EXPECT_THAT(what, ::testing::HasSubstr("2 of 4 runs failed"));
+    EXPECT_THAT(what, ::testing::HasSubstr("broken-run0.nvfd"));
+    EXPECT_THAT(what, ::testing::HasSubstr("broken-run1.nvfd"));
+    EXPECT_THAT(what, ::testing::HasSubstr("labels/broken.yaml"));
+  }
+  EXPECT_TRUE(fs::exists(o.out_dir + "/building-run0.nvfd"));
+  EXPECT_TRUE(fs::exists(o.out_dir + "/building-run1.nvfd"));
+  EXPECT_FALSE(fs::exists(o.out_dir + "/manifest.json"));
+}
+
 TEST(GenerateTest, ProgressReachesTheEnd) {
   testing::TempDir dir;
   GenerateOptions o = SmallBuilding(dir);
