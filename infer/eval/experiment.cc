@@ -168,7 +168,8 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
                     {"wall_s", x.stats.wall_s},
                     {"cpu_s", x.stats.cpu_s},
                     {"detect_wall_s", x.stats.detect_wall_s},
-                    {"ended_early", x.ended_early.empty() ? nlohmann::json() : x.ended_early}});
+                    {"ended_early",
+                     x.ended_early.empty() ? nlohmann::json() : nlohmann::json(x.ended_early)}});
   }
   return {{"experiment", "map"},
           {"detector", detector},
