@@ -7,16 +7,12 @@
 
 #include "sim/common/random.h"
 #include "train/conv_kernels.h"
+#include "train/test_random.h"
 
 namespace navfeat::train::conv_winograd {
 namespace {
 
-std::vector<float> Random(int64_t n, uint64_t seed) {
-  sim::common::Rng rng(seed);
-  std::vector<float> v(n + Tensor::kSlackFloats, 0.0f);
-  for (int64_t i = 0; i < n; ++i) v[i] = static_cast<float>(rng.Uniform(-1.0, 1.0));
-  return v;
-}
+std::vector<float> Random(int64_t n, uint64_t seed) { return RandomFloats(n, seed); }
 
 // Double-precision direct convolution and, per output, sum |w| |x| (the error scale).
 void Reference(const conv::ConvGeom& g, int batch, const float* x, const float* w,
