@@ -148,6 +148,7 @@ void Pipeline::RunExploredPass() {
     // The explored map is read after the robot has left: every feature is final.
     trackers[k].Update(last_time_s_, Pose2(1e9, 1e9, 0), {});
     lanes_[k].result.explored_features = trackers[k].Map();
+    lanes_[k].result.explored_pass = true;
   }
 }
 

@@ -103,6 +103,7 @@ struct PipelineStats {
 struct RunResult {
   std::vector<TrackedFeature> features;                // Tracker::Map() at the end
   std::vector<TrackedFeature> explored_features;       // the explored pass (if asked)
+  bool explored_pass = false;                          // it ran (it may have found nothing)
   std::vector<Sentence> sentences;                     // in order
   std::vector<PipelineFrame> frames;                   // every detector frame
   std::vector<sim::slam::TrajectoryPoint> trajectory;  // final SLAM trajectory (map frame)

@@ -40,7 +40,8 @@ void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& 
   record.unexplored = ScoreMap(TrackedToWorld(run.features, *run.world_from_map, score.only_final),
                                *run.labels, run.label_in_view, score)
                           .counts;
-  if (!run.explored_features.empty()) {
+  // An explored pass that found nothing still misses every label it saw.
+  if (run.explored_pass) {
     record.explored =
         ScoreMap(TrackedToWorld(run.explored_features, *run.world_from_map, score.only_final),
                  *run.labels, run.label_in_view, score)

@@ -84,7 +84,7 @@ std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string
                                                    const MapExperimentOptions& options,
                                                    const ExperimentProgress& progress = {});
 
-// Scores one finished run (both passes when explored features exist).
+// Scores one finished run (both passes when the explored pass ran).
 void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& record);
 
 // JSON of the whole result: options, maps, per-run counts, summaries.

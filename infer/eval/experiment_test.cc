@@ -52,10 +52,21 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
   run.features = {t};
   t.position_m = {3, 3};
   run.explored_features = {t};
+  run.explored_pass = true;
   MapRunRecord r;
   ScoreRun(run, {}, r);
   EXPECT_EQ(r.unexplored[1], (Counts{1, 0, 0}));
   EXPECT_EQ(r.explored[1], (Counts{0, 1, 1}));
+  // An explored pass without a single feature misses the label (recall 0, not undefined).
+  run.explored_features.clear();
+  MapRunRecord empty;
+  ScoreRun(run, {}, empty);
+  EXPECT_EQ(empty.explored[1], (Counts{0, 0, 1}));
+  // No explored pass: nothing is counted for it.
+  run.explored_pass = false;
+  MapRunRecord none;
+  ScoreRun(run, {}, none);
+  EXPECT_EQ(none.explored[1], (Counts{0, 0, 0}));
 }
 
 // A detector that sees one feature of class `cls` at `ahead_m` ahead of the robot in every
