@@ -124,6 +124,14 @@ void RunGenerate(const GenerateOptions& o) {
   std::fprintf(stderr, "\n");
   std::cout << "wrote " << s.frames << " frames from " << s.runs << " runs (" << s.resumed
             << " resumed) to " << o.out_dir << " in " << s.seconds << " s\n";
+  for (const FailedRun& f : s.failed) {
+    std::cerr << "warning: run not recorded (--keep-going; listed in the manifest's "
+                 "failed_runs): "
+              << f.shard << ": " << f.error << "\n";
+  }
+  if (!s.failed.empty()) {
+    std::cout << s.failed.size() << " of " << s.runs << " runs failed and are missing\n";
+  }
 }
 
 void AddGridOptions(CLI::App* cmd, InputOptions* input, GridOptions* grid) {
@@ -229,6 +237,9 @@ void RegisterCommands(CLI::App& app) {
       ->capture_default_str();
   g->add_option("--max-frames", gen->max_frames_per_run, "frames per run at most (0: no cap)")
       ->capture_default_str();
+  g->add_flag("--keep-going", gen->keep_going,
+              "write the manifest even if runs fail: the failed ones are listed in it "
+              "(failed_runs) and on stderr, the complete ones kept");
   g->add_option("--val-maps", gen->val_maps,
                 "instead of --labels: generate this many validation buildings (split val)\n"
                 "into OUT/val-maps and record them")

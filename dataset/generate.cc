@@ -281,15 +281,22 @@ GenerateSummary Generate(const GenerateOptions& o,
     ++num_failed;
     failed += "\n  run " + std::to_string(i) + " (" + jobs[i].labels_path + ", " +
               jobs[i].shard + "): " + errors[i];
+    summary.failed.push_back({jobs[i].shard, errors[i]});
   }
-  if (num_failed > 0) {
+  if (num_failed > 0 && o.keep_going) {
+    std::vector<ShardInfo> complete;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      if (errors[i].empty()) complete.push_back(shards[i]);
+    }
+    shards = std::move(complete);
+  } else if (num_failed > 0) {
     throw sim::common::Error(std::to_string(num_failed) + " of " + std::to_string(jobs.size()) +
                              " runs failed (their shards were not written; the " +
                              std::to_string(jobs.size() - num_failed) +
                              " others are complete and a rerun keeps them; no manifest "
                              "written):" + failed);
   }
-  WriteManifest(o.out_dir, shards);
+  WriteManifest(o.out_dir, shards, summary.failed);
   summary.frames = p.frames;
   summary.resumed = p.runs_resumed;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

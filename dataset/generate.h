@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dataset/frame.h"
+#include "dataset/manifest.h"
 #include "sim/map/labels.h"
 #include "sim/run/simulator.h"
 
@@ -46,6 +47,9 @@ struct GenerateOptions {
   uint64_t val_map_seed = 1000;        // seed of the first validation map
   std::string val_map_size = "50x40";  // building size WxH (m), as `map generate --size`
   sim::run::SimConfig sim;
+  // Failed runs (a stuck robot) do not stop the manifest: it lists them under
+  // `failed_runs` and the complete shards only. Off: no manifest while any run fails.
+  bool keep_going = false;
 };
 
 // Progress of a generation, reported after every run and every few frames.
@@ -81,6 +85,7 @@ std::string LabelsDir(const GenerateOptions& options);
 struct GenerateSummary {
   size_t runs = 0, resumed = 0, frames = 0;
   double seconds = 0.0;
+  std::vector<FailedRun> failed;  // with keep_going only (else Generate throws)
 };
 
 // Validation maps first (if any), then all runs in parallel (OpenMP), skipping complete

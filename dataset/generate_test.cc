@@ -206,6 +206,21 @@ TEST(GenerateTest, EveryFailedRunIsNamedAndTheOthersAreKept) {
   EXPECT_TRUE(fs::exists(o.out_dir + "/building-run0.nvfd"));
   EXPECT_TRUE(fs::exists(o.out_dir + "/building-run1.nvfd"));
   EXPECT_FALSE(fs::exists(o.out_dir + "/manifest.json"));
+
+  // --keep-going: the manifest holds the complete runs and names the failed ones.
+  GenerateOptions k = o;
+  k.keep_going = true;
+  const GenerateSummary s = Generate(k);
+  ASSERT_EQ(s.failed.size(), 2u);
+  EXPECT_EQ(s.failed[0].shard, "broken-run0.nvfd");
+  EXPECT_EQ(s.failed[1].shard, "broken-run1.nvfd");
+  EXPECT_EQ(s.resumed, 2u);
+  const Dataset data(o.out_dir);
+  EXPECT_EQ(data.num_shards(), 2u);
+  EXPECT_EQ(data.size(), s.frames);
+  const std::string manifest = sim::common::ReadFile(o.out_dir + "/manifest.json");
+  EXPECT_THAT(manifest, ::testing::HasSubstr("\"failed_runs\""));
+  EXPECT_THAT(manifest, ::testing::HasSubstr("broken-run1.nvfd"));
 }
 
 TEST(GenerateTest, ProgressReachesTheEnd) {

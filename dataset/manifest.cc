@@ -11,7 +11,8 @@ namespace navfeat::dataset {
 
 using sim::common::FileError;
 
-void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards) {
+void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards,
+                   const std::vector<FailedRun>& failed) {
   nlohmann::ordered_json j;
   j["format"] = "navfeat-dataset";
   j["version"] = kFormatVersion;
@@ -23,6 +24,11 @@ void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards)
   }
   j["frames"] = total;
   j["shards"] = list;
+  if (!failed.empty()) {
+    nlohmann::ordered_json f = nlohmann::ordered_json::array();
+    for (const FailedRun& r : failed) f.push_back({{"shard", r.shard}, {"error", r.error}});
+    j["failed_runs"] = f;
+  }
   sim::common::WriteFileAtomically((std::filesystem::path(dir) / kManifestName).string(),
                                    j.dump(2) + "\n");
 }

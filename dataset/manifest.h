@@ -19,8 +19,16 @@ struct ShardInfo {
   size_t frames = 0;
 };
 
-// Writes `dir/manifest.json` atomically.
-void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards);
+// A run that `dataset generate --keep-going` could not record: listed in the manifest
+// (`failed_runs`) so that a dataset with holes says so.
+struct FailedRun {
+  std::string shard;  // the shard it would have written
+  std::string error;
+};
+
+// Writes `dir/manifest.json` atomically (`failed_runs` only when there are any).
+void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards,
+                   const std::vector<FailedRun>& failed = {});
 
 // A dataset folder: the shards of its manifest, frames numbered globally in manifest order.
 class Dataset {

@@ -105,6 +105,10 @@ void RegisterCommands(CLI::App& app) {
   c->add_option("--widths", a->widths,
                 "b0,b1,b2,t0,t1: branch and trunk widths (default 16,32,64,128,128; tiny "
                 "4,8,8,8,8)");
+  c->add_option("--input-size", o.input_size,
+                "input pixels per side of the 8 x 8 m crop (reference 244; 160 = 5 cm/px)");
+  c->add_option("--head-kernel", o.head_kernel,
+                "head convolution size (reference 4: 8x8 -> 5x5; with --input-size 160, 1)");
   c->add_option("--alpha", a->alpha, "loss weights ce,xy,conf (must sum to 1)")
       ->capture_default_str();
   c->add_option("--max-steps", o.max_steps, "at most this many batches per epoch (0: all)")

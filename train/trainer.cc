@@ -168,6 +168,8 @@ NetworkConfig ConfigFor(const TrainOptions& o) {
     c.branch_widths = {w[0], w[1], w[2]};
     c.trunk_widths = {w[3], w[4]};
   }
+  if (o.input_size) c.input_size = *o.input_size;
+  if (o.head_kernel) c.head_kernel = *o.head_kernel;
   return c;
 }
 
@@ -187,6 +189,13 @@ void ValidateOptions(const TrainOptions& o) {
   if (o.widths)
     for (int w : *o.widths)
       if (w < 1 || w > 4096) throw Error("--widths: expected five widths in 1..4096");
+  if (o.input_size && (*o.input_size < 8 || *o.input_size > 2048))
+    throw Error("--input-size: expected 8..2048 pixels, got " + std::to_string(*o.input_size));
+  if (o.head_kernel && *o.head_kernel < 1)
+    throw Error("--head-kernel: expected >= 1, got " + std::to_string(*o.head_kernel));
+  if (ConfigFor(o).grid() < 1)
+    throw Error("--input-size / --head-kernel: the head kernel is larger than the last feature "
+                "map (" + ConfigFor(o).Describe() + ")");
   if (!(o.adadelta.lr > 0) || !std::isfinite(o.adadelta.lr) || !(o.adadelta.weight_decay >= 0) ||
       !std::isfinite(o.adadelta.weight_decay))
     throw Error("--lr must be > 0 and --weight-decay >= 0");

@@ -222,6 +222,17 @@ TEST(Trainer, BadInputsNameTheFileAndWhatWasExpected) {
   o.resume = true;
   EXPECT_TRUE(Has(ErrorOf(o), "checkpoint.nvck: --resume: no checkpoint to resume")) << ErrorOf(o);
 
+  // The tiny net's last feature map is 2 x 2: a 3 x 3 head leaves no grid.
+  o = Tiny("bad", 1);
+  o.head_kernel = 3;
+  EXPECT_TRUE(Has(ErrorOf(o), "--input-size / --head-kernel: the head kernel is larger"))
+      << ErrorOf(o);
+  o.head_kernel.reset();
+  o.input_size = 4;
+  EXPECT_TRUE(Has(ErrorOf(o), "--input-size: expected 8..2048 pixels, got 4")) << ErrorOf(o);
+  o.input_size = 80;  // 80 -> 40 -> 20 -> 10 -> 5 -> 3 with the tiny net's 1x1 head: 3 x 3
+  EXPECT_EQ(ConfigFor(o).grid(), 3);
+
   o = Tiny("bad", 1);
   o.max_steps = 1;
   Train(o);
