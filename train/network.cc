@@ -12,6 +12,13 @@ NetworkConfig NetworkConfig::Reference(int branches) {
   return c;
 }
 
+NetworkConfig NetworkConfig::Shipped(int branches) {
+  NetworkConfig c = Reference(branches);
+  c.input_size = 160;
+  c.head_kernel = 1;
+  return c;
+}
+
 NetworkConfig NetworkConfig::Tiny(int branches) {
   NetworkConfig c;
   c.branches = branches;

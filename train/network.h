@@ -32,6 +32,9 @@ struct NetworkConfig {
   int outputs = 6;
 
   static NetworkConfig Reference(int branches);  // the widths above
+  // The shipped models' variant: 160 px input (5 cm/px over 8 m) and a 1x1 head, so the
+  // last 5x5 feature map has one cell per target cell (docs/training.md).
+  static NetworkConfig Shipped(int branches);
   // A small variant (40x40 input, widths 4-8-8 / 8-8, 1x1 head, 2x2 grid) for tests.
   static NetworkConfig Tiny(int branches);
   int grid() const;              // output cells per side

@@ -124,12 +124,18 @@ void BM_FmaPeak(benchmark::State& state) {
       benchmark::Counter(kIters * 10 * 16 * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Args (branches, shipped): the paper's reference network or the shipped 160 px variant.
+NetworkConfig BenchConfig(const benchmark::State& state) {
+  const int branches = static_cast<int>(state.range(0));
+  return state.range(1) ? NetworkConfig::Shipped(branches) : NetworkConfig::Reference(branches);
+}
+
 // A training step; RunTrainStep(state, false): every forward convolution direct
 // (BM_TrainStepDirect), as before Winograd.
 void RunTrainStep(benchmark::State& state, bool winograd) {
   conv::UseWinograd(winograd);
   const int branches = static_cast<int>(state.range(0)), batch = 60;
-  Network net(NetworkConfig::Reference(branches));
+  Network net(BenchConfig(state));
   net.Init(1);
   const int s = net.config().input_size, g = net.config().grid();
   std::vector<Tensor> x;
@@ -163,7 +169,7 @@ void BM_TrainStepDirect(benchmark::State& state) { RunTrainStep(state, false); }
 // Batch-1 inference; RunInference(state, false) is the all-direct engine (BM_InferenceDirect).
 void RunInference(benchmark::State& state, bool winograd) {
   const int branches = static_cast<int>(state.range(0));
-  Network net(NetworkConfig::Reference(branches));
+  Network net(BenchConfig(state));
   net.Init(1);
   InferenceEngine engine(net, 1, winograd);
   std::vector<Tensor> x;
@@ -187,30 +193,26 @@ BENCHMARK(BM_ConvLayer)
     ->ArgsProduct({{1, 4, 7, 10, 13}, {3}, {1, 60}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)
-    ->ArgName("branches")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"branches", "shipped"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_TrainStepDirect)
-    ->ArgName("branches")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"branches", "shipped"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_Inference)
-    ->ArgName("branches")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"branches", "shipped"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
 BENCHMARK(BM_InferenceDirect)
-    ->ArgName("branches")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"branches", "shipped"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
