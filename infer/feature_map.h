@@ -7,8 +7,9 @@
 // nearest still unmatched label of its own class within radius_m (exactly radius_m
 // matches; ties: the lower label index). One-to-one. A matched feature is a true positive,
 // an unmatched one a false positive (×). An unmatched label is a false negative (○) only if
-// it was in the detector's field of view at some detector frame (RunResult::label_in_view):
-// parts of the building the robot never saw are not misses.
+// it was in the detector's field of view and in sight at some detector frame
+// (RunResult::label_in_view, LabelInSight): parts of the building the robot never saw, behind
+// walls included, are not misses.
 //
 // Frames: labels are in the world frame; they are moved into the SLAM map frame with
 // world_from_map.Inverse() before matching. The PNG shows the SLAM map (north up, one

@@ -31,6 +31,14 @@ double ThreadCpuSeconds() {
 
 }  // namespace
 
+bool LabelInSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m) {
+  const Eigen::Vector2d d = p_m - sensor.translation();
+  const double dist_m = d.norm();
+  if (dist_m <= kLabelSightToleranceM) return true;
+  const double hit_m = world.caster().Cast(sensor.translation(), std::atan2(d.y(), d.x()), dist_m);
+  return hit_m >= dist_m - kLabelSightToleranceM;
+}
+
 Pipeline::Pipeline(FeatureDetector& detector, const PipelineOptions& options)
     : Pipeline(std::vector<FeatureDetector*>{&detector}, options) {}
 
@@ -238,9 +246,11 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
     const PipelineFrame* frame =
         pipeline.AddScan(scan, LaserScanOf(scan, f.scan.max_range_m), true_pose);
     if (frame) {
+      const Pose2 sensor = true_pose * Pose2(mount);
       for (size_t i = 0; i < run_labels.features.size(); ++i) {
-        if (!label_in_view[i] &&
-            InFieldOfView(options.tracker.view, true_pose, run_labels.features[i].position_m)) {
+        const Eigen::Vector2d& p = run_labels.features[i].position_m;
+        if (!label_in_view[i] && InFieldOfView(options.tracker.view, true_pose, p) &&
+            LabelInSight(simulator.world(), sensor, p)) {
           label_in_view[i] = true;
         }
       }

@@ -111,7 +111,8 @@ struct RunResult {
   sim::map::OccupancyGrid slam_map;                    // the final SLAM map
   std::optional<Pose2> world_from_map;                 // simulation only
   std::optional<sim::map::MapLabels> labels;           // simulation with labels: the run's labels
-  // Per label feature: it was in the field of view (true pose) at some detector frame.
+  // Per label feature: at some detector frame it was in the field of view (true pose) and
+  // in sight (LabelInSight): a label behind a wall was not seen and is no miss.
   std::vector<bool> label_in_view;
   PipelineStats stats;
   std::string ended_early;  // the simulator's error if end_on_sim_error ended the run
@@ -169,6 +170,12 @@ class Pipeline {
   double first_time_s_ = 0.0;
   double last_time_s_ = 0.0;
 };
+
+// A label counts as seen (RunResult::label_in_view) only if the ray from the sensor to it
+// reaches it in the run's true world (walls and door panels) to within this distance:
+// labels sit in door frames, so the panel of a closed door must not hide its own label.
+inline constexpr double kLabelSightToleranceM = 0.3;
+bool LabelInSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m);
 
 // Simulates `source` with the pipeline in the loop (frames are timed as in sim/run).
 RunResult RunSimulation(const SimSource& source, FeatureDetector& detector,

@@ -143,6 +143,22 @@ TEST(Pipeline, OracleOnAShippedOffice) {
   EXPECT_EQ(run.true_trajectory.size(), static_cast<size_t>(run.stats.scans));
 }
 
+// A 4 x 2 m room of 0.1 m cells with a wall at x = 2 m: what the sensor at (1, 1) sees.
+TEST(Pipeline, LabelsBehindAWallAreNotSeen) {
+  sim::map::MapInfo info;
+  info.resolution_m = 0.1;
+  sim::map::OccupancyGrid grid(40, 20, info, sim::map::kFree);
+  for (int row = 0; row < 20; ++row) grid.at(20, row) = sim::map::kOccupied;
+  const sim::world::World world(grid, {}, {}, 1);
+  const Pose2 sensor(1.0, 1.0, 0.0);
+  EXPECT_TRUE(LabelInSight(world, sensor, {1.5, 1.5}));   // free line
+  EXPECT_TRUE(LabelInSight(world, sensor, {2.05, 1.0}));  // on the wall: within 0.3 m
+  EXPECT_TRUE(LabelInSight(world, sensor, {2.25, 1.0}));  // 0.25 m behind its face
+  EXPECT_FALSE(LabelInSight(world, sensor, {2.4, 1.0}));  // 0.4 m behind it
+  EXPECT_FALSE(LabelInSight(world, sensor, {3.5, 0.5}));  // the next room
+  EXPECT_TRUE(LabelInSight(world, sensor, {1.1, 1.0}));   // closer than the tolerance
+}
+
 TEST(Pipeline, SameSeedSameRun) {
   const SimSource src = Source(TestDir("repeat"));
   OracleDetector a(RunLabels(src)), b(RunLabels(src));
