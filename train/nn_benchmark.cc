@@ -192,30 +192,16 @@ BENCHMARK(BM_ConvLayer)
     ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0}, {1}})
     ->ArgsProduct({{1, 4, 7, 10, 13}, {3}, {1, 60}})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TrainStep)
-    ->ArgNames({"branches", "shipped"})
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
-BENCHMARK(BM_TrainStepDirect)
-    ->ArgNames({"branches", "shipped"})
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
-BENCHMARK(BM_Inference)
-    ->ArgNames({"branches", "shipped"})
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
-BENCHMARK(BM_InferenceDirect)
-    ->ArgNames({"branches", "shipped"})
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
+// Both networks (the paper's reference and the shipped variant), one and two branches.
+void BothNetworks(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"branches", "shipped"})->ArgsProduct({{1, 2}, {0, 1}});
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_TrainStep)->Apply(BothNetworks)->MinTime(3.0);
+BENCHMARK(BM_TrainStepDirect)->Apply(BothNetworks)->MinTime(3.0);
+BENCHMARK(BM_Inference)->Apply(BothNetworks)->MinTime(2.0);
+BENCHMARK(BM_InferenceDirect)->Apply(BothNetworks)->MinTime(2.0);
 
 }  // namespace
 }  // namespace navfeat::train

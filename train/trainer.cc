@@ -193,9 +193,11 @@ void ValidateOptions(const TrainOptions& o) {
     throw Error("--input-size: expected 8..2048 pixels, got " + std::to_string(*o.input_size));
   if (o.head_kernel && *o.head_kernel < 1)
     throw Error("--head-kernel: expected >= 1, got " + std::to_string(*o.head_kernel));
-  if (ConfigFor(o).grid() < 1)
-    throw Error("--input-size / --head-kernel: the head kernel is larger than the last feature "
-                "map (" + ConfigFor(o).Describe() + ")");
+  if (const NetworkConfig c = ConfigFor(o); c.grid() < 1)
+    throw Error(
+        "--input-size / --head-kernel: the head kernel is larger than the last feature "
+        "map (" +
+        c.Describe() + ")");
   if (!(o.adadelta.lr > 0) || !std::isfinite(o.adadelta.lr) || !(o.adadelta.weight_decay >= 0) ||
       !std::isfinite(o.adadelta.weight_decay))
     throw Error("--lr must be > 0 and --weight-decay >= 0");
