@@ -275,14 +275,13 @@ GenerateSummary Generate(const GenerateOptions& o,
   // Every failed run is named (not only the first): the complete shards stay and a rerun
   // resumes, so the user needs the whole list to decide what to fix.
   std::string failed;
-  size_t num_failed = 0;
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (errors[i].empty()) continue;
-    ++num_failed;
     failed += "\n  run " + std::to_string(i) + " (" + jobs[i].labels_path + ", " +
               jobs[i].shard + "): " + errors[i];
     summary.failed.push_back({jobs[i].shard, errors[i]});
   }
+  const size_t num_failed = summary.failed.size();
   if (num_failed > 0 && o.keep_going) {
     std::vector<ShardInfo> complete;
     for (size_t i = 0; i < jobs.size(); ++i) {
