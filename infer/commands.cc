@@ -83,7 +83,9 @@ void Run(const RunArgs& a) {
   Speaker speaker(a.speak);
   const FrameCallback narrate = [&](const PipelineFrame& f) {
     for (const Sentence& s : f.sentences) {
-      if (!a.quiet) std::cout << FormatSentence(s) << std::endl;
+      // A log's clock is Unix time: its sentences are stamped from the log's first scan.
+      const double origin_s = a.log_path.empty() ? 0.0 : f.start_time_s;
+      if (!a.quiet) std::cout << FormatSentence(s, origin_s) << std::endl;
       speaker.Say(s.text);
     }
   };

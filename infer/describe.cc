@@ -55,9 +55,9 @@ std::string Phrase(FeatureClass cls, int count, const std::vector<Direction>& di
   return text;
 }
 
-std::string FormatSentence(const Sentence& s) {
+std::string FormatSentence(const Sentence& s, double origin_s) {
   char stamp[32];
-  std::snprintf(stamp, sizeof(stamp), "[%.2f s] ", s.time_s);
+  std::snprintf(stamp, sizeof(stamp), "[%.2f s] ", s.time_s - origin_s);
   return stamp + s.text;
 }
 

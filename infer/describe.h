@@ -54,8 +54,8 @@ struct Sentence {
   std::string text;
   std::vector<int> feature_ids;  // ascending
 };
-// "[12.30 s] open-room on the left".
-std::string FormatSentence(const Sentence& s);
+// "[12.30 s] open-room on the left", the time counted from origin_s.
+std::string FormatSentence(const Sentence& s, double origin_s = 0.0);
 
 class Describer {
  public:

@@ -109,6 +109,7 @@ TEST(DescribeTest, GroupsByClassWithPlurals) {
   EXPECT_EQ(s[1].feature_ids, (std::vector<int>{1, 3}));
   EXPECT_EQ(s[1].time_s, 4.0);
   EXPECT_EQ(FormatSentence(s[1]), "[4.00 s] corridors on the left and right");
+  EXPECT_EQ(FormatSentence(s[1], 1.5), "[2.50 s] corridors on the left and right");
 }
 
 TEST(DescribeTest, Phrases) {

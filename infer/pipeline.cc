@@ -90,6 +90,7 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
   PipelineFrame frame;
   frame.scan_index = index;
   frame.time_s = scan.time_s;
+  frame.start_time_s = first_time_s_;
   frame.slam_pose = slam_.pose();
   frame.true_pose = true_pose;
   frame.map_update = r.map_updated;

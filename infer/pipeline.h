@@ -74,6 +74,7 @@ struct SimSource {
 struct PipelineFrame {
   int scan_index = 0;  // the scan it was made at
   double time_s = 0.0;
+  double start_time_s = 0.0;       // the run's first scan (a log's clock need not start at 0)
   Pose2 slam_pose;                 // at that time (before later corrections)
   std::optional<Pose2> true_pose;  // simulation only: world frame
   bool map_update = false;         // made at a SLAM map update (else by the interval)

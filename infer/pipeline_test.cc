@@ -7,7 +7,9 @@
 
 #include "infer/feature_map.h"
 #include "sim/common/error.h"
+#include "sim/log/carmen.h"
 #include "sim/map/map_io.h"
+#include "sim/run/recorder.h"
 #include "sim/run/test_building.h"
 #include "train/network.h"
 #include "train/weights_file.h"
@@ -276,6 +278,61 @@ TEST(Pipeline, SimulatorFailureEndsTheRunWhenAsked) {
 }
 
 // The whole chain with a real (tiny, untrained) network from a weights file.
+// A recorded CARMEN log replayed: every FLASER is a scan, the frames carry the log's first
+// scan time (for sentences stamped from the log's start), and moving the log's clock to
+// Unix time (as real logs have it) moves every time by the same amount and nothing else.
+TEST(Pipeline, LogReplayIsTimeShiftInvariant) {
+  const std::string dir = TestDir("log");
+  sim::run::RunOptions ro;
+  ro.map_path = sim::run::WriteTestBuilding(dir);
+  ro.labels_path = dir + "/labels.yaml";
+  ro.trajectory = "every-edge";
+  ro.seed = 5;
+  const sim::run::RunSummary summary = sim::run::RecordRun(ro, dir + "/run");
+  const std::string log_path = dir + "/run/" + sim::run::kLogFile;
+
+  constexpr double kShiftS = 1134864645.0;
+  sim::log::CarmenLog log = sim::log::ReadCarmenLog(log_path);
+  sim::log::CarmenWriter shifted;
+  for (sim::log::Record& r : log.records) {
+    std::visit(
+        [&](auto& rec) {
+          rec.stamp.ipc_timestamp_s += kShiftS;
+          rec.stamp.logger_timestamp_s += kShiftS;
+        },
+        r);
+    shifted.Add(r);
+  }
+  const std::string shifted_path = dir + "/shifted.clf";
+  shifted.Write(shifted_path);
+
+  AheadDetectorForTest a, b;
+  const RunResult run = RunLog(log_path, a, {});
+  const RunResult moved = RunLog(shifted_path, b, {});
+  EXPECT_EQ(run.stats.scans, summary.frames);
+  ASSERT_GT(run.frames.size(), 5u);
+  ASSERT_EQ(moved.frames.size(), run.frames.size());
+  EXPECT_EQ(a.calls, b.calls);
+  const double first_s = run.frames.front().start_time_s;
+  EXPECT_LE(first_s, run.frames.front().time_s);
+  for (size_t i = 0; i < run.frames.size(); ++i) {
+    const PipelineFrame& f = run.frames[i];
+    const PipelineFrame& g = moved.frames[i];
+    EXPECT_EQ(f.start_time_s, first_s);
+    EXPECT_NEAR(g.start_time_s - kShiftS, first_s, 1e-5);
+    EXPECT_NEAR(g.time_s - g.start_time_s, f.time_s - f.start_time_s, 1e-5);
+    EXPECT_EQ(f.scan_index, g.scan_index);
+    EXPECT_NEAR(g.slam_pose.x_m, f.slam_pose.x_m, 1e-9);
+  }
+  ASSERT_EQ(moved.features.size(), run.features.size());
+  ASSERT_EQ(moved.sentences.size(), run.sentences.size());
+  for (size_t i = 0; i < run.sentences.size(); ++i) {
+    EXPECT_EQ(moved.sentences[i].text, run.sentences[i].text);
+    EXPECT_EQ(FormatSentence(moved.sentences[i], moved.frames.front().start_time_s),
+              FormatSentence(run.sentences[i], first_s));
+  }
+}
+
 TEST(Pipeline, TinyNetworkEndToEnd) {
   const std::string dir = TestDir("tiny");
   const SimSource src = Source(dir);

@@ -9,6 +9,7 @@
 #include "sim/common/error.h"
 #include "train/conv_kernels.h"
 #include "train/conv_layout.h"
+#include "train/conv_small.h"
 #include "train/conv_winograd.h"
 
 namespace navfeat::train::conv {
@@ -35,9 +36,14 @@ void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& /*s
 void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
              float* y, Scratch& s) {
   if (g_winograd.load(std::memory_order_relaxed) &&
-      conv_winograd::Worthwhile(g)) {  // 3x3 stride 1 on planes >= 12 x 12: 2.25x fewer FMAs
+      conv_winograd::Worthwhile(g)) {  // 3x3 stride 1 on planes >= 10 x 10: 2.25x fewer FMAs
     conv_winograd::Pack(g, w, &s.packed);
     conv_winograd::Forward(g, batch, x, s.packed.data(), e, y, s);
+    return;
+  }
+  if (conv_small::Worthwhile(g)) {  // narrow planes: output channels in the vector lanes
+    conv_small::Pack(g, w, &s.packed);
+    conv_small::Forward(g, batch, x, s.packed.data(), e, y, s);
     return;
   }
   PackForward(g, w, &s.packed, s);

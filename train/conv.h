@@ -57,13 +57,16 @@ struct Scratch {
   std::vector<std::vector<Block>> phase_blocks;
   // Winograd forward (train/conv_winograd.h): per-thread transform buffers.
   Tensor wino;
+  // Small-plane forward (train/conv_small.h): per-thread im2col and output slabs.
+  Tensor small;
 };
 
 // Weights packed for the forward kernel, for callers that reuse them (inference).
 void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& s);
 
-// Stride-1 3x3 pad-1 layers on planes of at least 12 x 12 run as Winograd F(2x2, 3x3)
-// (train/conv_winograd.h), the others direct.
+// Stride-1 3x3 pad-1 layers on planes of at least 10 x 10 run as Winograd F(2x2, 3x3)
+// (train/conv_winograd.h), those whose output rows fill few vector lanes direct with output
+// channels in the vector lanes (train/conv_small.h), the others direct by rows.
 void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
              float* y, Scratch& s);
 // Process-wide switch of Forward's Winograd path (default on), for benchmarks and tests

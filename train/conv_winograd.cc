@@ -100,7 +100,7 @@ void GemmGeneric(const GemmArgs& g) {
 
 bool Applies(const conv::ConvGeom& g) { return g.k == 3 && g.stride == 1 && g.pad == 1; }
 
-bool Worthwhile(const conv::ConvGeom& g) { return Applies(g) && g.h >= 12 && g.w >= 12; }
+bool Worthwhile(const conv::ConvGeom& g) { return Applies(g) && g.h >= 10 && g.w >= 10; }
 
 void DeinterleaveGeneric(const float* xr, int w, int rowlen, float* e, float* o) {
   if (xr == nullptr) {

@@ -27,8 +27,9 @@ namespace navfeat::train::conv_winograd {
 
 // The layers this handles: 3x3 kernel, stride 1, padding 1.
 bool Applies(const conv::ConvGeom& g);
-// Applies and faster than the direct kernel (measured: not on 8x8 planes, where the
-// tiles of one plane fill only two vectors; docs/nn.md).
+// Applies and faster than the direct kernels (measured: on 10 x 10 planes, 128 channels,
+// 1.4x the small-plane kernel; not on 8 x 8 or 5 x 5, where a plane's tiles fill only
+// two or one vectors; docs/nn.md).
 bool Worthwhile(const conv::ConvGeom& g);
 
 // U = G g G^T for every (cout, cin) pair, packed as [16][cout / 8][cin][8] (channel

@@ -111,7 +111,13 @@ void PlotCurves(const std::string& path, const std::vector<EpochRecord>& log,
       heading +=
           "   best: epoch " + std::to_string(best) + ", val total " + Num(r.val.total, "%.4g");
   }
-  cv::putText(img, heading, {12, 26}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kAxis, 1, cv::LINE_AA);
+  // A long architecture string must not run off the right edge: shrink the heading to fit.
+  int baseline = 0;
+  const int heading_px =
+      cv::getTextSize(heading, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline).width;
+  const double heading_scale = std::min(0.55, 0.55 * (width_px - 24) / std::max(1, heading_px));
+  cv::putText(img, heading, {12, 26}, cv::FONT_HERSHEY_SIMPLEX, heading_scale, kAxis, 1,
+              cv::LINE_AA);
   const int pw = width_px / 2, ph = (height_px - top) / 2;
   for (int k = 0; k < 4; ++k) {
     // Panel k: plot area inside margins for the tick labels.

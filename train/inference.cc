@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "sim/common/error.h"
+#include "train/conv_small.h"
 #include "train/conv_winograd.h"
 
 namespace navfeat::train {
@@ -27,9 +28,14 @@ InferenceEngine::FoldedConv InferenceEngine::Fold(const Parameter& w, const Batc
       wf[co * per + i] = static_cast<float>(wf[co * per + i] * scale);
     f.bias[co] = static_cast<float>(shift);
   }
-  f.winograd = winograd_ && conv_winograd::Worthwhile(f.geom);
-  if (f.winograd) {
+  using K = FoldedConv::Kernel;
+  f.kernel = winograd_ && conv_winograd::Worthwhile(f.geom) ? K::kWinograd
+             : conv_small::Worthwhile(f.geom)               ? K::kSmall
+                                                            : K::kRows;
+  if (f.kernel == K::kWinograd) {
     conv_winograd::Pack(f.geom, wf.data(), &f.packed);
+  } else if (f.kernel == K::kSmall) {
+    conv_small::Pack(f.geom, wf.data(), &f.packed);
   } else {
     conv::PackForward(f.geom, wf.data(), &f.packed, scratch_);
   }
@@ -38,8 +44,10 @@ InferenceEngine::FoldedConv InferenceEngine::Fold(const Parameter& w, const Batc
 
 void InferenceEngine::RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e,
                               float* y) {
-  if (c.winograd) {
+  if (c.kernel == FoldedConv::Kernel::kWinograd) {
     conv_winograd::Forward(c.geom, n, x, c.packed.data(), e, y, scratch_);
+  } else if (c.kernel == FoldedConv::Kernel::kSmall) {
+    conv_small::Forward(c.geom, n, x, c.packed.data(), e, y, scratch_);
   } else {
     conv::ForwardPacked(c.geom, n, x, c.packed.data(), e, y, scratch_);
   }

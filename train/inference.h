@@ -6,7 +6,9 @@
 //   h = relu(conv1'(x) + b1'),  out = relu(conv2'(h) + b2' + shortcut'(x) or x).
 // Weights are packed for the kernel once. The stride-1 3x3 convolutions (the second of
 // every block, ~2/3 of the multiply-adds) run as Winograd F(2x2, 3x3)
-// (train/conv_winograd.h) unless disabled; the others as direct tap convolutions.
+// (train/conv_winograd.h) unless disabled; the others as direct tap convolutions, those
+// with narrow output planes (the 10 x 10 and 5 x 5 layers of the 160 px network)
+// vectorised over output channels (train/conv_small.h).
 // Output [N,6,G,G], raw (no sigmoid / softmax). Re-create the engine after the
 // network's weights change.
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
@@ -34,7 +36,7 @@ class InferenceEngine {
   struct FoldedConv {
     conv::ConvGeom geom;
     Tensor packed, bias;
-    bool winograd = false;  // packed by conv_winograd::Pack
+    enum class Kernel { kRows, kWinograd, kSmall } kernel = Kernel::kRows;  // its packing
   };
   struct Block {
     FoldedConv conv1, conv2, shortcut;

@@ -8,11 +8,13 @@
 #include <immintrin.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "sim/common/random.h"
 #include "train/adadelta.h"
 #include "train/conv.h"
 #include "train/conv_kernels.h"
+#include "train/conv_small.h"
 #include "train/conv_winograd.h"
 #include "train/inference.h"
 #include "train/loss.h"
@@ -21,15 +23,15 @@
 namespace navfeat::train {
 namespace {
 
-// Multiply-adds of one forward sample.
-double ForwardMacs(Network& net) {
+// Every convolution of one forward pass, in order (each branch, trunk, head).
+std::vector<conv::ConvGeom> ForwardConvs(Network& net) {
   const NetworkConfig& c = net.config();
-  double macs = 0;
+  std::vector<conv::ConvGeom> convs;
   auto block = [&](const ResidualBlock& b, int& s) {
-    const conv::ConvGeom g1{b.cin, b.cout, 3, b.stride, 1, s, s};
-    const int o = g1.ho();
-    macs += g1.Macs() + conv::ConvGeom{b.cout, b.cout, 3, 1, 1, o, o}.Macs();
-    if (b.projection) macs += conv::ConvGeom{b.cin, b.cout, 1, b.stride, 0, s, s}.Macs();
+    convs.push_back({b.cin, b.cout, 3, b.stride, 1, s, s});
+    const int o = convs.back().ho();
+    convs.push_back({b.cout, b.cout, 3, 1, 1, o, o});
+    if (b.projection) convs.push_back({b.cin, b.cout, 1, b.stride, 0, s, s});
     s = o;
   };
   int s = 0;
@@ -38,9 +40,14 @@ double ForwardMacs(Network& net) {
     for (auto& b : br) block(*b, s);
   }
   for (auto& b : net.trunk_blocks()) block(*b, s);
-  const int o = s - c.head_kernel + 1;
-  macs +=
-      static_cast<double>(c.outputs) * c.trunk_widths[1] * c.head_kernel * c.head_kernel * o * o;
+  convs.push_back({c.trunk_widths[1], c.outputs, c.head_kernel, 1, 0, s, s});
+  return convs;
+}
+
+// Multiply-adds of one forward sample.
+double ForwardMacs(Network& net) {
+  double macs = 0;
+  for (const conv::ConvGeom& g : ForwardConvs(net)) macs += g.Macs();
   return macs;
 }
 
@@ -49,6 +56,16 @@ Tensor RandomInput(int n, int size, uint64_t seed) {
   Tensor t(n, 1, size, size);
   for (int64_t i = 0; i < t.size(); ++i) t[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
   return t;
+}
+
+// "cin->cout kK sS size what" and the layer's GFLOP/s over `batch` samples.
+void LabelLayer(benchmark::State& state, const conv::ConvGeom& g, const char* what, int batch) {
+  char label[64];
+  std::snprintf(label, sizeof(label), "%d->%d k%d s%d %d %s", g.cin, g.cout, g.k, g.stride, g.h,
+                what);
+  state.SetLabel(label);
+  state.counters["GFLOPs"] = benchmark::Counter(2.0 * g.Macs() * batch * 1e-9,
+                                                benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The reference network's convolutions (one branch + trunk + head): cin, cout, k, stride,
@@ -87,15 +104,8 @@ void BM_ConvLayer(benchmark::State& state) {
   };
   run();
   for (auto _ : state) run();
-  char label[64];
-  std::snprintf(label, sizeof(label), "%d->%d k%d s%d %d %s", g.cin, g.cout, g.k, g.stride, g.h,
-                pass == 0   ? "fwd"
-                : pass == 1 ? "bwd-data"
-                : pass == 2 ? "bwd-w"
-                            : "fwd-winograd");
-  state.SetLabel(label);
-  state.counters["GFLOPs"] = benchmark::Counter(2.0 * g.Macs() * batch * 1e-9,
-                                                benchmark::Counter::kIsIterationInvariantRate);
+  const char* const kPasses[] = {"fwd", "bwd-data", "bwd-w", "fwd-winograd"};
+  LabelLayer(state, g, kPasses[pass], batch);
 }
 
 // The machine's FMA ceiling on one core: independent FMA chains (10 x 8 floats with
@@ -182,6 +192,43 @@ void RunInference(benchmark::State& state, bool winograd) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// One convolution of the shipped one-branch network at batch 1: where a batch-1
+// inference's time goes. range(0): the layer's index in ForwardConvs() order; range(1):
+// 0 the row-vector direct kernel, 1 Winograd, 2 the small-plane kernel (train/conv_small.h).
+void BM_ShippedLayer(benchmark::State& state) {
+  Network net(NetworkConfig::Shipped(1));
+  const std::vector<conv::ConvGeom> convs = ForwardConvs(net);
+  if (state.range(0) >= static_cast<int64_t>(convs.size())) {
+    state.SkipWithError("no such layer");
+    return;
+  }
+  const conv::ConvGeom g = convs[state.range(0)];
+  const int mode = static_cast<int>(state.range(1));
+  if (mode == 1 && !conv_winograd::Applies(g)) {
+    state.SkipWithError("not a 3x3 stride-1 layer");
+    return;
+  }
+  sim::common::Rng rng(5);
+  Tensor x(1, g.cin, g.h, g.w), w(g.cout, g.cin, g.k, g.k), y(1, g.cout, g.ho(), g.wo());
+  Tensor bias(1, g.cout, 1, 1), packed;
+  for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
+  for (int64_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(rng.Uniform());
+  conv::Scratch s;
+  if (mode == 0) conv::PackForward(g, w.data(), &packed, s);
+  if (mode == 1) conv_winograd::Pack(g, w.data(), &packed);
+  if (mode == 2) conv_small::Pack(g, w.data(), &packed);
+  const conv::Epilogue e{bias.data(), nullptr, true};
+  auto run = [&] {
+    if (mode == 0) conv::ForwardPacked(g, 1, x.data(), packed.data(), e, y.data(), s);
+    if (mode == 1) conv_winograd::Forward(g, 1, x.data(), packed.data(), e, y.data(), s);
+    if (mode == 2) conv_small::Forward(g, 1, x.data(), packed.data(), e, y.data(), s);
+  };
+  run();
+  for (auto _ : state) run();
+  const char* const kModes[] = {"rows", "winograd", "small"};
+  LabelLayer(state, g, kModes[mode], 1);
+}
+
 void BM_Inference(benchmark::State& state) { RunInference(state, true); }
 void BM_InferenceDirect(benchmark::State& state) { RunInference(state, false); }
 
@@ -201,6 +248,11 @@ void BothNetworks(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_TrainStep)->Apply(BothNetworks)->MinTime(3.0);
 BENCHMARK(BM_TrainStepDirect)->Apply(BothNetworks)->MinTime(3.0);
 BENCHMARK(BM_Inference)->Apply(BothNetworks)->MinTime(2.0);
+BENCHMARK(BM_ShippedLayer)
+    ->ArgNames({"layer", "winograd"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(0.3);
 BENCHMARK(BM_InferenceDirect)->Apply(BothNetworks)->MinTime(2.0);
 
 }  // namespace
