@@ -1,5 +1,7 @@
 #include "train/inference.h"
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstring>
 
@@ -43,13 +45,13 @@ InferenceEngine::FoldedConv InferenceEngine::Fold(const Parameter& w, const Batc
 }
 
 void InferenceEngine::RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e,
-                              float* y) {
+                              float* y, conv::Scratch& s) {
   if (c.kernel == FoldedConv::Kernel::kWinograd) {
-    conv_winograd::Forward(c.geom, n, x, c.packed.data(), e, y, scratch_);
+    conv_winograd::Forward(c.geom, n, x, c.packed.data(), e, y, s);
   } else if (c.kernel == FoldedConv::Kernel::kSmall) {
-    conv_small::Forward(c.geom, n, x, c.packed.data(), e, y, scratch_);
+    conv_small::Forward(c.geom, n, x, c.packed.data(), e, y, s);
   } else {
-    conv::ForwardPacked(c.geom, n, x, c.packed.data(), e, y, scratch_);
+    conv::ForwardPacked(c.geom, n, x, c.packed.data(), e, y, s);
   }
 }
 
@@ -71,6 +73,7 @@ InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int si
 InferenceEngine::InferenceEngine(Network& net, int max_batch, bool winograd)
     : config_(net.config()), max_batch_(max_batch), winograd_(winograd) {
   int size = 0;
+  branch_scratch_.resize(net.branch_blocks().size());
   for (auto& br : net.branch_blocks()) {
     branches_.emplace_back();
     size = config_.input_size;
@@ -83,17 +86,34 @@ InferenceEngine::InferenceEngine(Network& net, int max_batch, bool winograd)
   output_.Resize({max_batch, config_.outputs, head_.geom.ho(), head_.geom.wo()});
 }
 
-void InferenceEngine::RunBlock(Block& b, int n, const float* x, float* out) {
+void InferenceEngine::RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s) {
   conv::Epilogue e1{b.conv1.bias.data(), nullptr, true};
-  RunConv(b.conv1, n, x, e1, b.h.data());
+  RunConv(b.conv1, n, x, e1, b.h.data(), s);
   const float* resid = x;
   if (b.projection) {
     conv::Epilogue es{b.shortcut.bias.data(), nullptr, false};
-    RunConv(b.shortcut, n, x, es, b.s.data());
+    RunConv(b.shortcut, n, x, es, b.s.data(), s);
     resid = b.s.data();
   }
   conv::Epilogue e2{b.conv2.bias.data(), resid, true};
-  RunConv(b.conv2, n, b.h.data(), e2, out);
+  RunConv(b.conv2, n, b.h.data(), e2, out, s);
+}
+
+void InferenceEngine::RunBranch(int br, int n, const float* x, conv::Scratch& s) {
+  const int nb = config_.branches;
+  const int64_t per = concat_.shape().c / nb * concat_.shape().plane();  // one branch, one sample
+  auto& blocks = branches_[br];
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    // A single-branch or batch-1 model writes its last block straight into the trunk input.
+    const bool direct = i + 1 == blocks.size() && (nb == 1 || n == 1);
+    float* out = direct ? concat_.data() + br * per : blocks[i].out.data();
+    RunBlock(blocks[i], n, x, out, s);
+    x = out;
+  }
+  if (nb > 1 && n > 1) {
+    for (int k = 0; k < n; ++k)
+      std::memcpy(concat_.data() + (int64_t{k} * nb + br) * per, x + k * per, 4 * per);
+  }
 }
 
 const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
@@ -111,29 +131,23 @@ const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
     }
   }
   const int nb = config_.branches;
-  const int64_t per = concat_.shape().c / nb * concat_.shape().plane();  // one branch, one sample
-  for (int br = 0; br < nb; ++br) {
-    const float* x = inputs[br]->data();
-    auto& blocks = branches_[br];
-    for (size_t i = 0; i < blocks.size(); ++i) {
-      // A single-branch or batch-1 model writes its last block straight into the trunk input.
-      const bool direct = i + 1 == blocks.size() && (nb == 1 || n == 1);
-      float* out = direct ? concat_.data() + br * per : blocks[i].out.data();
-      RunBlock(blocks[i], n, x, out);
-      x = out;
+  if (nb == 2 && n == 1 && omp_get_max_threads() >= 2) {
+#pragma omp parallel num_threads(2)
+    {
+      omp_set_num_threads(1);  // this thread's convolutions: one thread each
+      const int br = omp_get_thread_num();
+      RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
     }
-    if (nb > 1 && n > 1) {
-      for (int s = 0; s < n; ++s)
-        std::memcpy(concat_.data() + (int64_t{s} * nb + br) * per, x + s * per, 4 * per);
-    }
+  } else {
+    for (int br = 0; br < nb; ++br) RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
   }
   const float* x = concat_.data();
   for (auto& b : trunk_) {
-    RunBlock(b, n, x, b.out.data());
+    RunBlock(b, n, x, b.out.data(), scratch_);
     x = b.out.data();
   }
   conv::Epilogue eh{head_.bias.data(), nullptr, false};
-  RunConv(head_, n, x, eh, output_.data());
+  RunConv(head_, n, x, eh, output_.data(), scratch_);
   output_.Resize({n, config_.outputs, head_.geom.ho(), head_.geom.wo()});
   return output_;
 }

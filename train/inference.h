@@ -9,6 +9,9 @@
 // (train/conv_winograd.h) unless disabled; the others as direct tap convolutions, those
 // with narrow output planes (the 10 x 10 and 5 x 5 layers of the 160 px network)
 // vectorised over output channels (train/conv_small.h).
+// A batch-1 two-branch model with 2+ OpenMP threads runs each branch on its own thread
+// (one thread per convolution inside), then the trunk on all: the small late layers of a
+// branch give two threads little to share. Same bytes either way.
 // Output [N,6,G,G], raw (no sigmoid / softmax). Re-create the engine after the
 // network's weights change.
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
@@ -46,9 +49,11 @@ class InferenceEngine {
   FoldedConv Fold(const Parameter& w, const BatchNorm* bn, const Parameter* bias, int stride,
                   int pad, int h, int win);
   Block MakeBlock(const ResidualBlock& b, int size, int& out_size);
-  void RunBlock(Block& b, int n, const float* x, float* out);
+  void RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s);
+  void RunBranch(int br, int n, const float* x, conv::Scratch& s);
 
-  void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y);
+  void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y,
+               conv::Scratch& s);
 
   NetworkConfig config_;
   int max_batch_;
@@ -58,6 +63,8 @@ class InferenceEngine {
   FoldedConv head_;
   Tensor concat_, output_;
   conv::Scratch scratch_;
+  // One per branch: a batch-1 Combined model runs its two branches side by side.
+  std::vector<conv::Scratch> branch_scratch_;
 };
 
 }  // namespace navfeat::train

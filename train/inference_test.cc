@@ -78,5 +78,32 @@ TEST(InferenceEngine, WinogradMatchesDirectAndIsThreadInvariant) {
   EXPECT_TRUE(Compare("winograd vs direct", one, want, 1e-4 * scale, 1e-3).within);
 }
 
+// A batch-1 Combined model runs its branches side by side on 2 threads: the same bytes as
+// on one thread and as sample 0 of a batch of 2 (branches one after the other), and the
+// caller's thread count is left as it was.
+TEST(InferenceEngine, BranchesSideBySideSameBytes) {
+  Network net(NetworkConfig::Shipped(2));
+  net.Init(9);
+  sim::common::Rng rng(10);
+  const int s = net.config().input_size;
+  Tensor a(1, 1, s, s), b(1, 1, s, s), a2(2, 1, s, s), b2(2, 1, s, s);
+  for (int64_t i = 0; i < a.size(); ++i) {
+    a[i] = a2[i] = a2[a.size() + i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
+    b[i] = b2[i] = b2[a.size() + i] = static_cast<float>(rng.Uniform());
+  }
+  InferenceEngine one_at_a_time(net, 2), side_by_side(net, 1);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Tensor one = side_by_side.Run({&a, &b});
+  omp_set_num_threads(2);
+  const Tensor two = side_by_side.Run({&a, &b});
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  const Tensor batch = one_at_a_time.Run({&a2, &b2});
+  omp_set_num_threads(threads);
+  ASSERT_EQ(one.shape(), two.shape());
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), sizeof(float) * one.size()), 0);
+  EXPECT_EQ(std::memcmp(one.data(), batch.data(), sizeof(float) * one.size()), 0);
+}
+
 }  // namespace
 }  // namespace navfeat::train
