@@ -6,7 +6,12 @@
 //   h = relu(conv1'(x) + b1'),  out = relu(conv2'(h) + b2' + shortcut'(x) or x).
 // Weights are packed for the kernel once. The stride-1 3x3 convolutions (the second of
 // every block, ~2/3 of the multiply-adds) run as Winograd F(2x2, 3x3)
-// (train/conv_winograd.h) unless disabled; the others as direct tap convolutions.
+// (train/conv_winograd.h) unless disabled; the others as direct tap convolutions, those
+// with narrow output planes (the 10 x 10 and 5 x 5 layers of the 160 px network)
+// vectorised over output channels (train/conv_small.h).
+// A batch-1 two-branch model with 2+ OpenMP threads runs each branch on its own thread
+// (one thread per convolution inside), then the trunk on all: the small late layers of a
+// branch give two threads little to share. Same bytes either way.
 // Output [N,6,G,G], raw (no sigmoid / softmax). Re-create the engine after the
 // network's weights change.
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
@@ -34,7 +39,7 @@ class InferenceEngine {
   struct FoldedConv {
     conv::ConvGeom geom;
     Tensor packed, bias;
-    bool winograd = false;  // packed by conv_winograd::Pack
+    enum class Kernel { kRows, kWinograd, kSmall } kernel = Kernel::kRows;  // its packing
   };
   struct Block {
     FoldedConv conv1, conv2, shortcut;
@@ -44,9 +49,11 @@ class InferenceEngine {
   FoldedConv Fold(const Parameter& w, const BatchNorm* bn, const Parameter* bias, int stride,
                   int pad, int h, int win);
   Block MakeBlock(const ResidualBlock& b, int size, int& out_size);
-  void RunBlock(Block& b, int n, const float* x, float* out);
+  void RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s);
+  void RunBranch(int br, int n, const float* x, conv::Scratch& s);
 
-  void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y);
+  void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y,
+               conv::Scratch& s);
 
   NetworkConfig config_;
   int max_batch_;
@@ -56,6 +63,8 @@ class InferenceEngine {
   FoldedConv head_;
   Tensor concat_, output_;
   conv::Scratch scratch_;
+  // One per branch: a batch-1 Combined model runs its two branches side by side.
+  std::vector<conv::Scratch> branch_scratch_;
 };
 
 }  // namespace navfeat::train
