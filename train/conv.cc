@@ -33,21 +33,40 @@ void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& /*s
         }
 }
 
+ForwardKernel ChooseForwardKernel(const ConvGeom& g, bool allow_winograd) {
+  // Winograd: 3x3 stride 1 on planes >= 10 x 10, 2.25x fewer FMAs. Small: narrow output
+  // rows, output channels in the vector lanes.
+  if (allow_winograd && conv_winograd::Worthwhile(g)) return ForwardKernel::kWinograd;
+  if (conv_small::Worthwhile(g)) return ForwardKernel::kSmall;
+  return ForwardKernel::kRows;
+}
+
+void PackFor(ForwardKernel k, const ConvGeom& g, const float* w, Tensor* packed, Scratch& s) {
+  if (k == ForwardKernel::kWinograd) {
+    conv_winograd::Pack(g, w, packed);
+  } else if (k == ForwardKernel::kSmall) {
+    conv_small::Pack(g, w, packed);
+  } else {
+    PackForward(g, w, packed, s);
+  }
+}
+
+void ForwardWith(ForwardKernel k, const ConvGeom& g, int batch, const float* x, const float* packed,
+                 const Epilogue& e, float* y, Scratch& s) {
+  if (k == ForwardKernel::kWinograd) {
+    conv_winograd::Forward(g, batch, x, packed, e, y, s);
+  } else if (k == ForwardKernel::kSmall) {
+    conv_small::Forward(g, batch, x, packed, e, y, s);
+  } else {
+    ForwardPacked(g, batch, x, packed, e, y, s);
+  }
+}
+
 void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const Epilogue& e,
              float* y, Scratch& s) {
-  if (g_winograd.load(std::memory_order_relaxed) &&
-      conv_winograd::Worthwhile(g)) {  // 3x3 stride 1 on planes >= 10 x 10: 2.25x fewer FMAs
-    conv_winograd::Pack(g, w, &s.packed);
-    conv_winograd::Forward(g, batch, x, s.packed.data(), e, y, s);
-    return;
-  }
-  if (conv_small::Worthwhile(g)) {  // narrow planes: output channels in the vector lanes
-    conv_small::Pack(g, w, &s.packed);
-    conv_small::Forward(g, batch, x, s.packed.data(), e, y, s);
-    return;
-  }
-  PackForward(g, w, &s.packed, s);
-  ForwardPacked(g, batch, x, s.packed.data(), e, y, s);
+  const ForwardKernel k = ChooseForwardKernel(g, g_winograd.load(std::memory_order_relaxed));
+  PackFor(k, g, w, &s.packed, s);
+  ForwardWith(k, g, batch, x, s.packed.data(), e, y, s);
 }
 
 void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,

@@ -64,6 +64,14 @@ struct Scratch {
 // Weights packed for the forward kernel, for callers that reuse them (inference).
 void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& s);
 
+// The forward kernel a layer runs with, and its weight packing: Winograd when allowed and
+// worthwhile, else the small-plane kernel when worthwhile, else the row kernel.
+enum class ForwardKernel { kRows, kWinograd, kSmall };
+ForwardKernel ChooseForwardKernel(const ConvGeom& g, bool allow_winograd);
+void PackFor(ForwardKernel k, const ConvGeom& g, const float* w, Tensor* packed, Scratch& s);
+void ForwardWith(ForwardKernel k, const ConvGeom& g, int batch, const float* x, const float* packed,
+                 const Epilogue& e, float* y, Scratch& s);
+
 // Stride-1 3x3 pad-1 layers on planes of at least 10 x 10 run as Winograd F(2x2, 3x3)
 // (train/conv_winograd.h), those whose output rows fill few vector lanes direct with output
 // channels in the vector lanes (train/conv_small.h), the others direct by rows.

@@ -6,8 +6,6 @@
 #include <cstring>
 
 #include "sim/common/error.h"
-#include "train/conv_small.h"
-#include "train/conv_winograd.h"
 
 namespace navfeat::train {
 
@@ -30,29 +28,14 @@ InferenceEngine::FoldedConv InferenceEngine::Fold(const Parameter& w, const Batc
       wf[co * per + i] = static_cast<float>(wf[co * per + i] * scale);
     f.bias[co] = static_cast<float>(shift);
   }
-  using K = FoldedConv::Kernel;
-  f.kernel = winograd_ && conv_winograd::Worthwhile(f.geom) ? K::kWinograd
-             : conv_small::Worthwhile(f.geom)               ? K::kSmall
-                                                            : K::kRows;
-  if (f.kernel == K::kWinograd) {
-    conv_winograd::Pack(f.geom, wf.data(), &f.packed);
-  } else if (f.kernel == K::kSmall) {
-    conv_small::Pack(f.geom, wf.data(), &f.packed);
-  } else {
-    conv::PackForward(f.geom, wf.data(), &f.packed, scratch_);
-  }
+  f.kernel = conv::ChooseForwardKernel(f.geom, winograd_);
+  conv::PackFor(f.kernel, f.geom, wf.data(), &f.packed, scratch_);
   return f;
 }
 
 void InferenceEngine::RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e,
                               float* y, conv::Scratch& s) {
-  if (c.kernel == FoldedConv::Kernel::kWinograd) {
-    conv_winograd::Forward(c.geom, n, x, c.packed.data(), e, y, s);
-  } else if (c.kernel == FoldedConv::Kernel::kSmall) {
-    conv_small::Forward(c.geom, n, x, c.packed.data(), e, y, s);
-  } else {
-    conv::ForwardPacked(c.geom, n, x, c.packed.data(), e, y, s);
-  }
+  conv::ForwardWith(c.kernel, c.geom, n, x, c.packed.data(), e, y, s);
 }
 
 InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int size, int& out_size) {

@@ -39,7 +39,7 @@ class InferenceEngine {
   struct FoldedConv {
     conv::ConvGeom geom;
     Tensor packed, bias;
-    enum class Kernel { kRows, kWinograd, kSmall } kernel = Kernel::kRows;  // its packing
+    conv::ForwardKernel kernel = conv::ForwardKernel::kRows;  // its packing
   };
   struct Block {
     FoldedConv conv1, conv2, shortcut;
