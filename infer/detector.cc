@@ -146,38 +146,42 @@ void NetworkDetector::Init() {
   grid_.crop_m = options_.crop_m;
   engine_ = std::make_unique<train::InferenceEngine>(*network_, 1);
   cells_.assign(grid_.size(), 0.0f);
+  images_.clear();
+  for (int b = 0; b < c.branches; ++b) images_.emplace_back(1, 1, c.input_size, c.input_size);
 }
 
 const train::NetworkConfig& NetworkDetector::config() const { return network_->config(); }
 
 std::string NetworkDetector::Name() const { return std::string("network:") + ModelKindName(kind_); }
 
-std::vector<std::vector<float>> NetworkDetector::BuildInputs(const DetectorInput& input) const {
-  const size_t px = static_cast<size_t>(input_.size_px) * input_.size_px;
+void NetworkDetector::FillInput(const DetectorInput& input, int branch, float* out) const {
   const dataset::Similarity identity;  // no augmentation at run time
-  std::vector<std::vector<float>> images;
-  if (kind_ != ModelKind::kMap) {
-    images.emplace_back(px);
-    dataset::RasterizeScan(input.scan, identity, input_, images.back().data());
+  // Branch order: the laser branch first (Laser, Combined), then the map (Map, Combined).
+  const bool laser = kind_ == ModelKind::kLaser || (kind_ == ModelKind::kCombined && branch == 0);
+  if (laser) {
+    dataset::RasterizeScan(input.scan, identity, input_, out);
+  } else {
+    dataset::ResampleLocalMap(input.gmap, identity, input_, out);
   }
-  if (kind_ != ModelKind::kLaser) {
-    images.emplace_back(px);
-    dataset::ResampleLocalMap(input.gmap, identity, input_, images.back().data());
+}
+
+std::vector<std::vector<float>> NetworkDetector::BuildInputs(const DetectorInput& input) const {
+  std::vector<std::vector<float>> images(network_->config().branches);
+  for (size_t b = 0; b < images.size(); ++b) {
+    images[b].resize(static_cast<size_t>(input_.size_px) * input_.size_px);
+    FillInput(input, static_cast<int>(b), images[b].data());
   }
   return images;
 }
 
 std::vector<Detection> NetworkDetector::Detect(const DetectorInput& input) {
-  const std::vector<std::vector<float>> images = BuildInputs(input);
-  const int s = input_.size_px;
-  std::vector<train::Tensor> tensors;
-  tensors.reserve(images.size());
+  const int branches = static_cast<int>(images_.size());
+  const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  // The Combined model's two images are independent: one per thread when there are two.
+#pragma omp parallel for num_threads(std::min(branches, threads)) if (branches > 1 && threads > 1)
+  for (int b = 0; b < branches; ++b) FillInput(input, b, images_[b].data());
   std::vector<const train::Tensor*> inputs;
-  for (const std::vector<float>& img : images) {
-    tensors.emplace_back(1, 1, s, s);
-    std::copy(img.begin(), img.end(), tensors.back().data());
-  }
-  for (const train::Tensor& t : tensors) inputs.push_back(&t);
+  for (const train::Tensor& t : images_) inputs.push_back(&t);
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
   const train::Tensor& out = engine_->Run(inputs);
   ActivateOutput(out.data(), grid_.cells, cells_.data());

@@ -130,6 +130,8 @@ class NetworkDetector : public FeatureDetector {
 
  private:
   void Init();
+  // Image `branch` of the frame into out (S * S floats): the laser raster or the GMap crop.
+  void FillInput(const DetectorInput& input, int branch, float* out) const;
 
   NetworkDetectorOptions options_;
   ModelKind kind_ = ModelKind::kCombined;
@@ -138,6 +140,7 @@ class NetworkDetector : public FeatureDetector {
   dataset::InputOptions input_;
   dataset::GridOptions grid_;
   std::vector<float> cells_;
+  std::vector<train::Tensor> images_;  // one [1,1,S,S] per branch, reused by Detect()
 };
 
 }  // namespace navfeat::infer

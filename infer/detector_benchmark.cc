@@ -1,9 +1,10 @@
-// Latency of the runtime detector per model (reference networks, ../shared/reference/
-// ANCHORS.md; randomly initialised: the cost does not depend on the weights) at 1 and 2
-// OpenMP threads: one Detect() = input images from a frame (laser rasterised, GMap
-// resampled, as in training) + the folded network + decoding. BM_Inputs is the input part
-// alone. Run: build-<name>/infer/navfeat_infer_detector_benchmark; the paper's figure is
-// 83 ms (12 Hz) on an i7-7700, the goal > 300 Hz for Combined on 2 cores.
+// Latency of the runtime detector per model (the shipped networks' architectures, 160 px,
+// and the light Combined one; randomly initialised: the cost does not depend on the
+// weights) at 1 and 2 OpenMP threads: one Detect() = input images from a frame (laser
+// rasterised, GMap resampled, as in training; the Combined model's two on two threads)
+// + the folded network + decoding. BM_Inputs is the input part alone, on one thread.
+// Run: build/infer/detector_benchmark; the paper's figure is 83 ms (12 Hz) on an
+// i7-7700, the goal > 300 Hz for Combined on 2 cores.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -36,8 +37,11 @@ DetectorInput Frame() {
   return in;
 }
 
-NetworkDetector Make(ModelKind kind, int threads) {
-  auto net = std::make_unique<train::Network>(train::NetworkConfig::Reference(BranchesOf(kind)));
+// light: the widths of weights/combined-light.nvw (train::NetworkConfig::ShippedLight).
+NetworkDetector Make(ModelKind kind, int threads, bool light = false) {
+  const int branches = BranchesOf(kind);
+  auto net = std::make_unique<train::Network>(light ? train::NetworkConfig::ShippedLight(branches)
+                                                    : train::NetworkConfig::Shipped(branches));
   net->Init(1);
   NetworkDetectorOptions o;
   o.kind = kind;
@@ -48,15 +52,18 @@ NetworkDetector Make(ModelKind kind, int threads) {
 void BM_Detect(benchmark::State& state) {
   const ModelKind kind = static_cast<ModelKind>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  NetworkDetector det = Make(kind, threads);
+  const bool light = state.range(2) != 0;
+  NetworkDetector det = Make(kind, threads, light);
   const DetectorInput in = Frame();
   for (auto _ : state) benchmark::DoNotOptimize(det.Detect(in));
-  state.SetLabel(std::string(ModelKindName(kind)) + " " + std::to_string(threads) + " thr");
+  state.SetLabel(std::string(ModelKindName(kind)) + (light ? "-light " : " ") +
+                 std::to_string(threads) + " thr");
   state.counters["Hz"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Detect)
-    ->ArgsProduct({{0, 1, 2}, {1, 2}})
-    ->ArgNames({"model", "threads"})
+    ->ArgsProduct({{0, 1, 2}, {1, 2}, {0}})
+    ->ArgsProduct({{2}, {1, 2}, {1}})
+    ->ArgNames({"model", "threads", "light"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

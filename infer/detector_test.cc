@@ -194,6 +194,22 @@ TEST(NetworkDetector, DetectDecodesTheEngineOutput) {
   EXPECT_EQ(det.last_output(), cells);
 }
 
+// With two threads the Combined model builds its two images side by side and runs its
+// branches side by side: the output is the same bytes as on one thread.
+TEST(NetworkDetector, TwoThreadsSameBytesAsOne) {
+  const DetectorInput in = TinyInput();
+  std::vector<float> outputs[2];
+  for (int threads : {1, 2}) {
+    NetworkDetectorOptions o;
+    o.kind = ModelKind::kCombined;
+    o.threads = threads;
+    NetworkDetector det(TinyNet(2, 7), o);
+    det.Detect(in);
+    outputs[threads - 1] = det.last_output();
+  }
+  EXPECT_EQ(outputs[0], outputs[1]);
+}
+
 TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   const std::string dir = testing::TempDir() + "/detector_test";
   std::filesystem::create_directories(dir);

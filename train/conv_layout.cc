@@ -40,44 +40,46 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
   if (l.direct) return x;
   s.q.Resize({batch, g.cin, 1, static_cast<int>(l.cstride)});
   float* q = s.q.data();
-  const int h = g.h, w = g.w, p = g.pad, st = l.s;
+  const int h = g.h, w = g.w, p = g.pad, st = l.s, np = l.np, qh = l.qh, qw = l.qw;
+  // One item per (sample, channel, row phase, phase row): a batch-1 input of one channel
+  // (the first layer) still splits across threads.
+  const int64_t items = int64_t{batch} * g.cin * np * qh;
 #pragma omp parallel for schedule(static)
-  for (int64_t idx = 0; idx < int64_t{batch} * g.cin; ++idx) {
+  for (int64_t item = 0; item < items; ++item) {
+    const int u = static_cast<int>(item % qh);
+    const int py = static_cast<int>(item / qh % np);
+    const int64_t idx = item / qh / np;
     const float* src = x + idx * h * w;
-    for (int py = 0; py < l.np; ++py) {
-      for (int px = 0; px < l.np; ++px) {
-        float* dst = q + idx * l.cstride + (py * l.np + px) * l.plane;
-        std::fill(dst + int64_t{l.qh} * l.qw, dst + l.plane, 0.0f);  // the stride padding
-        for (int u = 0; u < l.qh; ++u) {
-          float* row = dst + int64_t{u} * l.qw;
-          const int y = u * st + py - p;
-          if (y < 0 || y >= h) {
-            std::memset(row, 0, sizeof(float) * l.qw);
-            continue;
-          }
-          const float* srow = src + int64_t{y} * w;
-          if (st == 1) {
-            const int lo = std::min(p, l.qw), hi = std::min(l.qw, p + w);
-            std::fill(row, row + lo, 0.0f);
-            std::copy(srow + (lo - p), srow + (lo - p) + std::max(0, hi - lo), row + lo);
-            std::fill(row + std::max(lo, hi), row + l.qw, 0.0f);
-          } else {
-            // Columns v with 0 <= v*st + px - p < w read the input; a branch-free inner
-            // loop (vectorised for stride 2), zero margins.
-            const int off = px - p;
-            const int lo = std::min(l.qw, std::max(0, (-off + st - 1) / st));
-            const int last = w - 1 - off;  // v*st <= last
-            const int hi = last < 0 ? lo : std::max(lo, std::min(l.qw, last / st + 1));
-            std::fill(row, row + lo, 0.0f);
-            if (st == 2) {
-              for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];
-            } else {
-              for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
-            }
-            std::fill(row + hi, row + l.qw, 0.0f);
-          }
-        }
+    const int y = u * st + py - p;
+    for (int px = 0; px < np; ++px) {
+      float* dst = q + idx * l.cstride + (py * np + px) * l.plane;
+      if (u == 0) std::fill(dst + int64_t{qh} * qw, dst + l.plane, 0.0f);  // stride padding
+      float* row = dst + int64_t{u} * qw;
+      if (y < 0 || y >= h) {
+        std::memset(row, 0, sizeof(float) * qw);
+        continue;
       }
+      const float* srow = src + int64_t{y} * w;
+      if (st == 1) {
+        const int lo = std::min(p, qw), hi = std::min(qw, p + w);
+        std::fill(row, row + lo, 0.0f);
+        std::copy(srow + (lo - p), srow + (lo - p) + std::max(0, hi - lo), row + lo);
+        std::fill(row + std::max(lo, hi), row + qw, 0.0f);
+        continue;
+      }
+      // Columns v with 0 <= v*st + px - p < w read the input; a branch-free inner loop
+      // (vectorised for stride 2), zero margins.
+      const int off = px - p;
+      const int lo = std::min(qw, std::max(0, (-off + st - 1) / st));
+      const int last = w - 1 - off;  // v*st <= last
+      const int hi = last < 0 ? lo : std::max(lo, std::min(qw, last / st + 1));
+      std::fill(row, row + lo, 0.0f);
+      if (st == 2) {
+        for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];
+      } else {
+        for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
+      }
+      std::fill(row + hi, row + qw, 0.0f);
     }
   }
   return q;

@@ -19,6 +19,13 @@ NetworkConfig NetworkConfig::Shipped(int branches) {
   return c;
 }
 
+NetworkConfig NetworkConfig::ShippedLight(int branches) {
+  NetworkConfig c = Shipped(branches);
+  c.branch_widths = {8, 24, 48};
+  c.trunk_widths = {96, 96};
+  return c;
+}
+
 NetworkConfig NetworkConfig::Tiny(int branches) {
   NetworkConfig c;
   c.branches = branches;

@@ -137,7 +137,9 @@ void BM_FmaPeak(benchmark::State& state) {
 // Args (branches, shipped): the paper's reference network or the shipped 160 px variant.
 NetworkConfig BenchConfig(const benchmark::State& state) {
   const int branches = static_cast<int>(state.range(0));
-  return state.range(1) ? NetworkConfig::Shipped(branches) : NetworkConfig::Reference(branches);
+  if (state.range(1) == 0) return NetworkConfig::Reference(branches);
+  return state.range(1) == 1 ? NetworkConfig::Shipped(branches)
+                             : NetworkConfig::ShippedLight(branches);
 }
 
 // A training step; RunTrainStep(state, false): every forward convolution direct
@@ -241,7 +243,7 @@ BENCHMARK(BM_ConvLayer)
     ->Unit(benchmark::kMillisecond);
 // Both networks (the paper's reference and the shipped variant), one and two branches.
 void BothNetworks(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"branches", "shipped"})->ArgsProduct({{1, 2}, {0, 1}});
+  b->ArgNames({"branches", "shipped"})->ArgsProduct({{1, 2}, {0, 1, 2}});
   b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
