@@ -22,7 +22,7 @@ struct RunArgs {
   std::string map_path, labels_path, weights_path, model, trajectory = "auto", log_path;
   std::string out_dir = "out/run";
   uint64_t seed = 1;
-  float threshold = NetworkDetectorOptions().threshold;
+  std::optional<float> threshold;
   double detect_interval_s = PipelineOptions().detect_interval_s;
   double max_time_s = 0.0;
   int threads = 1;
@@ -166,8 +166,10 @@ void RegisterCommands(CLI::App& app) {
                   "auto | every-edge | coverage | waypoint file (docs/sim.md)")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "simulation seed (doors, noise)")->capture_default_str();
-  cmd->add_option("--threshold", a->threshold, "detection threshold on P(class)")
-      ->capture_default_str();
+  cmd->add_option("--threshold", a->threshold,
+                  "one detection threshold on P(class) for every class (default: the weights "
+                  "file's per-class thresholds, else 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--detect-interval", a->detect_interval_s,
                   "detect at every SLAM map update and at least this often, s (0: updates only)")
       ->capture_default_str();

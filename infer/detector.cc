@@ -116,6 +116,7 @@ NetworkDetector::NetworkDetector(const std::string& weights_path,
   }
   network_ = std::make_unique<train::Network>(config);
   train::LoadWeights(weights_path, *network_);
+  file_thresholds_ = train::ReadWeightsThresholds(weights_path);
   Init();
 }
 
@@ -146,6 +147,8 @@ void NetworkDetector::Init() {
   grid_.crop_m = options_.crop_m;
   engine_ = std::make_unique<train::InferenceEngine>(*network_, 1);
   cells_.assign(grid_.size(), 0.0f);
+  thresholds_.fill(options_.threshold.value_or(kDefaultThreshold));
+  if (!options_.threshold && file_thresholds_) thresholds_ = *file_thresholds_;
   images_.clear();
   for (int b = 0; b < c.branches; ++b) images_.emplace_back(1, 1, c.input_size, c.input_size);
 }
@@ -185,8 +188,14 @@ std::vector<Detection> NetworkDetector::Detect(const DetectorInput& input) {
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
   const train::Tensor& out = engine_->Run(inputs);
   ActivateOutput(out.data(), grid_.cells, cells_.data());
-  return PlaceDetections(dataset::DecodeTargets(cells_.data(), grid_, options_.threshold),
-                         input.robot_pose);
+  // Decoded at the lowest threshold, then each class at its own (a cell yields at most
+  // one detection, of its most probable class, either way).
+  const float floor = *std::min_element(thresholds_.begin(), thresholds_.end());
+  std::vector<dataset::Detection> decoded = dataset::DecodeTargets(cells_.data(), grid_, floor);
+  std::erase_if(decoded, [&](const dataset::Detection& d) {
+    return d.probability < thresholds_[static_cast<int>(d.cls)];
+  });
+  return PlaceDetections(decoded, input.robot_pose);
 }
 
 }  // namespace navfeat::infer

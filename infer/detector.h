@@ -88,8 +88,13 @@ class FeatureDetector {
   virtual std::string Name() const = 0;
 };
 
+inline constexpr float kDefaultThreshold = 0.5f;
+
 struct NetworkDetectorOptions {
-  float threshold = 0.5f;  // on P(class) = P(class | object) * P(object)
+  // On P(class) = P(class | object) * P(object). Set: the same threshold for every class.
+  // Unset: the per-class thresholds the weights file records (chosen on validation data by
+  // `navfeat eval thresholds`), or kDefaultThreshold for a file without them.
+  std::optional<float> threshold;
   // The model kind (not kUnknown); nullopt = from the weights file (a combined network has
   // two branches; a one-branch file must record its kind, else this must be given). A kind
   // given here that differs from the one the file records is an error.
@@ -125,8 +130,8 @@ class NetworkDetector : public FeatureDetector {
   ModelKind kind() const { return kind_; }
   const train::NetworkConfig& config() const;
   const dataset::GridOptions& grid() const { return grid_; }
-  float threshold() const { return options_.threshold; }
-  void set_threshold(float threshold) { options_.threshold = threshold; }
+  // The thresholds in use, per class (closed_room, open_room, corridor).
+  const train::ClassThresholds& thresholds() const { return thresholds_; }
 
  private:
   void Init();
@@ -141,6 +146,8 @@ class NetworkDetector : public FeatureDetector {
   dataset::GridOptions grid_;
   std::vector<float> cells_;
   std::vector<train::Tensor> images_;  // one [1,1,S,S] per branch, reused by Detect()
+  std::optional<train::ClassThresholds> file_thresholds_;
+  train::ClassThresholds thresholds_{};
 };
 
 }  // namespace navfeat::infer

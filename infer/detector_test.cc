@@ -210,6 +210,38 @@ TEST(NetworkDetector, TwoThreadsSameBytesAsOne) {
   EXPECT_EQ(outputs[0], outputs[1]);
 }
 
+// The weights file's per-class thresholds apply by default; --threshold replaces them.
+TEST(NetworkDetector, PerClassThresholdsFromTheWeightsFile) {
+  const std::string dir = testing::TempDir() + "/detector_test";
+  std::filesystem::create_directories(dir);
+  train::Network net(train::NetworkConfig::Tiny(2));
+  net.Init(7);
+  // Each cell's most probable class, at threshold 0 (every cell).
+  NetworkDetectorOptions all;
+  all.threshold = 0.0f;
+  train::SaveWeights(dir + "/plain.nvw", net, train::ModelKind::kCombined);
+  NetworkDetector every(dir + "/plain.nvw", all);
+  const DetectorInput in = TinyInput();
+  const std::vector<Detection> cells = every.Detect(in);
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(NetworkDetector(dir + "/plain.nvw").thresholds(),
+            (train::ClassThresholds{0.5f, 0.5f, 0.5f}));  // no thresholds recorded
+  // Keep only the class of cell 0 (threshold 0); the others at 1 (an untrained P < 1).
+  const int keep = static_cast<int>(cells[0].cls);
+  train::ClassThresholds t = {1.0f, 1.0f, 1.0f};
+  t[keep] = 0.0f;
+  train::SaveWeights(dir + "/calibrated.nvw", net, train::ModelKind::kCombined, t);
+  NetworkDetector calibrated(dir + "/calibrated.nvw");
+  EXPECT_EQ(calibrated.thresholds(), t);
+  const std::vector<Detection> kept = calibrated.Detect(in);
+  size_t want = 0;
+  for (const Detection& d : cells) want += static_cast<int>(d.cls) == keep;  // P < 1 here
+  ASSERT_EQ(kept.size(), want);
+  for (const Detection& d : kept) EXPECT_EQ(static_cast<int>(d.cls), keep);
+  // An explicit threshold replaces the file's.
+  EXPECT_EQ(NetworkDetector(dir + "/calibrated.nvw", all).Detect(in).size(), 4u);
+}
+
 TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   const std::string dir = testing::TempDir() + "/detector_test";
   std::filesystem::create_directories(dir);

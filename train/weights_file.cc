@@ -19,6 +19,7 @@ using sim::common::FileError;
 struct Parsed {
   std::string description;
   ModelKind model = ModelKind::kUnknown;
+  std::optional<ClassThresholds> thresholds;
   std::vector<std::pair<std::string, Tensor>> tensors;
 };
 
@@ -45,6 +46,23 @@ Parsed Parse(const std::string& path) {
                       "\"" + kind + "\", expected laser, map, combined or unknown");
     }
     p.model = *k;
+  }
+  if (version >= 3) {
+    const uint32_t n = r.U32("thresholds");
+    if (n != 0 && n != 3) {
+      throw FileError(path, "thresholds", std::to_string(n) + " values, expected 0 or 3");
+    }
+    if (n == 3) {
+      ClassThresholds t;
+      r.Take(t.data(), sizeof t, "thresholds");
+      for (float v : t) {
+        if (!(v >= 0.0f && v <= 1.0f)) {
+          throw FileError(path, "thresholds",
+                          std::to_string(v) + ", expected a probability in [0, 1]");
+        }
+      }
+      p.thresholds = t;
+    }
   }
   const uint32_t count = r.U32("tensor count");
   for (uint32_t i = 0; i < count; ++i) {
@@ -98,7 +116,16 @@ int BranchesOf(ModelKind kind) {
   return kind == ModelKind::kCombined ? 2 : (kind == ModelKind::kUnknown ? 0 : 1);
 }
 
-void SaveWeights(const std::string& path, Network& net, ModelKind model) {
+void SaveWeights(const std::string& path, Network& net, ModelKind model,
+                 const std::optional<ClassThresholds>& thresholds) {
+  if (thresholds) {
+    for (float v : *thresholds) {
+      if (!(v >= 0.0f && v <= 1.0f)) {
+        throw Error("SaveWeights " + path + ": threshold " + std::to_string(v) +
+                    ", expected a probability in [0, 1]");
+      }
+    }
+  }
   if (model != ModelKind::kUnknown && BranchesOf(model) != net.config().branches) {
     throw Error("SaveWeights: a " + std::string(ModelKindName(model)) + " model needs " +
                 std::to_string(BranchesOf(model)) + " branches, the network has " +
@@ -112,6 +139,8 @@ void SaveWeights(const std::string& path, Network& net, ModelKind model) {
   const std::string kind = ModelKindName(model);
   PutU32(s, static_cast<uint32_t>(kind.size()));
   s += kind;
+  PutU32(s, thresholds ? 3u : 0u);
+  if (thresholds) s.append(reinterpret_cast<const char*>(thresholds->data()), sizeof *thresholds);
   const auto state = net.StateTensors();
   PutU32(s, static_cast<uint32_t>(state.size()));
   for (const auto& [name, t] : state) {
@@ -162,6 +191,10 @@ NetworkConfig ReadWeightsConfig(const std::string& path) {
 }
 
 ModelKind ReadWeightsModel(const std::string& path) { return Parse(path).model; }
+
+std::optional<ClassThresholds> ReadWeightsThresholds(const std::string& path) {
+  return Parse(path).thresholds;
+}
 
 NetworkConfig ParseDescription(const std::string& text) {
   NetworkConfig c;

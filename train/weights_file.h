@@ -1,17 +1,21 @@
 // The network weights file (".nvw"): everything little-endian,
-//   "NVWT", u32 version (2),
+//   "NVWT", u32 version (3),
 //   u32 length + architecture description (NetworkConfig::Describe()),
 //   u32 length + model kind ("laser", "map", "combined" or "unknown"; version >= 2 only),
+//   u32 count (0 or 3) + that many float32 detection thresholds on P(class), in class
+//     order closed_room, open_room, corridor (version >= 3 only; 0: not calibrated),
 //   u32 tensor count, per tensor: u32 length + name, 4 x i32 NCHW shape, float32 data,
 //   u32 CRC-32 (zlib's) of every byte before it.
 // Tensors are the network's StateTensors(): parameters and batch-norm running statistics
 // under torch's state_dict names. Written atomically (temporary file + rename).
-// Version 1 files (no model kind) still load; their kind reads as kUnknown.
+// Version 1 files (no model kind) still load; their kind reads as kUnknown. Version 1 and
+// 2 files have no thresholds.
 // Model kinds and their inputs: laser = one branch on the laser image, map = one branch on
 // the GMap image, combined = branch 0 on the laser image and branch 1 on the GMap image.
 #ifndef NAVFEAT_TRAIN_WEIGHTS_FILE_H_
 #define NAVFEAT_TRAIN_WEIGHTS_FILE_H_
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -19,7 +23,12 @@
 
 namespace navfeat::train {
 
-inline constexpr uint32_t kWeightsVersion = 2;
+inline constexpr uint32_t kWeightsVersion = 3;
+
+// Per-class detection thresholds on P(class) = P(class | object) * P(object), in the
+// class order of sim::map::FeatureClass (closed_room, open_room, corridor); chosen on
+// validation data by `navfeat eval thresholds` and kept with the weights they fit.
+using ClassThresholds = std::array<float, 3>;
 
 // The one model-kind enum of the project (infer/ and infer/eval/ use it too). The values
 // are not stored (the file stores the name); laser, map, combined are 0, 1, 2 so that
@@ -32,7 +41,9 @@ std::optional<ModelKind> ParseModelKind(const std::string& text);
 // Branches of the network of a kind (2 for combined, 1 for laser / map, 0 for unknown).
 int BranchesOf(ModelKind kind);
 
-void SaveWeights(const std::string& path, Network& net, ModelKind model = ModelKind::kUnknown);
+// Thresholds, when given, must be finite and in [0, 1].
+void SaveWeights(const std::string& path, Network& net, ModelKind model = ModelKind::kUnknown,
+                 const std::optional<ClassThresholds>& thresholds = std::nullopt);
 
 // Loads into `net`. Errors name the file and what differs: truncated (where), wrong
 // magic / version / checksum, another architecture (both descriptions), or a tensor
@@ -43,6 +54,8 @@ void LoadWeights(const std::string& path, Network& net);
 NetworkConfig ReadWeightsConfig(const std::string& path);
 // The model kind stored in a weights file (kUnknown for version 1 files).
 ModelKind ReadWeightsModel(const std::string& path);
+// The thresholds stored in a weights file (nullopt: none, as in every version 1 / 2 file).
+std::optional<ClassThresholds> ReadWeightsThresholds(const std::string& path);
 
 // Inverse of NetworkConfig::Describe(); throws an Error naming `text` when malformed.
 NetworkConfig ParseDescription(const std::string& text);

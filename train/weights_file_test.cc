@@ -104,12 +104,54 @@ TEST_F(WeightsFileTest, ModelKindIsRecorded) {
       << ErrorOf(path_, one);
 }
 
+TEST_F(WeightsFileTest, ThresholdsAreRecordedAndChecked) {
+  EXPECT_EQ(ReadWeightsThresholds(path_), std::nullopt);
+  const ClassThresholds t = {0.25f, 0.375f, 0.5f};
+  SaveWeights(path_, net_, ModelKind::kCombined, t);
+  EXPECT_EQ(ReadWeightsThresholds(path_), t);
+  Network other(NetworkConfig::Tiny(2));
+  LoadWeights(path_, other);  // the tensors are unchanged
+  EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
+  EXPECT_THROW(SaveWeights(path_, net_, ModelKind::kCombined, ClassThresholds{0.5f, 1.5f, 0.5f}),
+               sim::common::Error);
+  EXPECT_EQ(ReadWeightsThresholds(path_), t);  // the failed save left the file alone
+  // A stored value outside [0, 1] (checksum fixed) and a wrong count are named.
+  std::string b = sim::common::ReadFile(path_);
+  const size_t at = b.find("combined") + 8;  // the u32 count after the kind
+  const float bad = 2.0f;
+  std::memcpy(&b[at + 4], &bad, 4);
+  const uint32_t crc = dataset::Crc32(b.data(), b.size() - 4);
+  std::memcpy(&b[b.size() - 4], &crc, 4);
+  Write(b);
+  EXPECT_TRUE(Has(ErrorOf(path_, net_), "thresholds: 2.000000, expected a probability in [0, 1]"))
+      << ErrorOf(path_, net_);
+  b[at] = 2;
+  Write(b);
+  EXPECT_TRUE(Has(ErrorOf(path_, net_), "thresholds: 2 values, expected 0 or 3"))
+      << ErrorOf(path_, net_);
+}
+
+TEST_F(WeightsFileTest, Version2FilesStillLoad) {
+  // Version 2 = version 3 without the threshold count (0 here).
+  std::string v2 = bytes_.substr(0, bytes_.size() - 4);
+  v2[4] = 2;
+  const size_t desc_len = static_cast<unsigned char>(v2[8]);
+  v2.erase(12 + desc_len + 4 + 7, 4);  // after u32 length + "unknown"
+  const uint32_t crc = dataset::Crc32(v2.data(), v2.size());
+  v2.append(reinterpret_cast<const char*>(&crc), 4);
+  Write(v2);
+  Network other(NetworkConfig::Tiny(2));
+  LoadWeights(path_, other);
+  EXPECT_EQ(ReadWeightsThresholds(path_), std::nullopt);
+  EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
+}
+
 TEST_F(WeightsFileTest, Version1FilesStillLoad) {
-  // Version 1 = version 2 without the model kind string.
+  // Version 1 = version 3 without the model kind string and the threshold count.
   std::string v1 = bytes_.substr(0, bytes_.size() - 4);
   v1[4] = 1;
   const size_t desc_len = static_cast<unsigned char>(v1[8]);
-  v1.erase(12 + desc_len, 4 + 7);  // u32 length + "unknown"
+  v1.erase(12 + desc_len, 4 + 7 + 4);  // u32 length + "unknown", u32 count
   const uint32_t crc = dataset::Crc32(v1.data(), v1.size());
   v1.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v1);

@@ -14,6 +14,8 @@
 #include "sim/common/atomic_file.h"
 #include "sim/common/cli_util.h"
 #include "sim/common/error.h"
+#include "train/network.h"
+#include "train/weights_file.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -24,8 +26,8 @@ struct DetectorArgs {
   std::string weights;
   std::string detector = "network";
   std::string model;
-  double threshold = 0.5;
-  std::vector<std::string> set;  // classical key=value
+  std::optional<double> threshold;  // unset: the weights file's per-class thresholds, or 0.5
+  std::vector<std::string> set;     // classical key=value
 };
 
 void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
@@ -36,8 +38,10 @@ void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
   c->add_option("--model", a.model,
                 "laser | map | combined: the kind of a one-branch weights file that does not "
                 "record it");
-  c->add_option("--threshold", a.threshold, "reported operating point on P(class)")
-      ->capture_default_str();
+  c->add_option("--threshold", a.threshold,
+                 "one operating point on P(class) for every class (default: the per-class "
+                 "thresholds the weights file records, else 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
   c->add_option("--set", a.set,
                 "classical detector option KEY=VALUE (repeatable): scan.split_tolerance_m "
                 "scan.max_point_gap_m door.min_m door.max_m "
@@ -88,19 +92,21 @@ ClassicalOptions ParseClassical(const std::vector<std::string>& set) {
   return o;
 }
 
-// The detector, with its own floor at `floor` (the sweep's lowest threshold). Networks run
-// on one OpenMP thread: the experiments parallelise over runs instead (--threads).
-std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a, float floor) {
+// The detector at `threshold` for every class (a sweep's floor), or unset: a network at
+// its weights file's per-class thresholds, the classical detector at 0.5. Networks run on
+// one OpenMP thread: the experiments parallelise over runs instead (--threads).
+std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a,
+                                              std::optional<float> threshold) {
   if (a.detector == "classical") {
     if (!a.weights.empty()) throw Error("--weights is for --detector network only");
     ClassicalOptions o = ParseClassical(a.set);
-    o.threshold = floor;
+    o.threshold = threshold.value_or(kDefaultThreshold);
     return std::make_unique<ClassicalDetector>(o);
   }
   if (a.weights.empty()) throw Error("--detector network needs --weights FILE (.nvw)");
   if (!a.set.empty()) throw Error("--set is for --detector classical only");
   NetworkDetectorOptions o;
-  o.threshold = floor;
+  o.threshold = threshold;
   o.threads = 1;
   if (!a.model.empty()) o.kind = ParseKnownModelKind(a.model);
   return std::make_unique<NetworkDetector>(a.weights, o);
@@ -143,6 +149,21 @@ std::vector<NamedDetector> ParseDetectorList(const std::vector<std::string>& lis
   return out;
 }
 
+// The reported operating point per class: --threshold, else what a detector made without
+// it would use.
+train::ClassThresholds OperatingPoint(const DetectorArgs& a) {
+  train::ClassThresholds t;
+  t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
+  if (!a.threshold && a.detector == "network") {
+    if (const auto file = train::ReadWeightsThresholds(a.weights)) t = *file;
+  }
+  return t;
+}
+
+std::optional<float> AsFloat(const std::optional<double>& v) {
+  return v ? std::optional<float>(static_cast<float>(*v)) : std::nullopt;
+}
+
 std::optional<sim::map::Split> ParseSplit(const std::string& s) {
   if (s == "all") return std::nullopt;
   const std::optional<sim::map::Split> v = sim::map::SplitFromString(s);
@@ -163,28 +184,49 @@ struct FramesArgs {
   DetectorArgs det;
 };
 
-void RunFrames(const FramesArgs& a) {
-  const dataset::Dataset data(a.data);
-  const std::optional<sim::map::Split> split = ParseSplit(a.split);
+// Every frame of the split through the detector at threshold 0 (all its detections).
+FrameEvaluation EvaluateSplit(const std::string& data_dir, const std::string& split_name,
+                              const DetectorArgs& det, size_t stride, size_t max_frames,
+                              FrameEvalOptions* options, std::string* name) {
+  const dataset::Dataset data(data_dir);
+  const std::optional<sim::map::Split> split = ParseSplit(split_name);
   const std::vector<size_t> frames = dataset::FramesOfSplit(data, split);
   if (frames.empty()) {
-    throw sim::common::FileError(a.data, "split " + a.split, "no frames in this split");
+    throw sim::common::FileError(data_dir, "split " + split_name, "no frames in this split");
   }
-  std::unique_ptr<FeatureDetector> det = MakeDetector(a.det, 0.0f);
+  std::unique_ptr<FeatureDetector> d = MakeDetector(det, 0.0f);
+  if (name->empty()) *name = d->Name();
+  options->stride = stride;
+  options->max_frames = max_frames;
+  return EvaluateFrames(data, frames, *d, *options,
+                        [](size_t done, size_t total) { Progress(done, total, "frames"); });
+}
+
+std::string ThresholdsText(const train::ClassThresholds& t) {
+  std::string s;
+  for (int k = 0; k < kNumClasses; ++k) {
+    s += std::string(k ? ", " : "") + sim::map::ToString(static_cast<FeatureClass>(k)) + " " +
+         FormatMetric(t[k]);
+  }
+  return s;
+}
+
+void RunFrames(const FramesArgs& a) {
+  std::string name = a.name;
   FrameEvalOptions o;
-  o.stride = a.stride;
-  o.max_frames = a.max_frames;
   const FrameEvaluation e =
-      EvaluateFrames(data, frames, *det, o, [](size_t d, size_t t) { Progress(d, t, "frames"); });
-  const std::string name = a.name.empty() ? det->Name() : a.name;
-  const ClassCounts at = e.matches.AllAt(a.det.threshold);
-  nlohmann::json classes, curves;
+      EvaluateSplit(a.data, a.split, a.det, a.stride, a.max_frames, &o, &name);
+  const train::ClassThresholds op = OperatingPoint(a.det);
+  ClassCounts at;
+  nlohmann::json classes, curves, thresholds;
   for (int k = 0; k < kNumClasses; ++k) {
     const FeatureClass c = static_cast<FeatureClass>(k);
     const char* cname = sim::map::ToString(c);
+    at[k] = e.matches.At(c, op[k]);
     nlohmann::json j = CountsJson(at[k]);
     j["labels"] = e.matches.labels(c);
     j["collided_labels"] = e.collided[k];
+    j["threshold"] = op[k];
     const std::vector<PrPoint> curve = SweepThresholds(e.matches, c);
     nlohmann::json cj = nlohmann::json::array();
     for (const PrPoint& p : curve) {
@@ -195,7 +237,8 @@ void RunFrames(const FramesArgs& a) {
     }
     classes[cname] = j;
     curves[cname] = cj;
-    WritePrCurvePng(a.out + "/pr_" + cname + ".png", curve, a.det.threshold,
+    thresholds[cname] = op[k];
+    WritePrCurvePng(a.out + "/pr_" + cname + ".png", curve, op[k],
                     name + " " + a.split + ": " + cname);
   }
   const nlohmann::json out = {{"experiment", "frames"},
@@ -203,7 +246,7 @@ void RunFrames(const FramesArgs& a) {
                               {"data", a.data},
                               {"split", a.split},
                               {"frames", e.frames},
-                              {"threshold", a.det.threshold},
+                              {"threshold", thresholds},
                               {"match_radius_m", o.match.radius_m},
                               {"detect_s_per_frame", e.frames ? e.detect_seconds / e.frames : 0},
                               {"classes", classes},
@@ -212,9 +255,44 @@ void RunFrames(const FramesArgs& a) {
   const std::string table = MetricsTable(at);
   sim::common::WriteFileAtomically(a.out + "/frames.md",
                                    "Experiment One, " + name + ", split " + a.split + ", " +
-                                       std::to_string(e.frames) + " frames, threshold " +
-                                       FormatMetric(a.det.threshold) + "\n\n" + table);
+                                       std::to_string(e.frames) + " frames, thresholds " +
+                                       ThresholdsText(op) + "\n\n" + table);
   std::cout << table;
+}
+
+struct ThresholdsArgs {
+  std::string data, split = "all", out;
+  DetectorArgs det;
+};
+
+// Per class, the best-F1 threshold on a validation split, written with the weights.
+void RunThresholds(const ThresholdsArgs& a) {
+  if (a.det.detector != "network" || a.det.weights.empty()) {
+    throw Error("eval thresholds: --weights FILE (.nvw) is required (networks only)");
+  }
+  if (a.det.threshold) throw Error("eval thresholds: --threshold is what this chooses");
+  std::string name;
+  FrameEvalOptions o;
+  const FrameEvaluation e = EvaluateSplit(a.data, a.split, a.det, 1, 0, &o, &name);
+  train::ClassThresholds chosen;
+  ClassCounts before, after;
+  for (int k = 0; k < kNumClasses; ++k) {
+    const FeatureClass c = static_cast<FeatureClass>(k);
+    chosen[k] = static_cast<float>(BestF1Threshold(SweepThresholds(e.matches, c)));
+    before[k] = e.matches.At(c, kDefaultThreshold);
+    after[k] = e.matches.At(c, chosen[k]);
+  }
+  const train::NetworkConfig config = train::ReadWeightsConfig(a.det.weights);
+  train::Network net(config);
+  train::LoadWeights(a.det.weights, net);
+  ModelKind kind = train::ReadWeightsModel(a.det.weights);
+  if (kind == ModelKind::kUnknown && !a.det.model.empty()) kind = ParseKnownModelKind(a.det.model);
+  train::SaveWeights(a.out, net, kind, chosen);
+  std::cout << name << " on " << a.data << " (split " << a.split << ", " << e.frames
+            << " frames)\n\nat 0.5:\n\n"
+            << MetricsTable(before) << "\nat the chosen thresholds (" << ThresholdsText(chosen)
+            << "):\n\n"
+            << MetricsTable(after) << "\nwrote " << a.out << "\n";
 }
 
 struct MapArgs {
@@ -279,7 +357,7 @@ void RunMap(const MapArgs& a) {
   DetectorSets sets(a.threads);
   for (int w = 0; w < a.threads; ++w) {
     for (const NamedDetector& d : list) {
-      owned[w].push_back(MakeDetector(d.args, static_cast<float>(d.args.threshold)));
+      owned[w].push_back(MakeDetector(d.args, AsFloat(d.args.threshold)));
       sets[w].push_back(owned[w].back().get());
     }
   }
@@ -333,6 +411,21 @@ void RegisterCommands(CLI::App& app) {
   f->add_option("--max-frames", fa->max_frames, "at most N frames (0: all)")->capture_default_str();
   AddDetectorOptions(f, fa->det);
   f->callback([fa] { RunFrames(*fa); });
+
+  auto ta = std::make_shared<ThresholdsArgs>();
+  CLI::App* th = group->add_subcommand(
+      "thresholds",
+      "Choose a network's detection threshold per class on validation frames: the best F1 "
+      "(Experiment One's matching) over 0.05..0.95 in steps of 0.01, ties to the higher "
+      "threshold; writes the weights again with these thresholds, which `navfeat run` and "
+      "`navfeat eval` then use by default. Choose them on data the reported results do not "
+      "come from.");
+  th->add_option("--data", ta->data, "validation dataset folder")->required();
+  th->add_option("--split", ta->split, "train | val | test | all")->capture_default_str();
+  th->add_option("--weights", ta->det.weights, "network weights (.nvw)")->required();
+  th->add_option("--model", ta->det.model, "laser | map | combined, for a file without its kind");
+  th->add_option("--out", ta->out, "weights file to write (may be --weights itself)")->required();
+  th->callback([ta] { RunThresholds(*ta); });
 
   auto ma = std::make_shared<MapArgs>();
   CLI::App* m = group->add_subcommand(

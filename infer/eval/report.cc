@@ -22,6 +22,19 @@ std::vector<PrPoint> SweepThresholds(const ScoredMatches& matches, FeatureClass 
   return out;
 }
 
+double BestF1Threshold(const std::vector<PrPoint>& curve, double lo, double hi, double fallback) {
+  double best_t = fallback, best_f1 = 0.0;
+  for (const PrPoint& p : curve) {
+    if (p.threshold < lo - 1e-9 || p.threshold > hi + 1e-9 || p.counts.tp == 0) continue;
+    const double f1 = p.counts.f1();
+    if (f1 > best_f1 || (f1 == best_f1 && p.threshold > best_t)) {
+      best_f1 = f1;
+      best_t = p.threshold;
+    }
+  }
+  return best_t;
+}
+
 namespace {
 nlohmann::json Number(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
 }  // namespace

@@ -28,6 +28,11 @@ struct PrPoint {
 std::vector<PrPoint> SweepThresholds(const ScoredMatches& matches, FeatureClass cls,
                                      double step = 0.01);
 
+// The threshold of the curve's best F1 among its points in [lo, hi] (ties: the higher
+// threshold, i.e. fewer detections); `fallback` when none there has a true positive.
+double BestF1Threshold(const std::vector<PrPoint>& curve, double lo = 0.05, double hi = 0.95,
+                       double fallback = 0.5);
+
 // {"tp", "fp", "fn", "precision", "recall", "f1"} (null for undefined metrics).
 nlohmann::json CountsJson(const Counts& c);
 

@@ -24,6 +24,15 @@ ScoredMatches SomeMatches() {
   return s;
 }
 
+// F1 of SomeMatches: 0.6 up to 0.2, 2/3 over (0.2, 0.3], 0.5 to 0.5, 4/7 to 0.7, 1/3 to
+// 0.9, no true positive above.
+TEST(SweepTest, BestF1ThresholdTakesTheHighestOfTheBest) {
+  const std::vector<PrPoint> curve = SweepThresholds(SomeMatches(), FeatureClass::kOpenRoom, 0.05);
+  EXPECT_NEAR(BestF1Threshold(curve), 0.30, 1e-12);  // 0.25 and 0.30 tie at 2/3
+  EXPECT_NEAR(BestF1Threshold(curve, 0.35, 0.6), 0.60, 1e-12);  // 0.55 and 0.60 at 4/7
+  EXPECT_EQ(BestF1Threshold(curve, 0.92, 0.95, 0.5), 0.5);  // no true positive there
+}
+
 TEST(SweepTest, RecallNeverRisesWithTheThreshold) {
   const std::vector<PrPoint> curve = SweepThresholds(SomeMatches(), FeatureClass::kOpenRoom, 0.05);
   ASSERT_EQ(curve.size(), 21u);

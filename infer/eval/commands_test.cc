@@ -1,0 +1,111 @@
+#include "infer/eval/commands.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "dataset/manifest.h"
+#include "dataset/shard.h"
+#include "sim/common/error.h"
+#include "train/network.h"
+#include "train/weights_file.h"
+
+namespace navfeat::infer::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using sim::map::FeatureClass;
+using sim::map::kNumClasses;
+
+// `navfeat eval ARGS...` as the executable parses it.
+void Eval(std::vector<std::string> args) {
+  CLI::App app("navfeat");
+  app.require_subcommand(1);
+  RegisterCommands(app);
+  args.insert(args.begin(), "eval");
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments in reverse order
+  app.parse(args);
+}
+
+class EvalCommandsTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("navfeat_eval_commands_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "data");
+    // Four frames of an empty 8 x 8 m local map with one label of each class in view.
+    std::vector<dataset::Frame> frames(4);
+    for (size_t k = 0; k < frames.size(); ++k) {
+      dataset::Frame& f = frames[k];
+      f.map = "m";
+      f.step = static_cast<uint32_t>(k);
+      f.gmap.height_px = f.gmap.width_px = 160;
+      f.gmap.resolution_m = 0.05;
+      f.gmap.cells.assign(160 * 160, 0);
+      for (int c = 0; c < kNumClasses; ++c) {
+        dataset::FrameFeature l;
+        l.cls = static_cast<FeatureClass>(c);
+        l.position_m = {-1.6 + 1.6 * c, 0.4 * static_cast<double>(k)};
+        f.features.push_back(l);
+      }
+    }
+    dataset::WriteShard((dir_ / "data/s.nvfd").string(), frames);
+    dataset::WriteManifest((dir_ / "data").string(), {{"s.nvfd", 4}});
+    train::Network net(train::NetworkConfig::Tiny(1));
+    net.Init(5);
+    train::SaveWeights(path("map.nvw"), net, train::ModelKind::kMap);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
+  EXPECT_EQ(train::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
+  Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"), "--out",
+        path("calibrated.nvw")});
+  const auto t = train::ReadWeightsThresholds(path("calibrated.nvw"));
+  ASSERT_TRUE(t.has_value());
+  for (float v : *t) EXPECT_TRUE(v == 0.5f || (v >= 0.05f - 1e-6f && v <= 0.95f + 1e-6f)) << v;
+  // The same network and kind, the input file untouched.
+  EXPECT_EQ(train::ReadWeightsModel(path("calibrated.nvw")), train::ModelKind::kMap);
+  EXPECT_EQ(train::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
+  train::Network a(train::NetworkConfig::Tiny(1)), b(train::NetworkConfig::Tiny(1));
+  train::LoadWeights(path("map.nvw"), a);
+  train::LoadWeights(path("calibrated.nvw"), b);
+  EXPECT_EQ(a.Parameters()[0]->value[3], b.Parameters()[0]->value[3]);
+
+  // eval frames reports at the file's thresholds, or at --threshold for every class.
+  Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("calibrated.nvw"),
+        "--out", path("frames")});
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
+  EXPECT_EQ(j["threshold"]["closed_room"].get<float>(), (*t)[0]);
+  EXPECT_EQ(j["threshold"]["open_room"].get<float>(), (*t)[1]);
+  EXPECT_EQ(j["threshold"]["corridor"].get<float>(), (*t)[2]);
+  Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("calibrated.nvw"),
+        "--threshold", "0.25", "--out", path("frames")});
+  j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
+  EXPECT_EQ(j["classes"]["corridor"]["threshold"].get<float>(), 0.25f);
+}
+
+TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
+  try {
+    Eval({"thresholds", "--data", path("data"), "--weights", path("missing.nvw"), "--out",
+          path("x.nvw")});
+    FAIL() << "a missing weights file";
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.nvw"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path("x.nvw")));
+  EXPECT_THROW(Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"),
+                     "--split", "test", "--out", path("x.nvw")}),
+               sim::common::Error);  // no test frames
+  EXPECT_FALSE(fs::exists(path("x.nvw")));
+}
+
+}  // namespace
+}  // namespace navfeat::infer::eval
