@@ -15,7 +15,6 @@ namespace {
 using sim::common::Error;
 using sim::common::FileError;
 
-
 struct Parsed {
   std::string description;
   ModelKind model = ModelKind::kUnknown;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "dataset/loader.h"
 #include "infer/eval/classical.h"
@@ -11,6 +12,7 @@
 #include "infer/eval/frames.h"
 #include "infer/eval/report.h"
 #include "infer/eval/tables.h"
+#include "infer/eval/threshold_views.h"
 #include "sim/common/atomic_file.h"
 #include "sim/common/cli_util.h"
 #include "sim/common/error.h"
@@ -39,8 +41,8 @@ void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
                 "laser | map | combined: the kind of a one-branch weights file that does not "
                 "record it");
   c->add_option("--threshold", a.threshold,
-                 "one operating point on P(class) for every class (default: the per-class "
-                 "thresholds the weights file records, else 0.5)")
+                "one operating point on P(class) for every class (default: the per-class "
+                "thresholds the weights file records, else 0.5)")
       ->check(CLI::Range(0.0, 1.0));
   c->add_option("--set", a.set,
                 "classical detector option KEY=VALUE (repeatable): scan.split_tolerance_m "
@@ -260,51 +262,6 @@ void RunFrames(const FramesArgs& a) {
   std::cout << table;
 }
 
-struct ThresholdsArgs {
-  std::string data, split = "all", out;
-  DetectorArgs det;
-};
-
-// Per class, the best-F1 threshold on a validation split, written with the weights.
-void RunThresholds(const ThresholdsArgs& a) {
-  if (a.det.detector != "network" || a.det.weights.empty()) {
-    throw Error("eval thresholds: --weights FILE (.nvw) is required (networks only)");
-  }
-  if (a.det.threshold) throw Error("eval thresholds: --threshold is what this chooses");
-  std::string name;
-  FrameEvalOptions o;
-  const FrameEvaluation e = EvaluateSplit(a.data, a.split, a.det, 1, 0, &o, &name);
-  train::ClassThresholds chosen;
-  ClassCounts before, after;
-  for (int k = 0; k < kNumClasses; ++k) {
-    const FeatureClass c = static_cast<FeatureClass>(k);
-    chosen[k] = static_cast<float>(BestF1Threshold(SweepThresholds(e.matches, c)));
-    before[k] = e.matches.At(c, kDefaultThreshold);
-    after[k] = e.matches.At(c, chosen[k]);
-  }
-  const train::NetworkConfig config = train::ReadWeightsConfig(a.det.weights);
-  train::Network net(config);
-  train::LoadWeights(a.det.weights, net);
-  ModelKind kind = train::ReadWeightsModel(a.det.weights);
-  if (kind == ModelKind::kUnknown && !a.det.model.empty()) kind = ParseKnownModelKind(a.det.model);
-  train::SaveWeights(a.out, net, kind, chosen);
-  std::cout << name << " on " << a.data << " (split " << a.split << ", " << e.frames
-            << " frames)\n\nat 0.5:\n\n"
-            << MetricsTable(before) << "\nat the chosen thresholds (" << ThresholdsText(chosen)
-            << "):\n\n"
-            << MetricsTable(after) << "\nwrote " << a.out << "\n";
-}
-
-struct MapArgs {
-  std::vector<std::string> labels, detectors;
-  std::string split = "test", out, name, trajectory = "coverage";
-  int runs = 30, threads = 1;
-  uint64_t seed = 1;
-  double max_time_s = 0.0;
-  bool no_explored = false, only_final = false;
-  DetectorArgs det;
-};
-
 std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
   std::vector<std::string> out;
   for (const std::string& p : in) {
@@ -321,6 +278,140 @@ std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
   }
   return out;
 }
+
+struct ThresholdsArgs {
+  std::string data, split = "all", out, grid = "0.2,0.3,0.4,0.5,0.6,0.7,0.8";
+  std::vector<std::string> labels;
+  int runs = 2, threads = 1;
+  uint64_t seed = 1;
+  double max_time_s = 0.0;
+  DetectorArgs det;
+};
+
+std::vector<float> ParseGrid(const std::string& text) {
+  std::vector<float> grid;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !(v >= 0.0 && v <= 1.0)) throw std::invalid_argument(item);
+      grid.push_back(static_cast<float>(v));
+    } catch (const std::exception&) {
+      throw Error("--grid " + text + ": \"" + item + "\" is not a probability in [0, 1]");
+    }
+  }
+  if (grid.empty()) throw Error("--grid: no thresholds");
+  return grid;
+}
+
+// Frames mode: per class, the best-F1 threshold of the PR sweep on validation frames.
+train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
+  std::string name;
+  FrameEvalOptions o;
+  const FrameEvaluation e = EvaluateSplit(a.data, a.split, a.det, 1, 0, &o, &name);
+  train::ClassThresholds chosen;
+  ClassCounts before, after;
+  for (int k = 0; k < kNumClasses; ++k) {
+    const FeatureClass c = static_cast<FeatureClass>(k);
+    chosen[k] = static_cast<float>(BestF1Threshold(SweepThresholds(e.matches, c)));
+    before[k] = e.matches.At(c, kDefaultThreshold);
+    after[k] = e.matches.At(c, chosen[k]);
+  }
+  std::cout << name << " on " << a.data << " (split " << a.split << ", " << e.frames
+            << " frames)\n\nat 0.5:\n\n"
+            << MetricsTable(before) << "\nat the chosen thresholds (" << ThresholdsText(chosen)
+            << "):\n\n"
+            << MetricsTable(after);
+  return chosen;
+}
+
+// Tracked mode: simulated runs of the labelled maps with the tracker (unexplored pass, as
+// Experiment Two), one tracker per grid threshold over one network evaluation per frame;
+// per class, the grid threshold of the best F1 of the counts summed over the runs.
+train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
+  if (a.threads < 1) throw Error("--threads must be >= 1");
+  const std::vector<float> grid = ParseGrid(a.grid);
+  const float floor = *std::min_element(grid.begin(), grid.end());
+  std::vector<std::shared_ptr<SharedDetections>> shared;
+  std::vector<std::vector<std::unique_ptr<ThresholdView>>> views(a.threads);
+  DetectorSets sets(a.threads);
+  for (int w = 0; w < a.threads; ++w) {
+    shared.push_back(std::make_shared<SharedDetections>(MakeDetector(a.det, floor)));
+    for (float t : grid) {
+      views[w].push_back(
+          std::make_unique<ThresholdView>(shared.back(), train::ClassThresholds{t, t, t}));
+      sets[w].push_back(views[w].back().get());
+    }
+  }
+  MapExperimentOptions o;
+  o.runs = a.runs;
+  o.first_seed = a.seed;
+  o.explored = false;
+  o.score.split = ParseSplit(a.split);
+  o.pipeline.max_time_s = a.max_time_s;
+  const std::vector<MapExperimentResult> results = RunMapExperiments(
+      ExpandLabels(a.labels), sets, o, [](int done, int total, const MapRunRecord& rec) {
+        std::cerr << "\rrun " << done << " / " << total << " ("
+                  << std::filesystem::path(rec.labels_path).stem().string() << " seed " << rec.seed
+                  << ")" << std::flush;
+        if (done == total) std::cerr << "\n";
+      });
+  train::ClassThresholds chosen;
+  chosen.fill(kDefaultThreshold);
+  std::array<double, kNumClasses> best{};
+  std::string table =
+      "| threshold | closed_room F1 (TP / FP / FN) | open_room | corridor |\n"
+      "|---:|---|---|---|\n";
+  for (size_t g = 0; g < grid.size(); ++g) {
+    table += "| " + FormatMetric(grid[g]);
+    for (int k = 0; k < kNumClasses; ++k) {
+      const Counts& c = results[g].unexplored_summary[k].total;
+      const double f1 = c.tp ? c.f1() : 0.0;
+      table += " | " + FormatMetric(f1) + " (" + std::to_string(c.tp) + " / " +
+               std::to_string(c.fp) + " / " + std::to_string(c.fn) + ")";
+      if (c.tp > 0 && (f1 > best[k] || (f1 == best[k] && grid[g] > chosen[k]))) {
+        best[k] = f1;
+        chosen[k] = grid[g];
+      }
+    }
+    table += " |\n";
+  }
+  std::cout << shared[0]->Name() << ", tracked (unexplored), " << results[0].maps.size()
+            << " maps x " << a.runs << " seeds, split " << a.split
+            << ", counts summed over the runs:\n\n"
+            << table;
+  return chosen;
+}
+
+// Per class, a detection threshold chosen on validation data, written with the weights.
+void RunThresholds(const ThresholdsArgs& a) {
+  if (a.det.weights.empty()) {
+    throw Error("eval thresholds: --weights FILE (.nvw) is required (networks only)");
+  }
+  if (a.data.empty() == a.labels.empty()) {
+    throw Error("eval thresholds: give --data (validation frames) or --labels (validation maps)");
+  }
+  const train::ClassThresholds chosen = a.data.empty() ? ChooseOnRuns(a) : ChooseOnFrames(a);
+  const train::NetworkConfig config = train::ReadWeightsConfig(a.det.weights);
+  train::Network net(config);
+  train::LoadWeights(a.det.weights, net);
+  ModelKind kind = train::ReadWeightsModel(a.det.weights);
+  if (kind == ModelKind::kUnknown && !a.det.model.empty()) kind = ParseKnownModelKind(a.det.model);
+  train::SaveWeights(a.out, net, kind, chosen);
+  std::cout << "\nchosen: " << ThresholdsText(chosen) << "\nwrote " << a.out << "\n";
+}
+
+struct MapArgs {
+  std::vector<std::string> labels, detectors;
+  std::string split = "test", out, name, trajectory = "coverage";
+  int runs = 30, threads = 1;
+  uint64_t seed = 1;
+  double max_time_s = 0.0;
+  bool no_explored = false, only_final = false;
+  DetectorArgs det;
+};
 
 void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o, const MapArgs& a,
                     const std::string& name, const std::string& dir) {
@@ -415,16 +506,28 @@ void RegisterCommands(CLI::App& app) {
   auto ta = std::make_shared<ThresholdsArgs>();
   CLI::App* th = group->add_subcommand(
       "thresholds",
-      "Choose a network's detection threshold per class on validation frames: the best F1 "
-      "(Experiment One's matching) over 0.05..0.95 in steps of 0.01, ties to the higher "
-      "threshold; writes the weights again with these thresholds, which `navfeat run` and "
-      "`navfeat eval` then use by default. Choose them on data the reported results do not "
-      "come from.");
-  th->add_option("--data", ta->data, "validation dataset folder")->required();
+      "Choose a network's detection threshold per class on validation data and write the "
+      "weights again with them; `navfeat run` and `navfeat eval` then use them by default. "
+      "With --labels (validation maps): the best tracked F1 of simulated runs (Experiment "
+      "Two's unexplored pass, one tracker per --grid threshold over one network pass), the "
+      "runtime's operating point. With --data (validation frames): the best frame F1 "
+      "(Experiment One's matching, 0.05..0.95 in steps of 0.01). Ties go to the higher "
+      "threshold. Choose on data the reported results do not come from.");
+  th->add_option("--labels", ta->labels, "validation labels files or folders (tracked mode)");
+  th->add_option("--data", ta->data, "validation dataset folder (frames mode)");
   th->add_option("--split", ta->split, "train | val | test | all")->capture_default_str();
   th->add_option("--weights", ta->det.weights, "network weights (.nvw)")->required();
   th->add_option("--model", ta->det.model, "laser | map | combined, for a file without its kind");
   th->add_option("--out", ta->out, "weights file to write (may be --weights itself)")->required();
+  th->add_option("--grid", ta->grid, "tracked mode: thresholds tried, comma-separated")
+      ->capture_default_str();
+  th->add_option("--runs", ta->runs, "tracked mode: seeds")->capture_default_str();
+  th->add_option("--seed", ta->seed, "tracked mode: first seed")->capture_default_str();
+  th->add_option("--threads", ta->threads, "tracked mode: worker threads (runs in parallel)")
+      ->capture_default_str();
+  th->add_option("--max-time-s", ta->max_time_s,
+                 "tracked mode: stop each run at this time (0: whole run)")
+      ->capture_default_str();
   th->callback([ta] { RunThresholds(*ta); });
 
   auto ma = std::make_shared<MapArgs>();

@@ -92,6 +92,26 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
   EXPECT_EQ(j["classes"]["corridor"]["threshold"].get<float>(), 0.25f);
 }
 
+// Tracked mode: a short simulated run of a shipped map, one tracker per grid threshold.
+TEST_F(EvalCommandsTest, TrackedThresholdsComeFromTheGrid) {
+  train::Network net(train::NetworkConfig::Tiny(2));
+  net.Init(5);
+  train::SaveWeights(path("combined.nvw"), net, train::ModelKind::kCombined);
+  Eval({"thresholds", "--labels", std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_office_c.yaml",
+        "--weights", path("combined.nvw"), "--runs", "1", "--max-time-s", "8", "--grid", "0.0,0.3",
+        "--out", path("tracked.nvw")});
+  const auto t = train::ReadWeightsThresholds(path("tracked.nvw"));
+  ASSERT_TRUE(t.has_value());
+  for (float v : *t) EXPECT_TRUE(v == 0.0f || v == 0.3f || v == 0.5f) << v;
+  EXPECT_THROW(Eval({"thresholds", "--labels", "x.yaml", "--data", path("data"), "--weights",
+                     path("combined.nvw"), "--out", path("y.nvw")}),
+               sim::common::Error);  // one mode at a time
+  EXPECT_THROW(Eval({"thresholds", "--labels", "x.yaml", "--grid", "0.2,2", "--weights",
+                     path("combined.nvw"), "--out", path("y.nvw")}),
+               sim::common::Error);
+  EXPECT_FALSE(fs::exists(path("y.nvw")));
+}
+
 TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
   try {
     Eval({"thresholds", "--data", path("data"), "--weights", path("missing.nvw"), "--out",
@@ -101,8 +121,8 @@ TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
     EXPECT_NE(std::string(e.what()).find("missing.nvw"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(path("x.nvw")));
-  EXPECT_THROW(Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"),
-                     "--split", "test", "--out", path("x.nvw")}),
+  EXPECT_THROW(Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"), "--split",
+                     "test", "--out", path("x.nvw")}),
                sim::common::Error);  // no test frames
   EXPECT_FALSE(fs::exists(path("x.nvw")));
 }

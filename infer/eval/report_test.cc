@@ -28,9 +28,9 @@ ScoredMatches SomeMatches() {
 // 0.9, no true positive above.
 TEST(SweepTest, BestF1ThresholdTakesTheHighestOfTheBest) {
   const std::vector<PrPoint> curve = SweepThresholds(SomeMatches(), FeatureClass::kOpenRoom, 0.05);
-  EXPECT_NEAR(BestF1Threshold(curve), 0.30, 1e-12);  // 0.25 and 0.30 tie at 2/3
+  EXPECT_NEAR(BestF1Threshold(curve), 0.30, 1e-12);             // 0.25 and 0.30 tie at 2/3
   EXPECT_NEAR(BestF1Threshold(curve, 0.35, 0.6), 0.60, 1e-12);  // 0.55 and 0.60 at 4/7
-  EXPECT_EQ(BestF1Threshold(curve, 0.92, 0.95, 0.5), 0.5);  // no true positive there
+  EXPECT_EQ(BestF1Threshold(curve, 0.92, 0.95, 0.5), 0.5);      // no true positive there
 }
 
 TEST(SweepTest, RecallNeverRisesWithTheThreshold) {
