@@ -35,7 +35,7 @@ struct NetworkConfig {
   // The shipped models' variant: 160 px input (5 cm/px over 8 m) and a 1x1 head, so the
   // last 5x5 feature map has one cell per target cell (docs/training.md).
   static NetworkConfig Shipped(int branches);
-  // Shipped with lighter widths 8-24-48 / 96-96 (0.36x the FLOPs): the fast Combined model,
+  // Shipped with lighter widths 8-24-48 / 96-96 (0.48x the FLOPs): the fast Combined model,
   // weights/combined-light.nvw (docs/runtime.md, "Speed").
   static NetworkConfig ShippedLight(int branches);
   // A small variant (40x40 input, widths 4-8-8 / 8-8, 1x1 head, 2x2 grid) for tests.

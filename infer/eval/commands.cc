@@ -280,7 +280,7 @@ std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
 }
 
 struct ThresholdsArgs {
-  std::string data, split = "all", out, grid = "0.2,0.3,0.4,0.5,0.6,0.7,0.8";
+  std::string data, split = "all", out, grid = "0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,0.95";
   std::vector<std::string> labels;
   int runs = 2, threads = 1;
   uint64_t seed = 1;
