@@ -122,9 +122,15 @@ void Run(const RunArgs& a) {
       << "x real time): " << st.scans << " scans, " << st.detector_frames << " detector frames, "
       << st.detections << " detections, " << run.features.size() << " tracked features, "
       << st.sentences << " sentences\n";
-  sum << std::setprecision(2) << "  wall s: sim " << st.sim_wall_s << ", slam " << st.slam_wall_s
-      << ", local map " << st.input_wall_s << ", detector " << st.detect_wall_s << ", tracking "
-      << st.track_wall_s << "\n";
+  sum << std::setprecision(2) << "  thresholds on P(class):";
+  for (int c = 0; c < 3; ++c) {
+    sum << " " << sim::map::ToString(static_cast<FeatureClass>(c)) << " "
+        << detector.thresholds()[c] << (c < 2 ? "," : "");
+  }
+  sum << (a.threshold ? " (--threshold)\n" : " (the weights file's)\n");
+  sum << "  wall s: sim " << st.sim_wall_s << ", slam " << st.slam_wall_s << ", local map "
+      << st.input_wall_s << ", detector " << st.detect_wall_s << ", tracking " << st.track_wall_s
+      << "\n";
   if (scored) {
     sum << "  vs labels (0.5 m, misses only among labels seen):";
     for (int c = 0; c < 3; ++c) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "dataset/crc32.h"
@@ -120,10 +121,16 @@ TEST_F(WeightsFileTest, ThresholdsAreRecordedAndChecked) {
   const size_t at = b.find("combined") + 8;  // the u32 count after the kind
   const float bad = 2.0f;
   std::memcpy(&b[at + 4], &bad, 4);
-  const uint32_t crc = dataset::Crc32(b.data(), b.size() - 4);
+  uint32_t crc = dataset::Crc32(b.data(), b.size() - 4);
   std::memcpy(&b[b.size() - 4], &crc, 4);
   Write(b);
   EXPECT_TRUE(Has(ErrorOf(path_, net_), "thresholds: 2.000000, expected a probability in [0, 1]"))
+      << ErrorOf(path_, net_);
+  const float nan = std::nanf("");
+  std::memcpy(&b[at + 4], &nan, 4);
+  std::memcpy(&b[b.size() - 4], &(crc = dataset::Crc32(b.data(), b.size() - 4)), 4);
+  Write(b);
+  EXPECT_TRUE(Has(ErrorOf(path_, net_), "expected a probability in [0, 1]"))
       << ErrorOf(path_, net_);
   b[at] = 2;
   Write(b);

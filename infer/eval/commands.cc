@@ -285,6 +285,7 @@ struct ThresholdsArgs {
   int runs = 2, threads = 1;
   uint64_t seed = 1;
   double max_time_s = 0.0;
+  bool verify = true;
   DetectorArgs det;
 };
 
@@ -302,7 +303,7 @@ std::vector<float> ParseGrid(const std::string& text) {
       throw Error("--grid " + text + ": \"" + item + "\" is not a probability in [0, 1]");
     }
   }
-  if (grid.empty()) throw Error("--grid: no thresholds");
+  if (grid.empty() || text.back() == ',') throw Error("--grid " + text + ": thresholds expected");
   return grid;
 }
 
@@ -315,7 +316,14 @@ train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
   ClassCounts before, after;
   for (int k = 0; k < kNumClasses; ++k) {
     const FeatureClass c = static_cast<FeatureClass>(k);
-    chosen[k] = static_cast<float>(BestF1Threshold(SweepThresholds(e.matches, c)));
+    const std::vector<PrPoint> curve = SweepThresholds(e.matches, c);
+    chosen[k] = static_cast<float>(BestF1Threshold(curve));
+    if (std::none_of(curve.begin(), curve.end(), [](const PrPoint& p) {
+          return p.threshold >= 0.05 - 1e-9 && p.threshold <= 0.95 + 1e-9 && p.counts.tp > 0;
+        })) {
+      std::cerr << "eval thresholds: warning: " << sim::map::ToString(c)
+                << ": no threshold gives a true positive; kept 0.5 (not calibrated)\n";
+    }
     before[k] = e.matches.At(c, kDefaultThreshold);
     after[k] = e.matches.At(c, chosen[k]);
   }
@@ -329,19 +337,21 @@ train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
 
 // Tracked mode: simulated runs of the labelled maps with the tracker (unexplored pass, as
 // Experiment Two), one tracker per grid threshold over one network evaluation per frame;
-// per class, the grid threshold of the best F1 of the counts summed over the runs.
-train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
-  if (a.threads < 1) throw Error("--threads must be >= 1");
-  const std::vector<float> grid = ParseGrid(a.grid);
-  const float floor = *std::min_element(grid.begin(), grid.end());
+// per class, the grid threshold of the best F1 of the counts summed over the runs. The
+// tracker mixes classes (a cluster takes its highest mean P(class)), so the chosen
+// combination is then run once more and reported as it is (unless --no-verify).
+std::vector<MapExperimentResult> RunThresholdViews(const ThresholdsArgs& a,
+                                                   const std::vector<train::ClassThresholds>& ts) {
+  float floor = 1.0f;
+  for (const train::ClassThresholds& t : ts)
+    floor = std::min(floor, *std::min_element(t.begin(), t.end()));
   std::vector<std::shared_ptr<SharedDetections>> shared;
   std::vector<std::vector<std::unique_ptr<ThresholdView>>> views(a.threads);
   DetectorSets sets(a.threads);
   for (int w = 0; w < a.threads; ++w) {
     shared.push_back(std::make_shared<SharedDetections>(MakeDetector(a.det, floor)));
-    for (float t : grid) {
-      views[w].push_back(
-          std::make_unique<ThresholdView>(shared.back(), train::ClassThresholds{t, t, t}));
+    for (const train::ClassThresholds& t : ts) {
+      views[w].push_back(std::make_unique<ThresholdView>(shared.back(), t));
       sets[w].push_back(views[w].back().get());
     }
   }
@@ -351,13 +361,31 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   o.explored = false;
   o.score.split = ParseSplit(a.split);
   o.pipeline.max_time_s = a.max_time_s;
-  const std::vector<MapExperimentResult> results = RunMapExperiments(
-      ExpandLabels(a.labels), sets, o, [](int done, int total, const MapRunRecord& rec) {
-        std::cerr << "\rrun " << done << " / " << total << " ("
-                  << std::filesystem::path(rec.labels_path).stem().string() << " seed " << rec.seed
-                  << ")" << std::flush;
-        if (done == total) std::cerr << "\n";
-      });
+  return RunMapExperiments(ExpandLabels(a.labels), sets, o,
+                           [](int done, int total, const MapRunRecord& rec) {
+                             std::cerr << "\rrun " << done << " / " << total << " ("
+                                       << std::filesystem::path(rec.labels_path).stem().string()
+                                       << " seed " << rec.seed << ")" << std::flush;
+                             if (done == total) std::cerr << "\n";
+                           });
+}
+
+std::string TrackedRow(const std::string& label, const MapExperimentResult& r) {
+  std::string row = "| " + label;
+  for (int k = 0; k < kNumClasses; ++k) {
+    const Counts& c = r.unexplored_summary[k].total;
+    row += " | " + FormatMetric(c.tp ? c.f1() : 0.0) + " (" + std::to_string(c.tp) + " / " +
+           std::to_string(c.fp) + " / " + std::to_string(c.fn) + ")";
+  }
+  return row + " |\n";
+}
+
+train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
+  if (a.threads < 1) throw Error("--threads must be >= 1");
+  const std::vector<float> grid = ParseGrid(a.grid);
+  std::vector<train::ClassThresholds> uniform;
+  for (float t : grid) uniform.push_back({t, t, t});
+  const std::vector<MapExperimentResult> results = RunThresholdViews(a, uniform);
   train::ClassThresholds chosen;
   chosen.fill(kDefaultThreshold);
   std::array<double, kNumClasses> best{};
@@ -365,22 +393,27 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
       "| threshold | closed_room F1 (TP / FP / FN) | open_room | corridor |\n"
       "|---:|---|---|---|\n";
   for (size_t g = 0; g < grid.size(); ++g) {
-    table += "| " + FormatMetric(grid[g]);
+    table += TrackedRow(FormatMetric(grid[g]), results[g]);
     for (int k = 0; k < kNumClasses; ++k) {
       const Counts& c = results[g].unexplored_summary[k].total;
       const double f1 = c.tp ? c.f1() : 0.0;
-      table += " | " + FormatMetric(f1) + " (" + std::to_string(c.tp) + " / " +
-               std::to_string(c.fp) + " / " + std::to_string(c.fn) + ")";
       if (c.tp > 0 && (f1 > best[k] || (f1 == best[k] && grid[g] > chosen[k]))) {
         best[k] = f1;
         chosen[k] = grid[g];
       }
     }
-    table += " |\n";
   }
-  std::cout << shared[0]->Name() << ", tracked (unexplored), " << results[0].maps.size()
+  for (int k = 0; k < kNumClasses; ++k) {
+    if (best[k] == 0.0) {
+      std::cerr << "eval thresholds: warning: " << sim::map::ToString(static_cast<FeatureClass>(k))
+                << ": no grid threshold gives a true positive; kept 0.5 (not calibrated)\n";
+    }
+  }
+  if (a.verify) table += TrackedRow("chosen", RunThresholdViews(a, {chosen})[0]);
+  std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
             << " maps x " << a.runs << " seeds, split " << a.split
-            << ", counts summed over the runs:\n\n"
+            << ", counts summed over the runs"
+            << (a.verify ? "; last row: the chosen thresholds" : "") << ":\n\n"
             << table;
   return chosen;
 }
@@ -413,17 +446,28 @@ struct MapArgs {
   DetectorArgs det;
 };
 
+// `thresholds`: the network's per-class thresholds (none for the classical detector).
 void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o, const MapArgs& a,
-                    const std::string& name, const std::string& dir) {
-  sim::common::WriteFileAtomically(dir + "/map.json", ExperimentJson(r, o, name).dump(1) + "\n");
-  std::string md = "Map-level (tracked), " + name + ", split " + a.split + ", " +
-                   std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
-                   std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
-                   (r.ended_early ? "; " + std::to_string(r.ended_early) + " of " +
-                                        std::to_string(r.runs.size()) +
-                                        " runs ended early (robot stuck: scored until then)"
-                                  : std::string()) +
-                   "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
+                    const std::string& name,
+                    const std::optional<train::ClassThresholds>& thresholds,
+                    const std::string& dir) {
+  nlohmann::json j = ExperimentJson(r, o, name);
+  if (thresholds) {
+    for (int k = 0; k < kNumClasses; ++k) {
+      j["thresholds"][sim::map::ToString(static_cast<FeatureClass>(k))] = (*thresholds)[k];
+    }
+  }
+  sim::common::WriteFileAtomically(dir + "/map.json", j.dump(1) + "\n");
+  std::string md =
+      "Map-level (tracked), " + name +
+      (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") + ", split " +
+      a.split + ", " + std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
+      std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
+      (r.ended_early
+           ? "; " + std::to_string(r.ended_early) + " of " + std::to_string(r.runs.size()) +
+                 " runs ended early (robot stuck: scored until then)"
+           : std::string()) +
+      "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
   if (o.explored) md += "\nExplored:\n\n" + SummaryTable(r.explored_summary);
   sim::common::WriteFileAtomically(dir + "/map.md", md);
   std::cout << md;
@@ -473,7 +517,11 @@ void RunMap(const MapArgs& a) {
   for (size_t d = 0; d < list.size(); ++d) {
     const std::string name = list[d].name.empty() ? sets[0][d]->Name() : list[d].name;
     const std::string dir = a.detectors.empty() ? a.out : a.out + "/" + list[d].name;
-    WriteMapResult(results[d], o, a, name, dir);
+    std::optional<train::ClassThresholds> thresholds;
+    if (const auto* net = dynamic_cast<const NetworkDetector*>(sets[0][d])) {
+      thresholds = net->thresholds();
+    }
+    WriteMapResult(results[d], o, a, name, thresholds, dir);
   }
   std::cerr << "eval map: " << list.size() << " detector(s), " << results[0].runs.size()
             << " runs, " << FormatMetric(results[0].cpu_s, 0) << " s CPU, "
@@ -525,6 +573,9 @@ void RegisterCommands(CLI::App& app) {
   th->add_option("--seed", ta->seed, "tracked mode: first seed")->capture_default_str();
   th->add_option("--threads", ta->threads, "tracked mode: worker threads (runs in parallel)")
       ->capture_default_str();
+  th->add_flag(
+      "--no-verify", [ta](int64_t) { ta->verify = false; },
+      "tracked mode: skip the second pass that runs the chosen thresholds together");
   th->add_option("--max-time-s", ta->max_time_s,
                  "tracked mode: stop each run at this time (0: whole run)")
       ->capture_default_str();

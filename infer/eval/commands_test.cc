@@ -79,13 +79,17 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
   train::LoadWeights(path("calibrated.nvw"), b);
   EXPECT_EQ(a.Parameters()[0]->value[3], b.Parameters()[0]->value[3]);
 
-  // eval frames reports at the file's thresholds, or at --threshold for every class.
-  Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("calibrated.nvw"),
-        "--out", path("frames")});
+  // eval frames reports at the file's thresholds (known ones here, none of them 0.5), or
+  // at --threshold for every class.
+  const train::ClassThresholds known = {0.25f, 0.375f, 0.625f};
+  train::SaveWeights(path("known.nvw"), a, train::ModelKind::kMap, known);
+  Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("known.nvw"), "--out",
+        path("frames")});
   nlohmann::json j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
-  EXPECT_EQ(j["threshold"]["closed_room"].get<float>(), (*t)[0]);
-  EXPECT_EQ(j["threshold"]["open_room"].get<float>(), (*t)[1]);
-  EXPECT_EQ(j["threshold"]["corridor"].get<float>(), (*t)[2]);
+  EXPECT_EQ(j["threshold"]["closed_room"].get<float>(), known[0]);
+  EXPECT_EQ(j["threshold"]["open_room"].get<float>(), known[1]);
+  EXPECT_EQ(j["threshold"]["corridor"].get<float>(), known[2]);
+  EXPECT_EQ(j["classes"]["corridor"]["threshold"].get<float>(), known[2]);
   Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("calibrated.nvw"),
         "--threshold", "0.25", "--out", path("frames")});
   j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
@@ -103,12 +107,26 @@ TEST_F(EvalCommandsTest, TrackedThresholdsComeFromTheGrid) {
   const auto t = train::ReadWeightsThresholds(path("tracked.nvw"));
   ASSERT_TRUE(t.has_value());
   for (float v : *t) EXPECT_TRUE(v == 0.0f || v == 0.3f || v == 0.5f) << v;
-  EXPECT_THROW(Eval({"thresholds", "--labels", "x.yaml", "--data", path("data"), "--weights",
-                     path("combined.nvw"), "--out", path("y.nvw")}),
-               sim::common::Error);  // one mode at a time
-  EXPECT_THROW(Eval({"thresholds", "--labels", "x.yaml", "--grid", "0.2,2", "--weights",
-                     path("combined.nvw"), "--out", path("y.nvw")}),
-               sim::common::Error);
+  auto error_of = [](const std::vector<std::string>& args) {
+    try {
+      Eval(args);
+    } catch (const sim::common::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of({"thresholds", "--labels", "x.yaml", "--data", path("data"), "--weights",
+                      path("combined.nvw"), "--out", path("y.nvw")})
+                .find("give --data (validation frames) or --labels"),
+            std::string::npos);  // one mode at a time
+  EXPECT_NE(error_of({"thresholds", "--labels", "x.yaml", "--grid", "0.2,2", "--weights",
+                      path("combined.nvw"), "--out", path("y.nvw")})
+                .find("\"2\" is not a probability in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of({"thresholds", "--labels", "x.yaml", "--grid", "0.2,", "--weights",
+                      path("combined.nvw"), "--out", path("y.nvw")})
+                .find("--grid 0.2,: thresholds expected"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(path("y.nvw")));
 }
 
