@@ -1,5 +1,6 @@
 #include "infer/eval/commands.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -307,6 +308,16 @@ std::vector<float> ParseGrid(const std::string& text) {
   return grid;
 }
 
+// The best-F1 threshold of a class's curve over [lo, hi] (report.h's rule), or 0.5 with a
+// warning when no threshold there has a true positive.
+float ChooseThreshold(const std::vector<PrPoint>& curve, FeatureClass c, double lo, double hi) {
+  const double t = BestF1Threshold(curve, lo, hi, std::nan(""));
+  if (!std::isnan(t)) return static_cast<float>(t);
+  std::cerr << "eval thresholds: warning: " << sim::map::ToString(c)
+            << ": no threshold tried gives a true positive; kept 0.5 (not calibrated)\n";
+  return kDefaultThreshold;
+}
+
 // Frames mode: per class, the best-F1 threshold of the PR sweep on validation frames.
 train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
   std::string name;
@@ -316,14 +327,7 @@ train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
   ClassCounts before, after;
   for (int k = 0; k < kNumClasses; ++k) {
     const FeatureClass c = static_cast<FeatureClass>(k);
-    const std::vector<PrPoint> curve = SweepThresholds(e.matches, c);
-    chosen[k] = static_cast<float>(BestF1Threshold(curve));
-    if (std::none_of(curve.begin(), curve.end(), [](const PrPoint& p) {
-          return p.threshold >= 0.05 - 1e-9 && p.threshold <= 0.95 + 1e-9 && p.counts.tp > 0;
-        })) {
-      std::cerr << "eval thresholds: warning: " << sim::map::ToString(c)
-                << ": no threshold gives a true positive; kept 0.5 (not calibrated)\n";
-    }
+    chosen[k] = ChooseThreshold(SweepThresholds(e.matches, c), c, 0.05, 0.95);
     before[k] = e.matches.At(c, kDefaultThreshold);
     after[k] = e.matches.At(c, chosen[k]);
   }
@@ -386,28 +390,18 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   std::vector<train::ClassThresholds> uniform;
   for (float t : grid) uniform.push_back({t, t, t});
   const std::vector<MapExperimentResult> results = RunThresholdViews(a, uniform);
-  train::ClassThresholds chosen;
-  chosen.fill(kDefaultThreshold);
-  std::array<double, kNumClasses> best{};
   std::string table =
       "| threshold | closed_room F1 (TP / FP / FN) | open_room | corridor |\n"
       "|---:|---|---|---|\n";
-  for (size_t g = 0; g < grid.size(); ++g) {
-    table += TrackedRow(FormatMetric(grid[g]), results[g]);
-    for (int k = 0; k < kNumClasses; ++k) {
-      const Counts& c = results[g].unexplored_summary[k].total;
-      const double f1 = c.tp ? c.f1() : 0.0;
-      if (c.tp > 0 && (f1 > best[k] || (f1 == best[k] && grid[g] > chosen[k]))) {
-        best[k] = f1;
-        chosen[k] = grid[g];
-      }
-    }
-  }
+  for (size_t g = 0; g < grid.size(); ++g) table += TrackedRow(FormatMetric(grid[g]), results[g]);
+  // Per class, the grid as a curve of tracked counts (summed over the runs).
+  train::ClassThresholds chosen;
   for (int k = 0; k < kNumClasses; ++k) {
-    if (best[k] == 0.0) {
-      std::cerr << "eval thresholds: warning: " << sim::map::ToString(static_cast<FeatureClass>(k))
-                << ": no grid threshold gives a true positive; kept 0.5 (not calibrated)\n";
+    std::vector<PrPoint> curve;
+    for (size_t g = 0; g < grid.size(); ++g) {
+      curve.push_back({grid[g], results[g].unexplored_summary[k].total});
     }
+    chosen[k] = ChooseThreshold(curve, static_cast<FeatureClass>(k), 0.0, 1.0);
   }
   if (a.verify) table += TrackedRow("chosen", RunThresholdViews(a, {chosen})[0]);
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
