@@ -69,8 +69,11 @@ void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const
   ForwardWith(k, g, batch, x, s.packed.data(), e, y, s);
 }
 
-void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,
-                   const Epilogue& e, float* y, Scratch& s) {
+namespace {
+
+// The row kernel, and with sc the 1x1 shortcut from the same input (FusesShortcut).
+void ForwardRows(const ConvGeom& g, int batch, const float* x, const float* packed,
+                 const Epilogue& e, float* y, const Shortcut* sc, Scratch& s) {
   const Layout l = MakeLayout(g);
   const float* q = PrepareInput(g, l, batch, x, s);
   const int taps = g.k * g.k, ncob = (g.cout + 7) / 8, ho = g.ho(), wo = g.wo();
@@ -81,6 +84,7 @@ void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* pa
   const int nblocks = static_cast<int>(s.blocks.size());
   const int nranges = Ranges(batch, nblocks);
   const int64_t oplane = int64_t{ho} * wo;
+  const int centre = sc ? TapOffset(l, 1, 1) : 0;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int item = 0; item < batch * nranges; ++item) {
     const int n = item / nranges, r = item % nranges;
@@ -105,7 +109,45 @@ void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* pa
         a.resid = e.residual ? e.residual + off : nullptr;
         ck::ForwardBlock(a);
       }
+      if (!sc) continue;
+      // The centre tap of a pad-1 3x3 window is the pixel a pad-0 1x1 one reads.
+      ck::BlockArgs c = a;
+      c.tap_off = &centre;
+      c.ntaps = 1;
+      c.relu = sc->e.relu;
+      for (int cob = 0; cob < ncob; ++cob) {
+        const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + s.blocks[bi].out_off;
+        c.w = sc->packed + int64_t{cob} * g.cin * 8;
+        c.out = sc->y + off;
+        c.mr = std::min(8, g.cout - cob * 8);
+        c.bias = sc->e.bias ? sc->e.bias + cob * 8 : nullptr;
+        c.resid = sc->e.residual ? sc->e.residual + off : nullptr;
+        ck::ForwardBlock(c);
+      }
     }
+  }
+}
+
+}  // namespace
+
+void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,
+                   const Epilogue& e, float* y, Scratch& s) {
+  ForwardRows(g, batch, x, packed, e, y, nullptr, s);
+}
+
+bool FusesShortcut(ForwardKernel k, const ConvGeom& g, const ConvGeom& gs) {
+  return (k == ForwardKernel::kRows || k == ForwardKernel::kSmall) && g.k == 3 && g.pad == 1 &&
+         gs.k == 1 && gs.pad == 0 && gs.stride == g.stride && gs.cin == g.cin &&
+         gs.cout == g.cout && gs.h == g.h && gs.w == g.w;
+}
+
+void ForwardWithShortcut(ForwardKernel k, const ConvGeom& g, int batch, const float* x,
+                         const float* packed, const Epilogue& e, float* y, const Shortcut& sc,
+                         Scratch& s) {
+  if (k == ForwardKernel::kSmall) {
+    conv_small::Forward(g, batch, x, packed, e, y, s, &sc);
+  } else {
+    ForwardRows(g, batch, x, packed, e, y, &sc, s);
   }
 }
 

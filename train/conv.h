@@ -72,6 +72,21 @@ void PackFor(ForwardKernel k, const ConvGeom& g, const float* w, Tensor* packed,
 void ForwardWith(ForwardKernel k, const ConvGeom& g, int batch, const float* x, const float* packed,
                  const Epilogue& e, float* y, Scratch& s);
 
+// A downsampling block's 1x1 pad-0 shortcut, computed with its first convolution (3x3,
+// pad 1, same stride, input and channels) in the same pass over the input: the shortcut's
+// pixel is the centre tap of the 3x3 window. Weights packed for the same kernel.
+struct Shortcut {
+  const float* packed = nullptr;
+  Epilogue e;
+  float* y = nullptr;
+};
+bool FusesShortcut(ForwardKernel k, const ConvGeom& g, const ConvGeom& shortcut);
+// As ForwardWith(k, g, ...), plus sc.y = the shortcut's output: the same values as
+// ForwardWith(k, shortcut geometry, ...) would give.
+void ForwardWithShortcut(ForwardKernel k, const ConvGeom& g, int batch, const float* x,
+                         const float* packed, const Epilogue& e, float* y, const Shortcut& sc,
+                         Scratch& s);
+
 // Stride-1 3x3 pad-1 layers on planes of at least 10 x 10 run as Winograd F(2x2, 3x3)
 // (train/conv_winograd.h), those whose output rows fill few vector lanes direct with output
 // channels in the vector lanes (train/conv_small.h), the others direct by rows.

@@ -14,6 +14,21 @@ namespace ck = conv_kernels;
 constexpr int kPixels = 8;    // output pixels per block: the kernel's row count
 constexpr int kMaxTaps = 64;  // k <= 8
 int PaddedCout(int cout) { return (cout + 15) / 16 * 16; }
+// tmp[m][co] back to NCHW with the epilogue; first: the offset of the block's first
+// pixel in channel 0 of y (and of the residual).
+void Store(int cout, int cp, int mr, const float* tmp, const conv::Epilogue& e, float* y,
+           int64_t first, int64_t oplane) {
+  for (int co = 0; co < cout; ++co) {
+    const int64_t base = first + co * oplane;
+    const float b = e.bias ? e.bias[co] : 0.0f;
+    for (int m = 0; m < mr; ++m) {
+      float v = tmp[m * cp + co] + b;
+      if (e.residual) v += e.residual[base + m];
+      if (e.relu) v = std::max(v, 0.0f);
+      y[base + m] = v;
+    }
+  }
+}
 }  // namespace
 
 bool Worthwhile(const conv::ConvGeom& g) {
@@ -34,18 +49,18 @@ void Pack(const conv::ConvGeom& g, const float* w, Tensor* packed) {
 }
 
 void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* packed,
-             const conv::Epilogue& e, float* y, conv::Scratch& s) {
+             const conv::Epilogue& e, float* y, conv::Scratch& s, const conv::Shortcut* sc) {
   if (g.k > 8) throw sim::common::Error("conv_small::Forward: kernel larger than 8");
   const int taps = g.k * g.k, cp = PaddedCout(g.cout), ho = g.ho(), wo = g.wo();
   const int rows = g.cin * taps, npix = ho * wo, nblocks = (npix + kPixels - 1) / kPixels;
   const int vw = ck::VectorWidth(), nvec = cp / vw;
   const int64_t iplane = int64_t{g.h} * g.w, oplane = npix;
-  // Per thread: the im2col slab P[rows][8], then tmp[8][cp].
-  const int64_t per_thread = int64_t{rows} * kPixels + int64_t{kPixels} * cp;
+  // Per thread: the im2col slab P[rows][8], then tmp[8][cp], then the shortcut's P[cin][8].
+  const int64_t per_thread =
+      int64_t{rows} * kPixels + int64_t{kPixels} * cp + (sc ? int64_t{g.cin} * kPixels : 0);
   s.small.Resize({omp_get_max_threads(), 1, 1, static_cast<int>(per_thread)});
   float* const slabs = s.small.data();
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int item = 0; item < batch * nblocks; ++item) {
+  auto run = [&](int item) {
     const int n = item / nblocks, p0 = item % nblocks * kPixels;
     const int mr = std::min(kPixels, npix - p0);
     float* const pslab = slabs + omp_get_thread_num() * per_thread;
@@ -72,32 +87,36 @@ void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* pa
     a.src_cstride = cp;
     static constexpr int kTap0[1] = {0};
     a.tap_off = kTap0;
-    a.cin = rows;
     a.ntaps = 1;
     a.src_vstride = vw;
     a.out_cstride = cp;
     a.out_vstride = vw;
     a.mr = mr;
-    a.w = pslab;
-    for (int j0 = 0; j0 < nvec; j0 += 3) {
-      a.nv = std::min(3, nvec - j0);
-      for (int j = 0; j < a.nv; ++j) a.lanes[j] = vw;
-      a.src = packed + int64_t{j0} * vw;
-      a.out = tmp + int64_t{j0} * vw;
-      ck::ForwardBlock(a);
-    }
-    // Back to NCHW with the epilogue.
-    for (int co = 0; co < g.cout; ++co) {
-      const int64_t base = (int64_t{n} * g.cout + co) * oplane + p0;
-      const float b = e.bias ? e.bias[co] : 0.0f;
-      for (int m = 0; m < mr; ++m) {
-        float v = tmp[m * cp + co] + b;
-        if (e.residual) v += e.residual[base + m];
-        if (e.relu) v = std::max(v, 0.0f);
-        y[base + m] = v;
+    // tmp[m][co] = sum_j P[j][m] W[j][co], then back to NCHW.
+    auto product = [&](const float* p, int cin, const float* w, const conv::Epilogue& ep,
+                       float* out) {
+      a.cin = cin;
+      a.w = p;
+      for (int j0 = 0; j0 < nvec; j0 += 3) {
+        a.nv = std::min(3, nvec - j0);
+        for (int j = 0; j < a.nv; ++j) a.lanes[j] = vw;
+        a.src = w + int64_t{j0} * vw;
+        a.out = tmp + int64_t{j0} * vw;
+        ck::ForwardBlock(a);
       }
-    }
-  }
+      Store(g.cout, cp, mr, tmp, ep, out, int64_t{n} * g.cout * oplane + p0, oplane);
+    };
+    product(pslab, rows, packed, e, y);
+    if (!sc) return;
+    // The shortcut: the centre tap's rows of P are the pixels a pad-0 1x1 window reads.
+    float* const centre = tmp + int64_t{kPixels} * cp;
+    for (int ci = 0; ci < g.cin; ++ci)
+      std::copy_n(pslab + (int64_t{ci} * taps + taps / 2) * kPixels, kPixels,
+                  centre + ci * kPixels);
+    product(centre, g.cin, sc->packed, sc->e, sc->y);
+  };
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int item = 0; item < batch * nblocks; ++item) run(item);
 }
 
 }  // namespace navfeat::train::conv_small

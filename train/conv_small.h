@@ -30,9 +30,11 @@ bool Worthwhile(const conv::ConvGeom& g);
 void Pack(const conv::ConvGeom& g, const float* w, Tensor* packed);
 
 // y = conv(x, w) with the epilogue of conv::Forward (bias, residual, ReLU); packed from
-// Pack(). Scratch s holds per-thread slabs (reused across calls and layers).
+// Pack(). Scratch s holds per-thread slabs (reused across calls and layers). With sc (a
+// 3x3 pad-1 g, conv::FusesShortcut), also its 1x1 shortcut, packed by Pack() for it.
 void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* packed,
-             const conv::Epilogue& e, float* y, conv::Scratch& s);
+             const conv::Epilogue& e, float* y, conv::Scratch& s,
+             const conv::Shortcut* sc = nullptr);
 
 }  // namespace navfeat::train::conv_small
 

@@ -1,6 +1,7 @@
 #include "train/conv.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <vector>
@@ -115,6 +116,62 @@ TEST(ConvHandMade, OnesKernel) {
   Forward(g, 1, x.data(), w.data(), Epilogue{}, y.data(), s);
   const float want[9] = {4, 6, 4, 6, 9, 6, 4, 6, 4};
   for (int i = 0; i < 9; ++i) EXPECT_EQ(y[i], want[i]) << i;
+}
+
+// A block's first convolution and its 1x1 shortcut in one pass: the same bytes as the two
+// convolutions one after the other, on the row and the small-plane kernels, with and
+// without an epilogue, at 1 and 2 threads; nothing written past either output.
+TEST(ConvShortcut, OnePassSameBytesAsTwo) {
+  const int saved_threads = omp_get_max_threads();
+  struct Case {
+    int cin, cout, h, w, batch;
+    ForwardKernel kernel;
+  };
+  for (const Case& c :
+       {Case{1, 16, 16, 16, 1, ForwardKernel::kRows}, Case{16, 32, 17, 11, 2, ForwardKernel::kRows},
+        Case{32, 64, 20, 20, 1, ForwardKernel::kSmall},
+        Case{9, 20, 7, 10, 3, ForwardKernel::kSmall}}) {
+    const ConvGeom g{c.cin, c.cout, 3, 2, 1, c.h, c.w}, gs{c.cin, c.cout, 1, 2, 0, c.h, c.w};
+    ASSERT_TRUE(FusesShortcut(c.kernel, g, gs));
+    const int64_t ny = int64_t{c.batch} * c.cout * g.ho() * g.wo();
+    ASSERT_EQ(ny, int64_t{c.batch} * c.cout * gs.ho() * gs.wo());
+    auto x = Random(int64_t{c.batch} * c.cin * c.h * c.w, 1);
+    auto w = Random(int64_t{c.cout} * c.cin * 9, 2), ws = Random(int64_t{c.cout} * c.cin, 3);
+    auto bias = Random(c.cout, 4), bias_s = Random(c.cout, 5), res = Random(ny, 6);
+    Scratch s;
+    Tensor packed, packed_s;
+    PackFor(c.kernel, g, w.data(), &packed, s);
+    PackFor(c.kernel, gs, ws.data(), &packed_s, s);
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      for (bool epilogue : {false, true}) {
+        const Epilogue e = epilogue ? Epilogue{bias.data(), res.data(), true} : Epilogue{};
+        const Epilogue es = epilogue ? Epilogue{bias_s.data(), nullptr, false} : Epilogue{};
+        std::vector<float> y(ny + 64, 7.0f), ys(ny + 64, 7.0f), want(ny + 64, 7.0f),
+            want_s(ny + 64, 7.0f);
+        ForwardWith(c.kernel, g, c.batch, x.data(), packed.data(), e, want.data(), s);
+        ForwardWith(c.kernel, gs, c.batch, x.data(), packed_s.data(), es, want_s.data(), s);
+        ForwardWithShortcut(c.kernel, g, c.batch, x.data(), packed.data(), e, y.data(),
+                            Shortcut{packed_s.data(), es, ys.data()}, s);
+        for (int64_t i = 0; i < ny + 64; ++i) {
+          ASSERT_EQ(y[i], want[i]) << "conv, case cin " << c.cin << ", index " << i;
+          ASSERT_EQ(ys[i], want_s[i]) << "shortcut, case cin " << c.cin << ", index " << i;
+        }
+      }
+    }
+  }
+  omp_set_num_threads(saved_threads);
+}
+
+TEST(ConvShortcut, OnlyTheCentreTapOfTheSameStride) {
+  const ConvGeom g{8, 16, 3, 2, 1, 10, 10};
+  EXPECT_TRUE(FusesShortcut(ForwardKernel::kRows, g, {8, 16, 1, 2, 0, 10, 10}));
+  EXPECT_FALSE(FusesShortcut(ForwardKernel::kWinograd, g, {8, 16, 1, 2, 0, 10, 10}));
+  EXPECT_FALSE(FusesShortcut(ForwardKernel::kRows, g, {8, 16, 1, 1, 0, 10, 10}));  // stride
+  EXPECT_FALSE(FusesShortcut(ForwardKernel::kRows, g, {8, 16, 1, 2, 1, 10, 10}));  // padding
+  EXPECT_FALSE(FusesShortcut(ForwardKernel::kRows, g, {8, 32, 1, 2, 0, 10, 10}));  // channels
+  EXPECT_FALSE(FusesShortcut(ForwardKernel::kRows, {8, 16, 3, 2, 0, 10, 10},
+                             {8, 16, 1, 2, 0, 10, 10}));  // the 3x3's padding
 }
 
 }  // namespace

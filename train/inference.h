@@ -11,12 +11,15 @@
 // vectorised over output channels (train/conv_small.h).
 // A batch-1 two-branch model with 2+ OpenMP threads runs each branch on its own thread
 // (one thread per convolution inside), then the trunk on all: the small late layers of a
-// branch give two threads little to share. Same bytes either way.
+// branch give two threads little to share. A batch-1 one-branch model at exactly 2 threads
+// runs the branch's leading blocks as two row bands, one per thread (train/row_bands.h):
+// no synchronisation inside them, ~11 % of their rows computed twice. Same bytes either way.
 // Output [N,6,G,G], raw (no sigmoid / softmax). Re-create the engine after the
 // network's weights change.
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
 #define NAVFEAT_TRAIN_INFERENCE_H_
 
+#include <memory>
 #include <vector>
 
 #include "train/conv.h"
@@ -27,7 +30,10 @@ namespace navfeat::train {
 class InferenceEngine {
  public:
   // winograd = false: every convolution direct (the reference of the tests and benchmarks).
-  InferenceEngine(Network& net, int max_batch = 1, bool winograd = true);
+  // band_blocks: how many leading blocks of a one-branch model run as row bands; -1 those
+  // whose output has at least kMinBandRows rows, 0 none.
+  static constexpr int kMinBandRows = 32;
+  InferenceEngine(Network& net, int max_batch = 1, bool winograd = true, int band_blocks = -1);
   InferenceEngine(const InferenceEngine&) = delete;
   InferenceEngine& operator=(const InferenceEngine&) = delete;
 
@@ -44,13 +50,26 @@ class InferenceEngine {
   struct Block {
     FoldedConv conv1, conv2, shortcut;
     bool projection = false;
-    Tensor h, s, out;  // conv1 output, shortcut output, block output
+    bool fused = false;  // shortcut computed with conv1 (conv::ForwardWithShortcut)
+    Tensor h, s, out;    // conv1 output, shortcut output, block output
   };
+  // One thread's row band of the leading blocks: input rows from first_row, and the rows
+  // [copy_from, copy_from + copy_rows) of its last output that go to row copy_to.
+  struct Band {
+    int first_row = 0, copy_from = 0, copy_rows = 0, copy_to = 0;
+    std::vector<Block> blocks;
+    conv::Scratch scratch;
+  };
+  // like: run with its kernel (a band's convolution, whatever its plane's height).
   FoldedConv Fold(const Parameter& w, const BatchNorm* bn, const Parameter* bias, int stride,
-                  int pad, int h, int win);
-  Block MakeBlock(const ResidualBlock& b, int size, int& out_size);
+                  int pad, int h, int win, const FoldedConv* like = nullptr);
+  Block MakeBlock(const ResidualBlock& b, int batch, int h, int w, const Block* like = nullptr);
+  void MakeBands(const std::vector<std::unique_ptr<ResidualBlock>>& branch, int band_blocks);
   void RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s);
-  void RunBranch(int br, int n, const float* x, conv::Scratch& s);
+  // Blocks first.. of branch br, x their input.
+  void RunBranch(int br, int n, const float* x, conv::Scratch& s, size_t first = 0);
+  // The bands side by side; returns the input of the first block after them.
+  const float* RunBands(const float* x);
 
   void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y,
                conv::Scratch& s);
@@ -65,6 +84,7 @@ class InferenceEngine {
   conv::Scratch scratch_;
   // One per branch: a batch-1 Combined model runs its two branches side by side.
   std::vector<conv::Scratch> branch_scratch_;
+  std::vector<Band> bands_;  // empty or 2
 };
 
 }  // namespace navfeat::train

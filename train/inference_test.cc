@@ -105,5 +105,34 @@ TEST(InferenceEngine, BranchesSideBySideSameBytes) {
   EXPECT_EQ(std::memcmp(one.data(), batch.data(), sizeof(float) * one.size()), 0);
 }
 
+// A batch-1 one-branch model at 2 threads runs its leading blocks as two row bands: the
+// same bytes as unsplit, whichever number of blocks the bands cover (the third block's
+// 20-row output puts its cut on an odd row of a 40-row input: not possible on multiples
+// of 16, so that engine splits at another row) and on both shipped widths.
+TEST(InferenceEngine, RowBandsSameBytes) {
+  for (const NetworkConfig& c : {NetworkConfig::Shipped(1), NetworkConfig::ShippedLight(1)}) {
+    Network net(c);
+    net.Init(11);
+    sim::common::Rng rng(12);
+    const int s = c.input_size;
+    Tensor x(1, 1, s, s);
+    for (int64_t i = 0; i < x.size(); ++i) x[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    InferenceEngine unsplit(net, 1, true, 0);
+    const Tensor want = unsplit.Run({&x});
+    omp_set_num_threads(2);
+    for (int blocks : {-1, 1, 2, 3}) {
+      InferenceEngine banded(net, 1, true, blocks);
+      const Tensor got = banded.Run({&x});
+      EXPECT_EQ(omp_get_max_threads(), 2);
+      ASSERT_EQ(got.shape(), want.shape());
+      EXPECT_EQ(std::memcmp(got.data(), want.data(), sizeof(float) * got.size()), 0)
+          << "band blocks " << blocks << ", widths " << c.branch_widths[0];
+    }
+    omp_set_num_threads(threads);
+  }
+}
+
 }  // namespace
 }  // namespace navfeat::train

@@ -194,6 +194,19 @@ void RunInference(benchmark::State& state, bool winograd) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Batch-1 inference of the shipped one-branch network with range(0) leading blocks run as
+// row bands (0: none; InferenceEngine's default is BM_Inference); 2 threads only.
+void BM_InferenceBands(benchmark::State& state) {
+  Network net(NetworkConfig::Shipped(1));
+  net.Init(1);
+  InferenceEngine engine(net, 1, true, static_cast<int>(state.range(0)));
+  const Tensor x = RandomInput(1, net.config().input_size, 20);
+  engine.Run({&x});
+  for (auto _ : state) benchmark::DoNotOptimize(engine.Run({&x}).data());
+  state.counters["GFLOPs"] = benchmark::Counter(2 * ForwardMacs(net) * 1e-9,
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // One convolution of the shipped one-branch network at batch 1: where a batch-1
 // inference's time goes. range(0): the layer's index in ForwardConvs() order; range(1):
 // 0 the row-vector direct kernel, 1 Winograd, 2 the small-plane kernel (train/conv_small.h).
@@ -231,6 +244,46 @@ void BM_ShippedLayer(benchmark::State& state) {
   LabelLayer(state, g, kModes[mode], 1);
 }
 
+// A downsampling block's first convolution and its 1x1 shortcut at batch 1, the shipped
+// one-branch network's blocks: range(0) block, range(1) 0 rows / 2 small kernel,
+// range(2) 0 one after the other, 1 in one pass (conv::ForwardWithShortcut).
+void BM_ShippedShortcut(benchmark::State& state) {
+  Network net(NetworkConfig::Shipped(1));
+  const std::vector<conv::ConvGeom> convs = ForwardConvs(net);
+  std::vector<int> firsts;  // index of each block's conv1 in convs
+  for (size_t i = 0; i + 2 < convs.size(); ++i)
+    if (convs[i].k == 3 && convs[i].stride == 2 && convs[i + 2].k == 1) firsts.push_back(i);
+  if (state.range(0) >= static_cast<int64_t>(firsts.size())) {
+    state.SkipWithError("no such block");
+    return;
+  }
+  const conv::ConvGeom g = convs[firsts[state.range(0)]], gs = convs[firsts[state.range(0)] + 2];
+  const auto kernel =
+      state.range(1) == 2 ? conv::ForwardKernel::kSmall : conv::ForwardKernel::kRows;
+  sim::common::Rng rng(5);
+  Tensor x(1, g.cin, g.h, g.w), w(g.cout, g.cin, 3, 3), ws(g.cout, g.cin, 1, 1);
+  Tensor y(1, g.cout, g.ho(), g.wo()), ys(y.shape()), bias(1, g.cout, 1, 1), packed, packed_s;
+  for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
+  for (int64_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(rng.Uniform());
+  for (int64_t i = 0; i < ws.size(); ++i) ws[i] = static_cast<float>(rng.Uniform());
+  conv::Scratch s;
+  conv::PackFor(kernel, g, w.data(), &packed, s);
+  conv::PackFor(kernel, gs, ws.data(), &packed_s, s);
+  const conv::Epilogue e{bias.data(), nullptr, true}, es{bias.data(), nullptr, false};
+  auto run = [&] {
+    if (state.range(2) == 1) {
+      conv::ForwardWithShortcut(kernel, g, 1, x.data(), packed.data(), e, y.data(),
+                                {packed_s.data(), es, ys.data()}, s);
+    } else {
+      conv::ForwardWith(kernel, g, 1, x.data(), packed.data(), e, y.data(), s);
+      conv::ForwardWith(kernel, gs, 1, x.data(), packed_s.data(), es, ys.data(), s);
+    }
+  };
+  run();
+  for (auto _ : state) run();
+  LabelLayer(state, g, state.range(2) == 1 ? "+ shortcut, one pass" : "+ shortcut", 1);
+}
+
 void BM_Inference(benchmark::State& state) { RunInference(state, true); }
 void BM_InferenceDirect(benchmark::State& state) { RunInference(state, false); }
 
@@ -255,7 +308,18 @@ BENCHMARK(BM_ShippedLayer)
     ->ArgsProduct({benchmark::CreateDenseRange(0, 15, 1), {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(0.3);
+BENCHMARK(BM_ShippedShortcut)
+    ->ArgNames({"block", "kernel", "fused"})
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 4, 1), {0, 2}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(0.3);
 BENCHMARK(BM_InferenceDirect)->Apply(BothNetworks)->MinTime(2.0);
+BENCHMARK(BM_InferenceBands)
+    ->ArgName("band_blocks")
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace navfeat::train
