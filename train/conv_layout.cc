@@ -41,45 +41,44 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
   s.q.Resize({batch, g.cin, 1, static_cast<int>(l.cstride)});
   float* q = s.q.data();
   const int h = g.h, w = g.w, p = g.pad, st = l.s, np = l.np, qh = l.qh, qw = l.qw;
-  // One item per (sample, channel, row phase, phase row): a batch-1 input of one channel
-  // (the first layer) still splits across threads.
-  const int64_t items = int64_t{batch} * g.cin * np * qh;
+  // Items of whole planes, or of row chunks when there are few planes (a batch-1 input of
+  // one channel, the first layer, still splits across threads). Per-row items cost more
+  // in index arithmetic than the copy (76 of 425 us on a 32-channel 40 x 40 layer).
+  const int planes = batch * g.cin, threads = omp_get_max_threads();
+  const int chunks = planes >= 4 * threads ? 1 : std::min(qh, (4 * threads + planes - 1) / planes);
 #pragma omp parallel for schedule(static)
-  for (int64_t item = 0; item < items; ++item) {
-    const int u = static_cast<int>(item % qh);
-    const int py = static_cast<int>(item / qh % np);
-    const int64_t idx = item / qh / np;
+  for (int item = 0; item < planes * chunks; ++item) {
+    const int64_t idx = item / chunks;
+    const int chunk = item % chunks, u0 = qh * chunk / chunks, u1 = qh * (chunk + 1) / chunks;
     const float* src = x + idx * h * w;
-    const int y = u * st + py - p;
-    for (int px = 0; px < np; ++px) {
-      float* dst = q + idx * l.cstride + (py * np + px) * l.plane;
-      if (u == 0) std::fill(dst + int64_t{qh} * qw, dst + l.plane, 0.0f);  // stride padding
-      float* row = dst + int64_t{u} * qw;
-      if (y < 0 || y >= h) {
-        std::memset(row, 0, sizeof(float) * qw);
-        continue;
+    for (int py = 0; py < np; ++py) {
+      for (int px = 0; px < np; ++px) {
+        float* dst = q + idx * l.cstride + (py * np + px) * l.plane;
+        if (chunk == 0) std::fill(dst + int64_t{qh} * qw, dst + l.plane, 0.0f);  // stride padding
+        // Columns v with 0 <= v*st + px - p < w read the input; zero margins.
+        const int off = px - p;
+        const int lo = std::min(qw, std::max(0, (-off + st - 1) / st));
+        const int last = w - 1 - off;  // v*st <= last
+        const int hi = last < 0 ? lo : std::max(lo, std::min(qw, last / st + 1));
+        for (int u = u0; u < u1; ++u) {
+          float* row = dst + int64_t{u} * qw;
+          const int y = u * st + py - p;
+          if (y < 0 || y >= h) {
+            std::memset(row, 0, sizeof(float) * qw);
+            continue;
+          }
+          const float* srow = src + int64_t{y} * w;
+          std::fill(row, row + lo, 0.0f);
+          if (st == 1) {
+            std::copy(srow + lo + off, srow + hi + off, row + lo);
+          } else if (st == 2) {
+            for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];  // vectorised
+          } else {
+            for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
+          }
+          std::fill(row + hi, row + qw, 0.0f);
+        }
       }
-      const float* srow = src + int64_t{y} * w;
-      if (st == 1) {
-        const int lo = std::min(p, qw), hi = std::min(qw, p + w);
-        std::fill(row, row + lo, 0.0f);
-        std::copy(srow + (lo - p), srow + (lo - p) + std::max(0, hi - lo), row + lo);
-        std::fill(row + std::max(lo, hi), row + qw, 0.0f);
-        continue;
-      }
-      // Columns v with 0 <= v*st + px - p < w read the input; a branch-free inner loop
-      // (vectorised for stride 2), zero margins.
-      const int off = px - p;
-      const int lo = std::min(qw, std::max(0, (-off + st - 1) / st));
-      const int last = w - 1 - off;  // v*st <= last
-      const int hi = last < 0 ? lo : std::max(lo, std::min(qw, last / st + 1));
-      std::fill(row, row + lo, 0.0f);
-      if (st == 2) {
-        for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];
-      } else {
-        for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
-      }
-      std::fill(row + hi, row + qw, 0.0f);
     }
   }
   return q;
