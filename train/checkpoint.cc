@@ -30,7 +30,6 @@ std::string Hex(double v) {
   return buf;
 }
 
-
 double ParseHex(const std::string& path, const std::string& key, const std::string& v) {
   char* end = nullptr;
   const double d = std::strtod(v.c_str(), &end);

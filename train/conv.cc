@@ -71,61 +71,99 @@ void Forward(const ConvGeom& g, int batch, const float* x, const float* w, const
 
 namespace {
 
-// The row kernel, and with sc the 1x1 shortcut from the same input (FusesShortcut).
+// One call of the row kernel: its input Q, the taps' offsets into it and its blocks.
+struct RowsCall {
+  const ConvGeom& g;
+  const Layout& l;
+  const float* q;
+  const float* packed;
+  const Epilogue& e;
+  float* y;
+  const Shortcut* sc;  // the 1x1 shortcut from the same input (FusesShortcut), or null
+  const int* taps;
+  int centre;  // the centre tap's offset
+};
+
+// Blocks [b0, b1) of sample n, every output channel.
+void RunRowBlocks(const RowsCall& c, const std::vector<Block>& blocks, int b0, int b1, int n) {
+  const ConvGeom& g = c.g;
+  const int taps = g.k * g.k, ncob = (g.cout + 7) / 8;
+  const int64_t oplane = int64_t{g.ho()} * g.wo();
+  ck::BlockArgs a;
+  a.src_cstride = c.l.cstride;
+  a.tap_off = c.taps;
+  a.cin = g.cin;
+  a.ntaps = taps;
+  a.out_cstride = oplane;
+  a.relu = c.e.relu;
+  for (int bi = b0; bi < b1; ++bi) {
+    const Block& b = blocks[bi];
+    SetBlock(b, a);
+    a.src = c.q + n * c.l.sstride + b.src_off;
+    for (int cob = 0; cob < ncob; ++cob) {
+      const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
+      a.w = c.packed + int64_t{cob} * g.cin * taps * 8;
+      a.out = c.y + off;
+      a.mr = std::min(8, g.cout - cob * 8);
+      a.bias = c.e.bias ? c.e.bias + cob * 8 : nullptr;
+      a.resid = c.e.residual ? c.e.residual + off : nullptr;
+      ck::ForwardBlock(a);
+    }
+    if (!c.sc) continue;
+    // The centre tap of a pad-1 3x3 window is the pixel a pad-0 1x1 one reads.
+    ck::BlockArgs d = a;
+    d.tap_off = &c.centre;
+    d.ntaps = 1;
+    d.relu = c.sc->e.relu;
+    for (int cob = 0; cob < ncob; ++cob) {
+      const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
+      d.w = c.sc->packed + int64_t{cob} * g.cin * 8;
+      d.out = c.sc->y + off;
+      d.mr = std::min(8, g.cout - cob * 8);
+      d.bias = c.sc->e.bias ? c.sc->e.bias + cob * 8 : nullptr;
+      d.resid = c.sc->e.residual ? c.sc->e.residual + off : nullptr;
+      ck::ForwardBlock(d);
+    }
+  }
+}
+
+void SetTaps(const ConvGeom& g, const Layout& l, Scratch& s) {
+  s.taps.resize(g.k * g.k);
+  for (int ky = 0; ky < g.k; ++ky)
+    for (int kx = 0; kx < g.k; ++kx) s.taps[ky * g.k + kx] = TapOffset(l, ky, kx);
+}
+
+// The row kernel, and with sc the 1x1 shortcut from the same input.
 void ForwardRows(const ConvGeom& g, int batch, const float* x, const float* packed,
                  const Epilogue& e, float* y, const Shortcut* sc, Scratch& s) {
   const Layout l = MakeLayout(g);
   const float* q = PrepareInput(g, l, batch, x, s);
-  const int taps = g.k * g.k, ncob = (g.cout + 7) / 8, ho = g.ho(), wo = g.wo();
-  s.taps.resize(taps);
-  for (int ky = 0; ky < g.k; ++ky)
-    for (int kx = 0; kx < g.k; ++kx) s.taps[ky * g.k + kx] = TapOffset(l, ky, kx);
-  BuildBlocks(ho, wo, wo, l.qw, s.blocks);
+  SetTaps(g, l, s);
+  BuildBlocks(g.ho(), g.wo(), g.wo(), l.qw, s.blocks);
   const int nblocks = static_cast<int>(s.blocks.size());
   const int nranges = Ranges(batch, nblocks);
-  const int64_t oplane = int64_t{ho} * wo;
-  const int centre = sc ? TapOffset(l, 1, 1) : 0;
+  const RowsCall c{g, l, q, packed, e, y, sc, s.taps.data(), sc ? TapOffset(l, 1, 1) : 0};
 #pragma omp parallel for schedule(dynamic, 1)
   for (int item = 0; item < batch * nranges; ++item) {
     const int n = item / nranges, r = item % nranges;
-    const int b0 = nblocks * r / nranges, b1 = nblocks * (r + 1) / nranges;
-    ck::BlockArgs a;
-    a.src_cstride = l.cstride;
-    a.tap_off = s.taps.data();
-    a.cin = g.cin;
-    a.ntaps = taps;
-    a.out_cstride = oplane;
-    a.relu = e.relu;
-    for (int bi = b0; bi < b1; ++bi) {
-      const Block& b = s.blocks[bi];
-      SetBlock(b, a);
-      a.src = q + n * l.sstride + b.src_off;
-      for (int cob = 0; cob < ncob; ++cob) {
-        const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
-        a.w = packed + int64_t{cob} * g.cin * taps * 8;
-        a.out = y + off;
-        a.mr = std::min(8, g.cout - cob * 8);
-        a.bias = e.bias ? e.bias + cob * 8 : nullptr;
-        a.resid = e.residual ? e.residual + off : nullptr;
-        ck::ForwardBlock(a);
-      }
-      if (!sc) continue;
-      // The centre tap of a pad-1 3x3 window is the pixel a pad-0 1x1 one reads.
-      ck::BlockArgs c = a;
-      c.tap_off = &centre;
-      c.ntaps = 1;
-      c.relu = sc->e.relu;
-      for (int cob = 0; cob < ncob; ++cob) {
-        const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + s.blocks[bi].out_off;
-        c.w = sc->packed + int64_t{cob} * g.cin * 8;
-        c.out = sc->y + off;
-        c.mr = std::min(8, g.cout - cob * 8);
-        c.bias = sc->e.bias ? sc->e.bias + cob * 8 : nullptr;
-        c.resid = sc->e.residual ? sc->e.residual + off : nullptr;
-        ck::ForwardBlock(c);
-      }
-    }
+    RunRowBlocks(c, s.blocks, nblocks * r / nranges, nblocks * (r + 1) / nranges, n);
   }
+}
+
+// Output rows [row0, row1): Q of the phase rows they read, their blocks.
+void ForwardRowsPart(const ConvGeom& g, const float* x, const float* packed, const Epilogue& e,
+                     float* y, const Shortcut* sc, int row0, int row1, Scratch& s) {
+  const Layout l = MakeLayout(g);
+  // Output row r reads phase rows r + ky / s, ky < k.
+  const float* q = PrepareInputRows(g, l, x, row0, std::min(l.qh, row1 + (g.k - 1) / l.s), s);
+  SetTaps(g, l, s);
+  BuildBlocks(row1 - row0, g.wo(), g.wo(), l.qw, s.blocks);
+  for (Block& b : s.blocks) {
+    b.out_off += int64_t{row0} * g.wo();
+    b.src_off += int64_t{row0} * l.qw;
+  }
+  const RowsCall c{g, l, q, packed, e, y, sc, s.taps.data(), sc ? TapOffset(l, 1, 1) : 0};
+  RunRowBlocks(c, s.blocks, 0, static_cast<int>(s.blocks.size()), 0);
 }
 
 }  // namespace
@@ -133,6 +171,20 @@ void ForwardRows(const ConvGeom& g, int batch, const float* x, const float* pack
 void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* packed,
                    const Epilogue& e, float* y, Scratch& s) {
   ForwardRows(g, batch, x, packed, e, y, nullptr, s);
+}
+
+void ForwardPart(ForwardKernel k, const ConvGeom& g, const float* x, const float* packed,
+                 const Epilogue& e, float* y, const Shortcut* sc, const Part& part, Scratch& s) {
+  if (k == ForwardKernel::kWinograd) {
+    if (sc) throw sim::common::Error("conv::ForwardPart: no shortcut with Winograd");
+    conv_winograd::ForwardPart(g, x, packed, e, y, part, s);
+  } else if (k == ForwardKernel::kSmall) {
+    conv_small::ForwardPart(g, x, packed, e, y, sc, part, s);
+  } else {
+    if (part.c0 != 0 || part.c1 != g.cout)
+      throw sim::common::Error("conv::ForwardPart: the row kernel takes row parts only");
+    ForwardRowsPart(g, x, packed, e, y, sc, part.row0, part.row1, s);
+  }
 }
 
 bool FusesShortcut(ForwardKernel k, const ConvGeom& g, const ConvGeom& gs) {

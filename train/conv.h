@@ -39,6 +39,13 @@ struct Epilogue {
   bool relu = false;
 };
 
+// The part of a batch-1 convolution's output one thread computes on its own (ForwardPart):
+// output rows [row0, row1) of output channels [c0, c1). Row parts of a Winograd layer start
+// on an even row; channel parts start and end on multiples of 16 (or at cout).
+struct Part {
+  int row0 = 0, row1 = 0, c0 = 0, c1 = 0;
+};
+
 // A block of output pixels handled by one kernel call (internal, exposed for scratch).
 struct Block {
   int64_t out_off, src_off, out_vstride, src_vstride;
@@ -86,6 +93,12 @@ bool FusesShortcut(ForwardKernel k, const ConvGeom& g, const ConvGeom& shortcut)
 void ForwardWithShortcut(ForwardKernel k, const ConvGeom& g, int batch, const float* x,
                          const float* packed, const Epilogue& e, float* y, const Shortcut& sc,
                          Scratch& s);
+
+// ForwardWith / ForwardWithShortcut (sc not null) at batch 1 for one part of the output,
+// on the calling thread alone (no OpenMP), with its own scratch: the same values as the
+// whole call gives there. The row kernel takes row parts only (whole channels).
+void ForwardPart(ForwardKernel k, const ConvGeom& g, const float* x, const float* packed,
+                 const Epilogue& e, float* y, const Shortcut* sc, const Part& part, Scratch& s);
 
 // Stride-1 3x3 pad-1 layers on planes of at least 10 x 10 run as Winograd F(2x2, 3x3)
 // (train/conv_winograd.h), those whose output rows fill few vector lanes direct with output

@@ -33,6 +33,43 @@ int TapOffset(const Layout& l, int ky, int kx) {
   return static_cast<int>(((ky % l.s) * l.np + kx % l.s) * l.plane + (ky / l.s) * l.qw + kx / l.s);
 }
 
+// Phase rows [u0, u1) of plane idx (sample * cin + channel) of Q; with u0 == 0 also the
+// plane's stride padding.
+void FillPlaneRows(const ConvGeom& g, const Layout& l, const float* x, float* q, int64_t idx,
+                   int u0, int u1) {
+  const int h = g.h, w = g.w, p = g.pad, st = l.s, np = l.np, qh = l.qh, qw = l.qw;
+  const float* src = x + idx * h * w;
+  for (int py = 0; py < np; ++py) {
+    for (int px = 0; px < np; ++px) {
+      float* dst = q + idx * l.cstride + (py * np + px) * l.plane;
+      if (u0 == 0) std::fill(dst + int64_t{qh} * qw, dst + l.plane, 0.0f);  // stride padding
+      // Columns v with 0 <= v*st + px - p < w read the input; zero margins.
+      const int off = px - p;
+      const int lo = std::min(qw, std::max(0, (-off + st - 1) / st));
+      const int last = w - 1 - off;  // v*st <= last
+      const int hi = last < 0 ? lo : std::max(lo, std::min(qw, last / st + 1));
+      for (int u = u0; u < u1; ++u) {
+        float* row = dst + int64_t{u} * qw;
+        const int y = u * st + py - p;
+        if (y < 0 || y >= h) {
+          std::memset(row, 0, sizeof(float) * qw);
+          continue;
+        }
+        const float* srow = src + int64_t{y} * w;
+        std::fill(row, row + lo, 0.0f);
+        if (st == 1) {
+          std::copy(srow + lo + off, srow + hi + off, row + lo);
+        } else if (st == 2) {
+          for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];  // vectorised
+        } else {
+          for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
+        }
+        std::fill(row + hi, row + qw, 0.0f);
+      }
+    }
+  }
+}
+
 // Q[n][ci][py][px][u][v] = Xpad[n][ci][u*s+py][v*s+px]; every element written (reused
 // buffers hold another layer's data).
 const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const float* x,
@@ -40,7 +77,7 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
   if (l.direct) return x;
   s.q.Resize({batch, g.cin, 1, static_cast<int>(l.cstride)});
   float* q = s.q.data();
-  const int h = g.h, w = g.w, p = g.pad, st = l.s, np = l.np, qh = l.qh, qw = l.qw;
+  const int qh = l.qh;
   // Items of whole planes, or of row chunks when there are few planes (a batch-1 input of
   // one channel, the first layer, still splits across threads). Per-row items cost more
   // in index arithmetic than the copy (76 of 425 us on a 32-channel 40 x 40 layer).
@@ -48,40 +85,18 @@ const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const f
   const int chunks = planes >= 4 * threads ? 1 : std::min(qh, (4 * threads + planes - 1) / planes);
 #pragma omp parallel for schedule(static)
   for (int item = 0; item < planes * chunks; ++item) {
-    const int64_t idx = item / chunks;
-    const int chunk = item % chunks, u0 = qh * chunk / chunks, u1 = qh * (chunk + 1) / chunks;
-    const float* src = x + idx * h * w;
-    for (int py = 0; py < np; ++py) {
-      for (int px = 0; px < np; ++px) {
-        float* dst = q + idx * l.cstride + (py * np + px) * l.plane;
-        if (chunk == 0) std::fill(dst + int64_t{qh} * qw, dst + l.plane, 0.0f);  // stride padding
-        // Columns v with 0 <= v*st + px - p < w read the input; zero margins.
-        const int off = px - p;
-        const int lo = std::min(qw, std::max(0, (-off + st - 1) / st));
-        const int last = w - 1 - off;  // v*st <= last
-        const int hi = last < 0 ? lo : std::max(lo, std::min(qw, last / st + 1));
-        for (int u = u0; u < u1; ++u) {
-          float* row = dst + int64_t{u} * qw;
-          const int y = u * st + py - p;
-          if (y < 0 || y >= h) {
-            std::memset(row, 0, sizeof(float) * qw);
-            continue;
-          }
-          const float* srow = src + int64_t{y} * w;
-          std::fill(row, row + lo, 0.0f);
-          if (st == 1) {
-            std::copy(srow + lo + off, srow + hi + off, row + lo);
-          } else if (st == 2) {
-            for (int v = lo; v < hi; ++v) row[v] = srow[2 * v + off];  // vectorised
-          } else {
-            for (int v = lo; v < hi; ++v) row[v] = srow[v * st + off];
-          }
-          std::fill(row + hi, row + qw, 0.0f);
-        }
-      }
-    }
+    const int chunk = item % chunks;
+    FillPlaneRows(g, l, x, q, item / chunks, qh * chunk / chunks, qh * (chunk + 1) / chunks);
   }
   return q;
+}
+
+const float* PrepareInputRows(const ConvGeom& g, const Layout& l, const float* x, int u0, int u1,
+                              Scratch& s) {
+  if (l.direct) return x;
+  s.q.Resize({1, g.cin, 1, static_cast<int>(l.cstride)});
+  for (int ci = 0; ci < g.cin; ++ci) FillPlaneRows(g, l, x, s.q.data(), ci, u0, u1);
+  return s.q.data();
 }
 
 void BuildBlocks(int rows, int cols, int64_t out_rstride, int64_t src_rstride,

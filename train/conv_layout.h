@@ -29,6 +29,10 @@ int TapOffset(const Layout& l, int ky, int kx);
 // or returns x itself when l.direct.
 const float* PrepareInput(const ConvGeom& g, const Layout& l, int batch, const float* x,
                           Scratch& s);
+// As PrepareInput at batch 1 for phase rows [u0, u1) only, on the calling thread (the
+// other rows are left as they were, stride padding included unless u0 == 0).
+const float* PrepareInputRows(const ConvGeom& g, const Layout& l, const float* x, int u0, int u1,
+                              Scratch& s);
 // Splits a rows x cols output plane into kernel blocks: up to three vectors of pixels
 // along a row when rows are wider than a vector, else up to three whole rows, one per
 // vector. Offsets use the given row strides of the output and of the source.

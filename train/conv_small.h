@@ -36,6 +36,11 @@ void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* pa
              const conv::Epilogue& e, float* y, conv::Scratch& s,
              const conv::Shortcut* sc = nullptr);
 
+// Forward at batch 1 for one part of the output (conv::ForwardPart), on the calling thread.
+void ForwardPart(const conv::ConvGeom& g, const float* x, const float* packed,
+                 const conv::Epilogue& e, float* y, const conv::Shortcut* sc,
+                 const conv::Part& part, conv::Scratch& s);
+
 }  // namespace navfeat::train::conv_small
 
 #endif  // NAVFEAT_TRAIN_CONV_SMALL_H_

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/common/error.h"
 #include "sim/common/random.h"
 #include "train/conv_kernels.h"
 #include "train/test_random.h"
@@ -172,6 +173,66 @@ TEST(ConvShortcut, OnlyTheCentreTapOfTheSameStride) {
   EXPECT_FALSE(FusesShortcut(ForwardKernel::kRows, g, {8, 32, 1, 2, 0, 10, 10}));  // channels
   EXPECT_FALSE(FusesShortcut(ForwardKernel::kRows, {8, 16, 3, 2, 0, 10, 10},
                              {8, 16, 1, 2, 0, 10, 10}));  // the 3x3's padding
+}
+
+// Two parts of a batch-1 convolution, each with its own scratch, give exactly the whole
+// call's output (sentinels: nothing outside the parts written, nothing missed).
+TEST(ConvPart, TwoPartsSameBytesAsTheWholeCall) {
+  struct Case {
+    ForwardKernel kernel;
+    ConvGeom g;
+    Part first, second;
+    bool shortcut;
+  };
+  const ConvGeom rows{16, 24, 3, 2, 1, 21, 19}, small{32, 48, 3, 2, 1, 10, 10},
+      wino{16, 40, 3, 1, 1, 12, 9};
+  for (const Case& c : {
+           Case{ForwardKernel::kRows, rows, {0, 5, 0, 24}, {5, 11, 0, 24}, false},
+           Case{ForwardKernel::kRows, rows, {0, 1, 0, 24}, {1, 11, 0, 24}, true},
+           Case{ForwardKernel::kSmall, small, {0, 3, 0, 48}, {3, 5, 0, 48}, true},
+           Case{ForwardKernel::kSmall, small, {0, 5, 0, 32}, {0, 5, 32, 48}, true},
+           Case{ForwardKernel::kWinograd, wino, {0, 6, 0, 40}, {6, 12, 0, 40}, false},
+           Case{ForwardKernel::kWinograd, wino, {0, 12, 0, 16}, {0, 12, 16, 40}, false},
+       }) {
+    const ConvGeom& g = c.g;
+    const ConvGeom gs{g.cin, g.cout, 1, g.stride, 0, g.h, g.w};
+    const int64_t ny = int64_t{g.cout} * g.ho() * g.wo();
+    auto x = Random(int64_t{g.cin} * g.h * g.w, 1);
+    auto w = Random(int64_t{g.cout} * g.cin * 9, 2), ws = Random(int64_t{g.cout} * g.cin, 3);
+    auto bias = Random(g.cout, 4), res = Random(ny, 5);
+    Scratch s, s0, s1;
+    Tensor packed, packed_s;
+    PackFor(c.kernel, g, w.data(), &packed, s);
+    if (c.shortcut) PackFor(c.kernel, gs, ws.data(), &packed_s, s);
+    const Epilogue e{bias.data(), res.data(), true}, es{bias.data(), nullptr, false};
+    std::vector<float> want(ny + 64, 7.0f), want_s(ny + 64, 7.0f), y(ny + 64, 7.0f),
+        ys(ny + 64, 7.0f);
+    const Shortcut whole_sc{packed_s.data(), es, want_s.data()},
+        part_sc{packed_s.data(), es, ys.data()};
+    if (c.shortcut) {
+      ForwardWithShortcut(c.kernel, g, 1, x.data(), packed.data(), e, want.data(), whole_sc, s);
+    } else {
+      ForwardWith(c.kernel, g, 1, x.data(), packed.data(), e, want.data(), s);
+    }
+    const Shortcut* sc = c.shortcut ? &part_sc : nullptr;
+    ForwardPart(c.kernel, g, x.data(), packed.data(), e, y.data(), sc, c.first, s0);
+    ForwardPart(c.kernel, g, x.data(), packed.data(), e, y.data(), sc, c.second, s1);
+    for (int64_t i = 0; i < ny + 64; ++i) {
+      ASSERT_EQ(y[i], want[i]) << "kernel " << static_cast<int>(c.kernel) << ", index " << i;
+      ASSERT_EQ(ys[i], want_s[i]) << "kernel " << static_cast<int>(c.kernel) << ", index " << i;
+    }
+  }
+}
+
+TEST(ConvPart, RowKernelRefusesChannelParts) {
+  const ConvGeom g{8, 16, 3, 1, 1, 6, 6};
+  std::vector<float> x(8 * 36 + 64), w(16 * 8 * 9), y(16 * 36 + 64);
+  Scratch s;
+  Tensor packed;
+  PackFor(ForwardKernel::kRows, g, w.data(), &packed, s);
+  EXPECT_THROW(ForwardPart(ForwardKernel::kRows, g, x.data(), packed.data(), {}, y.data(), nullptr,
+                           Part{0, 6, 0, 8}, s),
+               sim::common::Error);
 }
 
 }  // namespace

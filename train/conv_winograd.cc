@@ -138,93 +138,128 @@ void Pack(const conv::ConvGeom& g, const float* w, Tensor* packed) {
     }
 }
 
+namespace {
+
+struct RowKernels {
+  void (*input_row)(const InputRowArgs&);
+  void (*output_row)(const OutputRowArgs&);
+  void (*deinterleave)(const float*, int, int, float*, float*);
+  void (*gemm)(const GemmArgs&);
+};
+
+RowKernels ChooseKernels() {
+  if (ck::ActivePath() != ck::Path::kGeneric)
+    return {InputRowAvx2, OutputRowAvx2, DeinterleaveAvx2, GemmAvx2};
+  return {InputRowGeneric, OutputRowGeneric, DeinterleaveGeneric, GemmGeneric};
+}
+
+// Tile rows [ty0, ty1) of sample n, output channel blocks [cob0, cob1) (at most p.cobs):
+// input transform, 16 products, output transform with the epilogue. buf: p.per_thread.
+void RunItem(const Plan& p, const conv::ConvGeom& g, const RowKernels& k, int n, int ty0, int ty1,
+             int cob0, int cob1, const float* x, const float* packed, const conv::Epilogue& e,
+             float* y, float* buf) {
+  const int h = g.h, wd = g.w;
+  const int64_t plane = int64_t{h} * wd;
+  float* v = buf;
+  float* m = v + p.v_floats;
+  float* rows = m + p.m_floats;
+  const int tiles = (ty1 - ty0) * p.tw, nvec = (tiles + kVw - 1) / kVw;
+  // Input transform, channel by channel: the band's input rows split into even /
+  // odd columns once, then one pass per tile row.
+  const int nrows = 2 * (ty1 - ty0) + 2;
+  for (int ci = 0; ci < g.cin; ++ci) {
+    const float* xc = x + (int64_t{n} * g.cin + ci) * plane;
+    for (int rr = 0; rr < nrows; ++rr) {
+      const int r = 2 * ty0 - 1 + rr;
+      float* er = rows + int64_t{rr} * 2 * p.rowlen;
+      k.deinterleave(r >= 0 && r < h ? xc + int64_t{r} * wd : nullptr, wd, p.rowlen, er,
+                     er + p.rowlen);
+    }
+    for (int ty = ty0; ty < ty1; ++ty) {
+      InputRowArgs a;
+      for (int i = 0; i < 4; ++i) {
+        a.e[i] = rows + int64_t{2 * (ty - ty0) + i} * 2 * p.rowlen;
+        a.o[i] = a.e[i] + p.rowlen;
+      }
+      a.tw = p.tw;
+      a.v = v + ci * p.cs + int64_t{ty - ty0} * p.tw;
+      a.fstride = p.vfs;
+      k.input_row(a);
+    }
+  }
+  // 16 products [cout x cin] x [cin x tiles]: the tap kernel with a single tap.
+  const int64_t mfs = p.mfs;  // M: [f][channel of group][tile]
+  GemmArgs a;
+  a.cin = g.cin;
+  a.v_cstride = p.cs;
+  a.m_cstride = p.cs;
+  for (int f = 0; f < kF; ++f)
+    for (int cob = cob0; cob < cob1; ++cob) {
+      a.u = packed + (int64_t{f} * p.ncob + cob) * g.cin * 8;
+      a.mr = std::min(8, g.cout - cob * 8);
+      for (int c = 0; c < Chunks(nvec); ++c) {
+        const int v0 = ChunkStart(nvec, c);
+        a.nv = ChunkStart(nvec, c + 1) - v0;
+        a.v = v + f * p.vfs + int64_t{v0} * kVw;
+        a.m = m + f * mfs + (cob - cob0) * 8 * p.cs + int64_t{v0} * kVw;
+        k.gemm(a);
+      }
+    }
+  // Output transform with the epilogue, channel by channel, tile row by tile row.
+  for (int co = cob0 * 8; co < std::min(g.cout, cob1 * 8); ++co) {
+    const int64_t base = (int64_t{n} * g.cout + co) * plane;
+    for (int ty = ty0; ty < ty1; ++ty) {
+      OutputRowArgs o;
+      o.m = m + (co - cob0 * 8) * p.cs + int64_t{ty - ty0} * p.tw;
+      o.fstride = mfs;
+      o.tw = p.tw;
+      o.width = wd;
+      o.bias = e.bias ? e.bias[co] : 0.0f;
+      const bool second = 2 * ty + 1 < h;
+      const int64_t r0 = base + int64_t{2 * ty} * wd;
+      o.out0 = y + r0;
+      o.out1 = second ? y + r0 + wd : nullptr;
+      o.resid0 = e.residual ? e.residual + r0 : nullptr;
+      o.resid1 = e.residual && second ? e.residual + r0 + wd : nullptr;
+      o.relu = e.relu;
+      k.output_row(o);
+    }
+  }
+}
+
+}  // namespace
+
 void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* packed,
              const conv::Epilogue& e, float* y, conv::Scratch& s) {
   if (!Applies(g))
     throw sim::common::Error("conv_winograd::Forward: not a 3x3 stride-1 pad-1 layer");
   const Plan p = MakePlan(g, batch);
-  const int nthreads = omp_get_max_threads();
-  s.wino.Resize({nthreads, 1, 1, static_cast<int>(p.per_thread)});
-  const bool avx2 = ck::ActivePath() != ck::Path::kGeneric;
-  auto input_row = avx2 ? InputRowAvx2 : InputRowGeneric;
-  auto output_row = avx2 ? OutputRowAvx2 : OutputRowGeneric;
-  auto deinterleave = avx2 ? DeinterleaveAvx2 : DeinterleaveGeneric;
-  auto gemm = avx2 ? GemmAvx2 : GemmGeneric;
-  const int h = g.h, wd = g.w;
-  const int64_t plane = int64_t{h} * wd;
+  s.wino.Resize({omp_get_max_threads(), 1, 1, static_cast<int>(p.per_thread)});
+  const RowKernels k = ChooseKernels();
   const int items = batch * p.nbands * p.ncg;
   float* const wino = s.wino.data();
 #pragma omp parallel for schedule(dynamic, 1)
   for (int item = 0; item < items; ++item) {
     const int n = item / (p.nbands * p.ncg), band = item / p.ncg % p.nbands, cg = item % p.ncg;
-    float* v = wino + omp_get_thread_num() * p.per_thread;
-    float* m = v + p.v_floats;
-    float* rows = m + p.m_floats;
     const int ty0 = band * p.band_rows, ty1 = std::min(p.th, ty0 + p.band_rows);
-    const int tiles = (ty1 - ty0) * p.tw, nvec = (tiles + kVw - 1) / kVw;
-    // Input transform, channel by channel: the band's input rows split into even /
-    // odd columns once, then one pass per tile row.
-    const int nrows = 2 * (ty1 - ty0) + 2;
-    for (int ci = 0; ci < g.cin; ++ci) {
-      const float* xc = x + (int64_t{n} * g.cin + ci) * plane;
-      for (int rr = 0; rr < nrows; ++rr) {
-        const int r = 2 * ty0 - 1 + rr;
-        float* er = rows + int64_t{rr} * 2 * p.rowlen;
-        deinterleave(r >= 0 && r < h ? xc + int64_t{r} * wd : nullptr, wd, p.rowlen, er,
-                     er + p.rowlen);
-      }
-      for (int ty = ty0; ty < ty1; ++ty) {
-        InputRowArgs a;
-        for (int i = 0; i < 4; ++i) {
-          a.e[i] = rows + int64_t{2 * (ty - ty0) + i} * 2 * p.rowlen;
-          a.o[i] = a.e[i] + p.rowlen;
-        }
-        a.tw = p.tw;
-        a.v = v + ci * p.cs + int64_t{ty - ty0} * p.tw;
-        a.fstride = p.vfs;
-        input_row(a);
-      }
-    }
-    // 16 products [cout x cin] x [cin x tiles]: the tap kernel with a single tap.
     const int cob0 = cg * p.cobs, cob1 = std::min(p.ncob, cob0 + p.cobs);
-    const int64_t mfs = p.mfs;  // M: [f][channel of group][tile]
-    GemmArgs a;
-    a.cin = g.cin;
-    a.v_cstride = p.cs;
-    a.m_cstride = p.cs;
-    for (int f = 0; f < kF; ++f)
-      for (int cob = cob0; cob < cob1; ++cob) {
-        a.u = packed + (int64_t{f} * p.ncob + cob) * g.cin * 8;
-        a.mr = std::min(8, g.cout - cob * 8);
-        for (int c = 0; c < Chunks(nvec); ++c) {
-          const int v0 = ChunkStart(nvec, c);
-          a.nv = ChunkStart(nvec, c + 1) - v0;
-          a.v = v + f * p.vfs + int64_t{v0} * kVw;
-          a.m = m + f * mfs + (cob - cob0) * 8 * p.cs + int64_t{v0} * kVw;
-          gemm(a);
-        }
-      }
-    // Output transform with the epilogue, channel by channel, tile row by tile row.
-    for (int co = cob0 * 8; co < std::min(g.cout, cob1 * 8); ++co) {
-      const int64_t base = (int64_t{n} * g.cout + co) * plane;
-      for (int ty = ty0; ty < ty1; ++ty) {
-        OutputRowArgs o;
-        o.m = m + (co - cob0 * 8) * p.cs + int64_t{ty - ty0} * p.tw;
-        o.fstride = mfs;
-        o.tw = p.tw;
-        o.width = wd;
-        o.bias = e.bias ? e.bias[co] : 0.0f;
-        const bool second = 2 * ty + 1 < h;
-        const int64_t r0 = base + int64_t{2 * ty} * wd;
-        o.out0 = y + r0;
-        o.out1 = second ? y + r0 + wd : nullptr;
-        o.resid0 = e.residual ? e.residual + r0 : nullptr;
-        o.resid1 = e.residual && second ? e.residual + r0 + wd : nullptr;
-        o.relu = e.relu;
-        output_row(o);
-      }
-    }
+    RunItem(p, g, k, n, ty0, ty1, cob0, cob1, x, packed, e, y,
+            wino + omp_get_thread_num() * p.per_thread);
   }
+}
+
+void ForwardPart(const conv::ConvGeom& g, const float* x, const float* packed,
+                 const conv::Epilogue& e, float* y, const conv::Part& part, conv::Scratch& s) {
+  if (!Applies(g))
+    throw sim::common::Error("conv_winograd::ForwardPart: not a 3x3 stride-1 pad-1 layer");
+  const Plan p = MakePlan(g, 1);
+  s.wino.Resize({1, 1, 1, static_cast<int>(p.per_thread)});
+  const RowKernels k = ChooseKernels();
+  const int ty_end = (part.row1 + 1) / 2, cob_end = (part.c1 + 7) / 8;
+  for (int ty0 = part.row0 / 2; ty0 < ty_end; ty0 += p.band_rows)
+    for (int cob0 = part.c0 / 8; cob0 < cob_end; cob0 += p.cobs)
+      RunItem(p, g, k, 0, ty0, std::min(ty_end, ty0 + p.band_rows), cob0,
+              std::min(cob_end, cob0 + p.cobs), x, packed, e, y, s.wino.data());
 }
 
 void InputRowGeneric(const InputRowArgs& a) {

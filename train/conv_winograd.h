@@ -41,6 +41,10 @@ void Pack(const conv::ConvGeom& g, const float* w, Tensor* packed);
 void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* packed,
              const conv::Epilogue& e, float* y, conv::Scratch& s);
 
+// Forward at batch 1 for one part of the output (conv::ForwardPart), on the calling thread.
+void ForwardPart(const conv::ConvGeom& g, const float* x, const float* packed,
+                 const conv::Epilogue& e, float* y, const conv::Part& part, conv::Scratch& s);
+
 // Row passes (internal; AVX2 in conv_winograd_avx2.cc, portable in conv_winograd.cc).
 // Input: e[i] / o[i] are input row 2ty-1+i of the zero-padded input split into even /
 // odd padded columns (e[i][k] = xpad[2k], o[i][k] = xpad[2k+1], xpad column c = input

@@ -2,12 +2,10 @@
 
 #include <omp.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "sim/common/error.h"
-#include "train/row_bands.h"
 
 namespace navfeat::train {
 
@@ -40,70 +38,26 @@ void InferenceEngine::RunConv(FoldedConv& c, int n, const float* x, const conv::
   conv::ForwardWith(c.kernel, c.geom, n, x, c.packed.data(), e, y, s);
 }
 
-InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int batch, int h, int w,
-                                                  const Block* like) {
+InferenceEngine::Block InferenceEngine::MakeBlock(const ResidualBlock& b, int size) {
   Block k;
   k.projection = b.projection;
-  k.conv1 = Fold(b.conv1, &b.bn1, nullptr, b.stride, 1, h, w, like ? &like->conv1 : nullptr);
-  const int oh = k.conv1.geom.ho(), ow = k.conv1.geom.wo();
-  k.conv2 = Fold(b.conv2, &b.bn2, nullptr, 1, 1, oh, ow, like ? &like->conv2 : nullptr);
+  k.conv1 = Fold(b.conv1, &b.bn1, nullptr, b.stride, 1, size, size);
+  const int o = k.conv1.geom.ho();
+  k.conv2 = Fold(b.conv2, &b.bn2, nullptr, 1, 1, o, o);
   if (b.projection) {
     // Packed for conv1's kernel when the two run as one pass (conv::FusesShortcut).
-    const conv::ConvGeom gs{b.cin, b.cout, 1, b.stride, 0, h, w};
+    const conv::ConvGeom gs{b.cin, b.cout, 1, b.stride, 0, size, size};
     k.fused = conv::FusesShortcut(k.conv1.kernel, k.conv1.geom, gs);
-    k.shortcut = Fold(b.shortcut_conv, &b.shortcut_bn, nullptr, b.stride, 0, h, w,
-                      k.fused ? &k.conv1
-                      : like  ? &like->shortcut
-                              : nullptr);
-    k.s.Resize({batch, b.cout, oh, ow});
+    k.shortcut = Fold(b.shortcut_conv, &b.shortcut_bn, nullptr, b.stride, 0, size, size,
+                      k.fused ? &k.conv1 : nullptr);
+    k.s.Resize({max_batch_, b.cout, o, o});
   }
-  k.h.Resize({batch, b.cout, oh, ow});
-  k.out.Resize({batch, b.cout, oh, ow});
+  k.h.Resize({max_batch_, b.cout, o, o});
+  k.out.Resize({max_batch_, b.cout, o, o});
   return k;
 }
 
-void InferenceEngine::MakeBands(const std::vector<std::unique_ptr<ResidualBlock>>& branch,
-                                int band_blocks) {
-  if (band_blocks < 0) {
-    band_blocks = 0;
-    while (band_blocks < static_cast<int>(branch.size()) &&
-           branches_[0][band_blocks].out.shape().h >= kMinBandRows)
-      ++band_blocks;
-  }
-  band_blocks = std::min(band_blocks, static_cast<int>(branch.size()));
-  if (band_blocks == 0) return;
-  std::vector<row_bands::Block> rows;
-  int align = 2;  // Winograd's 2 x 2 tiles
-  for (int i = 0; i < band_blocks; ++i) {
-    const ResidualBlock& b = *branch[i];
-    rows.push_back({{{3, b.stride, 1}, {3, 1, 1}}, {}});
-    if (b.projection) rows.back().shortcut = {{1, b.stride, 0}};
-    align *= b.stride;
-  }
-  const int size = config_.input_size;
-  const std::optional<row_bands::Split> split = row_bands::ChooseSplit(rows, size, align);
-  if (!split) return;
-  const Block& last = branches_[0][band_blocks - 1];
-  bands_.resize(2);
-  bands_[0].first_row = 0;
-  bands_[1].first_row = split->bottom_first;
-  for (int t = 0; t < 2; ++t) {
-    Band& band = bands_[t];
-    const int in_rows = t == 0 ? split->top_rows : size - split->bottom_first;
-    int h = in_rows, w = size;
-    for (int i = 0; i < band_blocks; ++i) {
-      band.blocks.push_back(MakeBlock(*branch[i], 1, h, w, &branches_[0][i]));
-      h = band.blocks.back().out.shape().h;
-      w = band.blocks.back().out.shape().w;
-    }
-    const int first_out = row_bands::Through(rows, size, band.first_row, in_rows).first;
-    band.copy_to = t == 0 ? 0 : split->cut;
-    band.copy_rows = t == 0 ? split->cut : last.out.shape().h - split->cut;
-    band.copy_from = band.copy_to - first_out;
-  }
-}
-
-InferenceEngine::InferenceEngine(Network& net, int max_batch, bool winograd, int band_blocks)
+InferenceEngine::InferenceEngine(Network& net, int max_batch, bool winograd, bool parts)
     : config_(net.config()), max_batch_(max_batch), winograd_(winograd) {
   int size = 0;
   branch_scratch_.resize(net.branch_blocks().size());
@@ -111,19 +65,19 @@ InferenceEngine::InferenceEngine(Network& net, int max_batch, bool winograd, int
     branches_.emplace_back();
     size = config_.input_size;
     for (auto& b : br) {
-      branches_.back().push_back(MakeBlock(*b, max_batch, size, size));
+      branches_.back().push_back(MakeBlock(*b, size));
       size = branches_.back().back().out.shape().h;
     }
   }
-  if (config_.branches == 1) MakeBands(net.branch_blocks()[0], band_blocks);
   const int c = config_.branch_widths[2] * config_.branches;
   concat_.Resize({max_batch, c, size, size});
   for (auto& b : net.trunk_blocks()) {
-    trunk_.push_back(MakeBlock(*b, max_batch, size, size));
+    trunk_.push_back(MakeBlock(*b, size));
     size = trunk_.back().out.shape().h;
   }
   head_ = Fold(net.head_weight(), nullptr, &net.head_bias(), 1, 0, size, size);
   output_.Resize({max_batch, config_.outputs, head_.geom.ho(), head_.geom.wo()});
+  if (parts && config_.branches <= 2) MakeSteps();
 }
 
 void InferenceEngine::RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s) {
@@ -142,11 +96,11 @@ void InferenceEngine::RunBlock(Block& b, int n, const float* x, float* out, conv
   RunConv(b.conv2, n, b.h.data(), e2, out, s);
 }
 
-void InferenceEngine::RunBranch(int br, int n, const float* x, conv::Scratch& s, size_t first) {
+void InferenceEngine::RunBranch(int br, int n, const float* x, conv::Scratch& s) {
   const int nb = config_.branches;
   const int64_t per = concat_.shape().c / nb * concat_.shape().plane();  // one branch, one sample
   auto& blocks = branches_[br];
-  for (size_t i = first; i < blocks.size(); ++i) {
+  for (size_t i = 0; i < blocks.size(); ++i) {
     // A single-branch or batch-1 model writes its last block straight into the trunk input.
     const bool direct = i + 1 == blocks.size() && (nb == 1 || n == 1);
     float* out = direct ? concat_.data() + br * per : blocks[i].out.data();
@@ -157,31 +111,6 @@ void InferenceEngine::RunBranch(int br, int n, const float* x, conv::Scratch& s,
     for (int k = 0; k < n; ++k)
       std::memcpy(concat_.data() + (int64_t{k} * nb + br) * per, x + k * per, 4 * per);
   }
-}
-
-const float* InferenceEngine::RunBands(const float* x) {
-  const size_t k = bands_[0].blocks.size();
-  auto& blocks = branches_[0];
-  // The last band block's output, or the trunk input when the bands cover the branch.
-  float* dst = k == blocks.size() ? concat_.data() : blocks[k - 1].out.data();
-  const Shape full = blocks[k - 1].out.shape();
-#pragma omp parallel num_threads(2)
-  {
-    omp_set_num_threads(1);  // this thread's convolutions: one thread each
-    Band& band = bands_[omp_get_thread_num()];
-    const float* in = x + int64_t{band.first_row} * config_.input_size;  // 1 channel, batch 1
-    for (Block& b : band.blocks) {
-      RunBlock(b, 1, in, b.out.data(), band.scratch);
-      in = b.out.data();
-    }
-    const Shape own = band.blocks.back().out.shape();
-    for (int c = 0; c < full.c; ++c) {
-      std::memcpy(dst + (int64_t{c} * full.h + band.copy_to) * full.w,
-                  in + (int64_t{c} * own.h + band.copy_from) * own.w,
-                  sizeof(float) * band.copy_rows * full.w);
-    }
-  }
-  return dst;
 }
 
 const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
@@ -199,6 +128,11 @@ const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
     }
   }
   const int nb = config_.branches;
+  if (n == 1 && omp_get_max_threads() == 2 && !steps_.empty()) {
+    RunTwoThreads(inputs);
+    output_.Resize({n, config_.outputs, head_.geom.ho(), head_.geom.wo()});
+    return output_;
+  }
   if (nb == 2 && n == 1 && omp_get_max_threads() >= 2) {
 #pragma omp parallel num_threads(2)
     {
@@ -206,8 +140,6 @@ const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
       const int br = omp_get_thread_num();
       RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
     }
-  } else if (nb == 1 && n == 1 && !bands_.empty() && omp_get_max_threads() == 2) {
-    RunBranch(0, n, RunBands(inputs[0]->data()), branch_scratch_[0], bands_[0].blocks.size());
   } else {
     for (int br = 0; br < nb; ++br) RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
   }

@@ -9,17 +9,19 @@
 // (train/conv_winograd.h) unless disabled; the others as direct tap convolutions, those
 // with narrow output planes (the 10 x 10 and 5 x 5 layers of the 160 px network)
 // vectorised over output channels (train/conv_small.h).
-// A batch-1 two-branch model with 2+ OpenMP threads runs each branch on its own thread
-// (one thread per convolution inside), then the trunk on all: the small late layers of a
-// branch give two threads little to share. A batch-1 one-branch model at exactly 2 threads
-// runs the branch's leading blocks as two row bands, one per thread (train/row_bands.h):
-// no synchronisation inside them, ~11 % of their rows computed twice. Same bytes either way.
+// Batch 1 on exactly 2 OpenMP threads (the detector's case; train/inference_parts.cc):
+// each convolution is cut into two parts, one per thread, of its output rows where the
+// plane is tall enough, else of its output channels, with one barrier per convolution. A
+// thread's rows are mostly those it computed the layer before, so they stay in its cache:
+// when both threads shared every layer's data, each core kept invalidating the other's
+// lines (measured: 2.90 -> 2.54 ms on the shipped one-branch network). A two-branch model
+// first runs each branch on its own thread. Other thread counts and batches split each
+// convolution's work items between all threads. Same bytes either way.
 // Output [N,6,G,G], raw (no sigmoid / softmax). Re-create the engine after the
 // network's weights change.
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
 #define NAVFEAT_TRAIN_INFERENCE_H_
 
-#include <memory>
 #include <vector>
 
 #include "train/conv.h"
@@ -30,10 +32,8 @@ namespace navfeat::train {
 class InferenceEngine {
  public:
   // winograd = false: every convolution direct (the reference of the tests and benchmarks).
-  // band_blocks: how many leading blocks of a one-branch model run as row bands; -1 those
-  // whose output has at least kMinBandRows rows, 0 none.
-  static constexpr int kMinBandRows = 32;
-  InferenceEngine(Network& net, int max_batch = 1, bool winograd = true, int band_blocks = -1);
+  // parts = false: no 2-thread schedule of parts (the benchmarks' comparison).
+  InferenceEngine(Network& net, int max_batch = 1, bool winograd = true, bool parts = true);
   InferenceEngine(const InferenceEngine&) = delete;
   InferenceEngine& operator=(const InferenceEngine&) = delete;
 
@@ -53,23 +53,32 @@ class InferenceEngine {
     bool fused = false;  // shortcut computed with conv1 (conv::ForwardWithShortcut)
     Tensor h, s, out;    // conv1 output, shortcut output, block output
   };
-  // One thread's row band of the leading blocks: input rows from first_row, and the rows
-  // [copy_from, copy_from + copy_rows) of its last output that go to row copy_to.
-  struct Band {
-    int first_row = 0, copy_from = 0, copy_rows = 0, copy_to = 0;
-    std::vector<Block> blocks;
-    conv::Scratch scratch;
+  // A convolution of the batch-1 schedule on 2 threads: each thread computes its part
+  // (conv::ForwardPart) on its own, then both wait at a barrier.
+  struct Step {
+    FoldedConv* conv = nullptr;
+    const float* x = nullptr;
+    conv::Epilogue e;
+    float* y = nullptr;
+    bool with_shortcut = false;
+    conv::Shortcut sc;
+    conv::Part part[2];
+    bool x_is_input = false, residual_is_input = false;  // the model's input, set by Run
   };
-  // like: run with its kernel (a band's convolution, whatever its plane's height).
+  // like: run with its kernel (and packed for it).
   FoldedConv Fold(const Parameter& w, const BatchNorm* bn, const Parameter* bias, int stride,
                   int pad, int h, int win, const FoldedConv* like = nullptr);
-  Block MakeBlock(const ResidualBlock& b, int batch, int h, int w, const Block* like = nullptr);
-  void MakeBands(const std::vector<std::unique_ptr<ResidualBlock>>& branch, int band_blocks);
+  Block MakeBlock(const ResidualBlock& b, int size);
   void RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s);
-  // Blocks first.. of branch br, x their input.
-  void RunBranch(int br, int n, const float* x, conv::Scratch& s, size_t first = 0);
-  // The bands side by side; returns the input of the first block after them.
-  const float* RunBands(const float* x);
+  void RunBranch(int br, int n, const float* x, conv::Scratch& s);
+
+  // The 2-thread schedule (train/inference_parts.cc): the steps of every convolution, in
+  // order, after the branches of a two-branch model; run by thread t of 2.
+  void MakeSteps();
+  void AddSteps(Block& b, const float* x, float* out);
+  void AddStep(FoldedConv& c, const float* x, const conv::Epilogue& e, float* y);
+  void RunSteps(int t);
+  void RunTwoThreads(const std::vector<const Tensor*>& inputs);
 
   void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y,
                conv::Scratch& s);
@@ -84,7 +93,8 @@ class InferenceEngine {
   conv::Scratch scratch_;
   // One per branch: a batch-1 Combined model runs its two branches side by side.
   std::vector<conv::Scratch> branch_scratch_;
-  std::vector<Band> bands_;  // empty or 2
+  std::vector<Step> steps_;  // empty: no 2-thread schedule
+  conv::Scratch step_scratch_[2];
 };
 
 }  // namespace navfeat::train

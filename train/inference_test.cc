@@ -105,32 +105,41 @@ TEST(InferenceEngine, BranchesSideBySideSameBytes) {
   EXPECT_EQ(std::memcmp(one.data(), batch.data(), sizeof(float) * one.size()), 0);
 }
 
-// A batch-1 one-branch model at 2 threads runs its leading blocks as two row bands: the
-// same bytes as unsplit, whichever number of blocks the bands cover (the third block's
-// 20-row output puts its cut on an odd row of a 40-row input: not possible on multiples
-// of 16, so that engine splits at another row) and on both shipped widths.
-TEST(InferenceEngine, RowBandsSameBytes) {
-  for (const NetworkConfig& c : {NetworkConfig::Shipped(1), NetworkConfig::ShippedLight(1)}) {
+// Batch 1 at 2 threads runs each convolution as two parts, one per thread: the same bytes
+// as the same engine and as one without parts on 1 thread, for both shipped widths and
+// both model kinds, and for sample 0 of a batch-capable engine given one sample.
+TEST(InferenceEngine, TwoThreadPartsSameBytes) {
+  const int threads = omp_get_max_threads();
+  for (const NetworkConfig& c : {NetworkConfig::Shipped(1), NetworkConfig::ShippedLight(1),
+                                 NetworkConfig::Shipped(2), NetworkConfig::Reference(1)}) {
     Network net(c);
     net.Init(11);
     sim::common::Rng rng(12);
     const int s = c.input_size;
-    Tensor x(1, 1, s, s);
-    for (int64_t i = 0; i < x.size(); ++i) x[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
-    const int threads = omp_get_max_threads();
-    omp_set_num_threads(1);
-    InferenceEngine unsplit(net, 1, true, 0);
-    const Tensor want = unsplit.Run({&x});
-    omp_set_num_threads(2);
-    for (int blocks : {-1, 1, 2, 3}) {
-      InferenceEngine banded(net, 1, true, blocks);
-      const Tensor got = banded.Run({&x});
-      EXPECT_EQ(omp_get_max_threads(), 2);
-      ASSERT_EQ(got.shape(), want.shape());
-      EXPECT_EQ(std::memcmp(got.data(), want.data(), sizeof(float) * got.size()), 0)
-          << "band blocks " << blocks << ", widths " << c.branch_widths[0];
+    std::vector<Tensor> x;
+    for (int b = 0; b < c.branches; ++b) {
+      x.emplace_back(1, 1, s, s);
+      for (int64_t i = 0; i < x.back().size(); ++i) x.back()[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
     }
+    std::vector<const Tensor*> in;
+    for (const Tensor& t : x) in.push_back(&t);
+    InferenceEngine whole(net, 1, true, /*parts=*/false), parts(net, 1), batch(net, 3);
+    omp_set_num_threads(1);
+    const Tensor want = whole.Run(in);
+    // 2 threads first, on fresh (zeroed) buffers: a value no part wrote would show.
+    omp_set_num_threads(2);
+    const Tensor two = parts.Run(in);
+    const Tensor again = parts.Run(in);
+    const Tensor from_batch = batch.Run(in);
+    EXPECT_EQ(omp_get_max_threads(), 2);
+    omp_set_num_threads(1);
+    const Tensor one = parts.Run(in);
     omp_set_num_threads(threads);
+    const std::string what = c.Describe();
+    for (const Tensor* got : {&one, &two, &again, &from_batch}) {
+      ASSERT_EQ(got->shape(), want.shape()) << what;
+      EXPECT_EQ(std::memcmp(got->data(), want.data(), sizeof(float) * want.size()), 0) << what;
+    }
   }
 }
 

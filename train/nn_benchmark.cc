@@ -194,15 +194,20 @@ void RunInference(benchmark::State& state, bool winograd) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// Batch-1 inference of the shipped one-branch network with range(0) leading blocks run as
-// row bands (0: none; InferenceEngine's default is BM_Inference); 2 threads only.
-void BM_InferenceBands(benchmark::State& state) {
-  Network net(NetworkConfig::Shipped(1));
+// Batch-1 inference of the shipped one-branch network (range(0) = 1) or Combined (2), with
+// range(1) = 1 the 2-thread schedule of parts (InferenceEngine's default), 0 without it:
+// every convolution's work items split between the threads.
+void BM_InferenceParts(benchmark::State& state) {
+  Network net(NetworkConfig::Shipped(static_cast<int>(state.range(0))));
   net.Init(1);
-  InferenceEngine engine(net, 1, true, static_cast<int>(state.range(0)));
-  const Tensor x = RandomInput(1, net.config().input_size, 20);
-  engine.Run({&x});
-  for (auto _ : state) benchmark::DoNotOptimize(engine.Run({&x}).data());
+  InferenceEngine engine(net, 1, true, state.range(1) == 1);
+  std::vector<Tensor> x;
+  std::vector<const Tensor*> in;
+  for (int b = 0; b < state.range(0); ++b)
+    x.push_back(RandomInput(1, net.config().input_size, 20 + b));
+  for (auto& t : x) in.push_back(&t);
+  engine.Run(in);
+  for (auto _ : state) benchmark::DoNotOptimize(engine.Run(in).data());
   state.counters["GFLOPs"] = benchmark::Counter(2 * ForwardMacs(net) * 1e-9,
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -314,9 +319,9 @@ BENCHMARK(BM_ShippedShortcut)
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(0.3);
 BENCHMARK(BM_InferenceDirect)->Apply(BothNetworks)->MinTime(2.0);
-BENCHMARK(BM_InferenceBands)
-    ->ArgName("band_blocks")
-    ->DenseRange(0, 3)
+BENCHMARK(BM_InferenceParts)
+    ->ArgNames({"branches", "parts"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
