@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <string>
 
 #include "sim/common/error.h"
 #include "train/conv_kernels.h"
@@ -173,16 +174,36 @@ void ForwardPacked(const ConvGeom& g, int batch, const float* x, const float* pa
   ForwardRows(g, batch, x, packed, e, y, nullptr, s);
 }
 
+void CheckPart(ForwardKernel k, const ConvGeom& g, const Part& p) {
+  if (p.row0 == p.row1 && p.c0 == p.c1) return;  // empty
+  const int ho = g.ho(), cout = g.cout;
+  auto on = [](int v, int m, int end) { return v % m == 0 || v == end; };
+  bool ok =
+      0 <= p.row0 && p.row0 < p.row1 && p.row1 <= ho && 0 <= p.c0 && p.c0 < p.c1 && p.c1 <= cout;
+  if (k == ForwardKernel::kWinograd)
+    ok = ok && p.row0 % 2 == 0 && on(p.row1, 2, ho) && p.c0 % 8 == 0 && on(p.c1, 8, cout);
+  if (k == ForwardKernel::kSmall) ok = ok && p.c0 % 16 == 0 && on(p.c1, 16, cout);
+  if (k == ForwardKernel::kRows) ok = ok && p.c0 == 0 && p.c1 == cout;
+  if (!ok) {
+    const char* const names[] = {"row", "Winograd", "small-plane"};
+    throw sim::common::Error(std::string("conv::ForwardPart: rows [") + std::to_string(p.row0) +
+                             ", " + std::to_string(p.row1) + "), channels [" +
+                             std::to_string(p.c0) + ", " + std::to_string(p.c1) + ") of a " +
+                             std::to_string(ho) + "-row, " + std::to_string(cout) +
+                             "-channel output is not a part the " + names[static_cast<int>(k)] +
+                             " kernel computes alone");
+  }
+}
+
 void ForwardPart(ForwardKernel k, const ConvGeom& g, const float* x, const float* packed,
                  const Epilogue& e, float* y, const Shortcut* sc, const Part& part, Scratch& s) {
+  CheckPart(k, g, part);
   if (k == ForwardKernel::kWinograd) {
     if (sc) throw sim::common::Error("conv::ForwardPart: no shortcut with Winograd");
     conv_winograd::ForwardPart(g, x, packed, e, y, part, s);
   } else if (k == ForwardKernel::kSmall) {
     conv_small::ForwardPart(g, x, packed, e, y, sc, part, s);
   } else {
-    if (part.c0 != 0 || part.c1 != g.cout)
-      throw sim::common::Error("conv::ForwardPart: the row kernel takes row parts only");
     ForwardRowsPart(g, x, packed, e, y, sc, part.row0, part.row1, s);
   }
 }

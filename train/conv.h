@@ -99,6 +99,10 @@ void ForwardWithShortcut(ForwardKernel k, const ConvGeom& g, int batch, const fl
 // whole call gives there. The row kernel takes row parts only (whole channels).
 void ForwardPart(ForwardKernel k, const ConvGeom& g, const float* x, const float* packed,
                  const Epilogue& e, float* y, const Shortcut* sc, const Part& part, Scratch& s);
+// Throws unless part is one kernel k can compute alone: inside the output; Winograd rows
+// from an even row, channels on blocks of 8; small-plane channels on multiples of 16; the
+// row kernel all channels (or an empty part). Two parts that pass write disjoint values.
+void CheckPart(ForwardKernel k, const ConvGeom& g, const Part& part);
 
 // Stride-1 3x3 pad-1 layers on planes of at least 10 x 10 run as Winograd F(2x2, 3x3)
 // (train/conv_winograd.h), those whose output rows fill few vector lanes direct with output

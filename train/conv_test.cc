@@ -4,6 +4,8 @@
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "sim/common/error.h"
@@ -175,64 +177,100 @@ TEST(ConvShortcut, OnlyTheCentreTapOfTheSameStride) {
                              {8, 16, 1, 2, 0, 10, 10}));  // the 3x3's padding
 }
 
-// Two parts of a batch-1 convolution, each with its own scratch, give exactly the whole
-// call's output (sentinels: nothing outside the parts written, nothing missed).
-TEST(ConvPart, TwoPartsSameBytesAsTheWholeCall) {
+// Two parts of a batch-1 convolution, each with its own scratch (full of NaN from "another
+// layer"), each into its own buffer: every output value is written by exactly one part,
+// with the whole call's bytes, and nothing outside the output is written.
+TEST(ConvPart, TwoPartsWriteEachValueOnceWithTheWholeCallsBytes) {
   struct Case {
     ForwardKernel kernel;
     ConvGeom g;
     Part first, second;
     bool shortcut;
   };
-  const ConvGeom rows{16, 24, 3, 2, 1, 21, 19}, small{32, 48, 3, 2, 1, 10, 10},
-      wino{16, 40, 3, 1, 1, 12, 9};
-  for (const Case& c : {
-           Case{ForwardKernel::kRows, rows, {0, 5, 0, 24}, {5, 11, 0, 24}, false},
-           Case{ForwardKernel::kRows, rows, {0, 1, 0, 24}, {1, 11, 0, 24}, true},
-           Case{ForwardKernel::kSmall, small, {0, 3, 0, 48}, {3, 5, 0, 48}, true},
-           Case{ForwardKernel::kSmall, small, {0, 5, 0, 32}, {0, 5, 32, 48}, true},
-           Case{ForwardKernel::kWinograd, wino, {0, 6, 0, 40}, {6, 12, 0, 40}, false},
-           Case{ForwardKernel::kWinograd, wino, {0, 12, 0, 16}, {0, 12, 16, 40}, false},
-       }) {
-    const ConvGeom& g = c.g;
-    const ConvGeom gs{g.cin, g.cout, 1, g.stride, 0, g.h, g.w};
-    const int64_t ny = int64_t{g.cout} * g.ho() * g.wo();
-    auto x = Random(int64_t{g.cin} * g.h * g.w, 1);
-    auto w = Random(int64_t{g.cout} * g.cin * 9, 2), ws = Random(int64_t{g.cout} * g.cin, 3);
-    auto bias = Random(g.cout, 4), res = Random(ny, 5);
-    Scratch s, s0, s1;
-    Tensor packed, packed_s;
-    PackFor(c.kernel, g, w.data(), &packed, s);
-    if (c.shortcut) PackFor(c.kernel, gs, ws.data(), &packed_s, s);
-    const Epilogue e{bias.data(), res.data(), true}, es{bias.data(), nullptr, false};
-    std::vector<float> want(ny + 64, 7.0f), want_s(ny + 64, 7.0f), y(ny + 64, 7.0f),
-        ys(ny + 64, 7.0f);
-    const Shortcut whole_sc{packed_s.data(), es, want_s.data()},
-        part_sc{packed_s.data(), es, ys.data()};
-    if (c.shortcut) {
-      ForwardWithShortcut(c.kernel, g, 1, x.data(), packed.data(), e, want.data(), whole_sc, s);
-    } else {
-      ForwardWith(c.kernel, g, 1, x.data(), packed.data(), e, want.data(), s);
-    }
-    const Shortcut* sc = c.shortcut ? &part_sc : nullptr;
-    ForwardPart(c.kernel, g, x.data(), packed.data(), e, y.data(), sc, c.first, s0);
-    ForwardPart(c.kernel, g, x.data(), packed.data(), e, y.data(), sc, c.second, s1);
-    for (int64_t i = 0; i < ny + 64; ++i) {
-      ASSERT_EQ(y[i], want[i]) << "kernel " << static_cast<int>(c.kernel) << ", index " << i;
-      ASSERT_EQ(ys[i], want_s[i]) << "kernel " << static_cast<int>(c.kernel) << ", index " << i;
+  // rows: 10-wide output rows (AVX2: two vectors per row); narrow: 5-wide rows, blocks of
+  // up to 3 rows per kernel call.
+  const ConvGeom rows{16, 24, 3, 2, 1, 21, 19}, narrow{8, 16, 3, 2, 1, 15, 9},
+      small{32, 48, 3, 2, 1, 10, 10}, wino{16, 40, 3, 1, 1, 12, 9};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (bool generic : {false, true}) {
+    conv_kernels::ForceGeneric(generic);
+    for (const Case& c : {
+             Case{ForwardKernel::kRows, rows, {0, 5, 0, 24}, {5, 11, 0, 24}, false},
+             Case{ForwardKernel::kRows, rows, {0, 1, 0, 24}, {1, 11, 0, 24}, true},
+             Case{ForwardKernel::kRows, narrow, {0, 4, 0, 16}, {4, 8, 0, 16}, true},
+             Case{ForwardKernel::kSmall, small, {0, 3, 0, 48}, {3, 5, 0, 48}, true},
+             Case{ForwardKernel::kSmall, small, {0, 5, 0, 32}, {0, 5, 32, 48}, true},
+             Case{ForwardKernel::kWinograd, wino, {0, 6, 0, 40}, {6, 12, 0, 40}, false},
+             Case{ForwardKernel::kWinograd, wino, {0, 12, 0, 16}, {0, 12, 16, 40}, false},
+         }) {
+      const ConvGeom& g = c.g;
+      const ConvGeom gs{g.cin, g.cout, 1, g.stride, 0, g.h, g.w};
+      const int64_t ny = int64_t{g.cout} * g.ho() * g.wo();
+      auto x = Random(int64_t{g.cin} * g.h * g.w, 1);
+      auto w = Random(int64_t{g.cout} * g.cin * 9, 2), ws = Random(int64_t{g.cout} * g.cin, 3);
+      auto bias = Random(g.cout, 4), res = Random(ny, 5);
+      Scratch s, part_scratch[2];
+      for (Scratch& ps : part_scratch)
+        for (Tensor* t : {&ps.q, &ps.wino, &ps.small}) {
+          t->Resize({1, 1, 1, 1 << 18});
+          std::fill_n(t->data(), t->size(), nan);
+        }
+      Tensor packed, packed_s;
+      PackFor(c.kernel, g, w.data(), &packed, s);
+      if (c.shortcut) PackFor(c.kernel, gs, ws.data(), &packed_s, s);
+      const Epilogue e{bias.data(), res.data(), true}, es{bias.data(), nullptr, false};
+      std::vector<float> want(ny + 64, 7.0f), want_s(ny + 64, 7.0f);
+      const Shortcut whole_sc{packed_s.data(), es, want_s.data()};
+      if (c.shortcut) {
+        ForwardWithShortcut(c.kernel, g, 1, x.data(), packed.data(), e, want.data(), whole_sc, s);
+      } else {
+        ForwardWith(c.kernel, g, 1, x.data(), packed.data(), e, want.data(), s);
+      }
+      std::vector<float> y[2], ys[2];
+      for (int k = 0; k < 2; ++k) {
+        y[k].assign(ny + 64, 7.0f);
+        ys[k].assign(ny + 64, 7.0f);
+        const Shortcut sc{packed_s.data(), es, ys[k].data()};
+        ForwardPart(c.kernel, g, x.data(), packed.data(), e, y[k].data(),
+                    c.shortcut ? &sc : nullptr, k == 0 ? c.first : c.second, part_scratch[k]);
+      }
+      const std::string what = "kernel " + std::to_string(static_cast<int>(c.kernel)) +
+                               (generic ? " generic" : "") + ", index ";
+      for (int64_t i = 0; i < ny + 64; ++i) {
+        const bool in_output = i < ny;
+        for (const auto* out : {&y, &ys}) {
+          const std::vector<float>& whole = out == &y ? want : want_s;
+          if (!c.shortcut && out == &ys) continue;
+          const int written = ((*out)[0][i] != 7.0f) + ((*out)[1][i] != 7.0f);
+          ASSERT_EQ(written, in_output ? 1 : 0) << what << i;
+          if (in_output) {
+            const float v = (*out)[0][i] != 7.0f ? (*out)[0][i] : (*out)[1][i];
+            ASSERT_EQ(v, whole[i]) << what << i;
+          }
+        }
+      }
     }
   }
+  conv_kernels::ForceGeneric(false);
 }
 
-TEST(ConvPart, RowKernelRefusesChannelParts) {
-  const ConvGeom g{8, 16, 3, 1, 1, 6, 6};
-  std::vector<float> x(8 * 36 + 64), w(16 * 8 * 9), y(16 * 36 + 64);
-  Scratch s;
-  Tensor packed;
-  PackFor(ForwardKernel::kRows, g, w.data(), &packed, s);
-  EXPECT_THROW(ForwardPart(ForwardKernel::kRows, g, x.data(), packed.data(), {}, y.data(), nullptr,
-                           Part{0, 6, 0, 8}, s),
-               sim::common::Error);
+TEST(ConvPart, ChecksThePart) {
+  const ConvGeom g{32, 48, 3, 1, 1, 10, 10};
+  EXPECT_NO_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{0, 4, 0, 48}));
+  EXPECT_NO_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{4, 10, 8, 48}));
+  EXPECT_NO_THROW(CheckPart(ForwardKernel::kRows, g, Part{0, 0, 0, 0}));  // empty
+  EXPECT_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{3, 10, 0, 48}), sim::common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{0, 10, 0, 20}), sim::common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kSmall, g, Part{0, 10, 8, 48}), sim::common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kSmall, g, Part{0, 11, 0, 48}), sim::common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kRows, g, Part{0, 10, 0, 16}), sim::common::Error);
+  try {
+    CheckPart(ForwardKernel::kRows, g, Part{0, 10, 0, 16});
+  } catch (const sim::common::Error& err) {
+    EXPECT_STREQ(err.what(),
+                 "conv::ForwardPart: rows [0, 10), channels [0, 16) of a 10-row, 48-channel "
+                 "output is not a part the row kernel computes alone");
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <exception>
 
 #include "sim/common/error.h"
 
@@ -134,12 +135,21 @@ const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
     return output_;
   }
   if (nb == 2 && n == 1 && omp_get_max_threads() >= 2) {
+    std::exception_ptr error[2];  // rethrown after the region, which it must not leave
 #pragma omp parallel num_threads(2)
     {
       omp_set_num_threads(1);  // this thread's convolutions: one thread each
-      const int br = omp_get_thread_num();
-      RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
+      // A team of one (inside another parallel region) runs both branches itself.
+      for (int br = omp_get_thread_num(); br < 2; br += omp_get_num_threads()) {
+        try {
+          RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
+        } catch (...) {
+          error[br] = std::current_exception();
+        }
+      }
     }
+    for (const std::exception_ptr& e : error)
+      if (e) std::rethrow_exception(e);
   } else {
     for (int br = 0; br < nb; ++br) RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
   }

@@ -73,11 +73,11 @@ class InferenceEngine {
   void RunBranch(int br, int n, const float* x, conv::Scratch& s);
 
   // The 2-thread schedule (train/inference_parts.cc): the steps of every convolution, in
-  // order, after the branches of a two-branch model; run by thread t of 2.
+  // order, after the branches of a two-branch model; part t is run by thread t of 2.
   void MakeSteps();
   void AddSteps(Block& b, const float* x, float* out);
   void AddStep(FoldedConv& c, const float* x, const conv::Epilogue& e, float* y);
-  void RunSteps(int t);
+  void RunPart(Step& st, int part);
   void RunTwoThreads(const std::vector<const Tensor*>& inputs);
 
   void RunConv(FoldedConv& c, int n, const float* x, const conv::Epilogue& e, float* y,

@@ -4,6 +4,8 @@
 // each convolution.
 #include <omp.h>
 
+#include <exception>
+
 #include "train/inference.h"
 
 namespace navfeat::train {
@@ -42,6 +44,7 @@ void InferenceEngine::AddStep(FoldedConv& c, const float* x, const conv::Epilogu
   st.e = e;
   st.y = y;
   ChooseParts(c.kernel, c.geom, st.part);
+  for (const conv::Part& p : st.part) conv::CheckPart(c.kernel, c.geom, p);
   steps_.push_back(st);
 }
 
@@ -83,14 +86,11 @@ void InferenceEngine::MakeSteps() {
   AddStep(head_, x, conv::Epilogue{head_.bias.data(), nullptr, false}, output_.data());
 }
 
-void InferenceEngine::RunSteps(int t) {
-  for (Step& st : steps_) {
-    const conv::Part& p = st.part[t];
-    if (p.row1 > p.row0 && p.c1 > p.c0) {
-      conv::ForwardPart(st.conv->kernel, st.conv->geom, st.x, st.conv->packed.data(), st.e, st.y,
-                        st.with_shortcut ? &st.sc : nullptr, p, step_scratch_[t]);
-    }
-#pragma omp barrier
+void InferenceEngine::RunPart(Step& st, int part) {
+  const conv::Part& p = st.part[part];
+  if (p.row1 > p.row0 && p.c1 > p.c0) {
+    conv::ForwardPart(st.conv->kernel, st.conv->geom, st.x, st.conv->packed.data(), st.e, st.y,
+                      st.with_shortcut ? &st.sc : nullptr, p, step_scratch_[part]);
   }
 }
 
@@ -99,16 +99,35 @@ void InferenceEngine::RunTwoThreads(const std::vector<const Tensor*>& inputs) {
     if (st.x_is_input) st.x = inputs[0]->data();
     if (st.residual_is_input) st.e.residual = inputs[0]->data();
   }
+  // An exception must not leave the region, and a thread that failed still meets every
+  // barrier: it skips its work and the error is rethrown after the region.
+  std::exception_ptr error[2];
 #pragma omp parallel num_threads(2)
   {
     omp_set_num_threads(1);  // nothing inside forks again
-    const int t = omp_get_thread_num();
+    // A team of one (inside another parallel region, or under a thread limit) runs both
+    // halves of everything itself.
+    const int team = omp_get_num_threads(), t = omp_get_thread_num();
+    auto guarded = [&](auto&& work) {
+      if (error[t]) return;
+      try {
+        work();
+      } catch (...) {
+        error[t] = std::current_exception();
+      }
+    };
     if (config_.branches == 2) {
-      RunBranch(t, 1, inputs[t]->data(), branch_scratch_[t]);
+      for (int br = t; br < 2; br += team)
+        guarded([&] { RunBranch(br, 1, inputs[br]->data(), branch_scratch_[br]); });
 #pragma omp barrier
     }
-    RunSteps(t);
+    for (Step& st : steps_) {
+      for (int part = t; part < 2; part += team) guarded([&] { RunPart(st, part); });
+#pragma omp barrier
+    }
   }
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace navfeat::train

@@ -105,24 +105,36 @@ TEST(InferenceEngine, BranchesSideBySideSameBytes) {
   EXPECT_EQ(std::memcmp(one.data(), batch.data(), sizeof(float) * one.size()), 0);
 }
 
+// One batch-1 binary image (30 % ones) per branch.
+std::vector<Tensor> RandomImages(const NetworkConfig& c, uint64_t seed) {
+  sim::common::Rng rng(seed);
+  std::vector<Tensor> x;
+  for (int b = 0; b < c.branches; ++b) {
+    x.emplace_back(1, 1, c.input_size, c.input_size);
+    for (int64_t i = 0; i < x.back().size(); ++i) x.back()[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
+  }
+  return x;
+}
+
+std::vector<const Tensor*> Pointers(const std::vector<Tensor>& x) {
+  std::vector<const Tensor*> p;
+  for (const Tensor& t : x) p.push_back(&t);
+  return p;
+}
+
 // Batch 1 at 2 threads runs each convolution as two parts, one per thread: the same bytes
 // as the same engine and as one without parts on 1 thread, for both shipped widths and
 // both model kinds, and for sample 0 of a batch-capable engine given one sample.
 TEST(InferenceEngine, TwoThreadPartsSameBytes) {
   const int threads = omp_get_max_threads();
-  for (const NetworkConfig& c : {NetworkConfig::Shipped(1), NetworkConfig::ShippedLight(1),
-                                 NetworkConfig::Shipped(2), NetworkConfig::Reference(1)}) {
+  // Tiny: planes too small to split run on thread 0 alone.
+  for (const NetworkConfig& c :
+       {NetworkConfig::Shipped(1), NetworkConfig::ShippedLight(1), NetworkConfig::Shipped(2),
+        NetworkConfig::Reference(1), NetworkConfig::Tiny(1), NetworkConfig::Tiny(2)}) {
     Network net(c);
     net.Init(11);
-    sim::common::Rng rng(12);
-    const int s = c.input_size;
-    std::vector<Tensor> x;
-    for (int b = 0; b < c.branches; ++b) {
-      x.emplace_back(1, 1, s, s);
-      for (int64_t i = 0; i < x.back().size(); ++i) x.back()[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
-    }
-    std::vector<const Tensor*> in;
-    for (const Tensor& t : x) in.push_back(&t);
+    const std::vector<Tensor> x = RandomImages(c, 12);
+    const std::vector<const Tensor*> in = Pointers(x);
     InferenceEngine whole(net, 1, true, /*parts=*/false), parts(net, 1), batch(net, 3);
     omp_set_num_threads(1);
     const Tensor want = whole.Run(in);
@@ -139,6 +151,35 @@ TEST(InferenceEngine, TwoThreadPartsSameBytes) {
     for (const Tensor* got : {&one, &two, &again, &from_batch}) {
       ASSERT_EQ(got->shape(), want.shape()) << what;
       EXPECT_EQ(std::memcmp(got->data(), want.data(), sizeof(float) * want.size()), 0) << what;
+    }
+  }
+}
+
+// Called from inside another parallel region (two engines, one per outer thread), the
+// 2-thread schedule gets a team of one: that thread runs both parts itself, same bytes.
+TEST(InferenceEngine, InsideAnotherParallelRegionSameBytes) {
+  const int threads = omp_get_max_threads();
+  for (int branches : {1, 2}) {
+    Network net(NetworkConfig::Shipped(branches));
+    net.Init(13);
+    const std::vector<Tensor> x = RandomImages(net.config(), 14);
+    const std::vector<const Tensor*> in = Pointers(x);
+    InferenceEngine whole(net, 1, true, /*parts=*/false), a(net, 1), b(net, 1);
+    omp_set_num_threads(1);
+    const Tensor want = whole.Run(in);
+    omp_set_num_threads(2);
+    Tensor got[2];
+#pragma omp parallel num_threads(2)
+    {
+      omp_set_num_threads(2);  // each outer thread asks for 2: the nested team has 1
+      const int t = omp_get_thread_num();
+      got[t] = (t == 0 ? a : b).Run(in);
+    }
+    omp_set_num_threads(threads);
+    for (const Tensor& g : got) {
+      ASSERT_EQ(g.shape(), want.shape());
+      EXPECT_EQ(std::memcmp(g.data(), want.data(), sizeof(float) * want.size()), 0)
+          << branches << " branches";
     }
   }
 }
