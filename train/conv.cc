@@ -88,43 +88,35 @@ struct RowsCall {
 // Blocks [b0, b1) of sample n, every output channel.
 void RunRowBlocks(const RowsCall& c, const std::vector<Block>& blocks, int b0, int b1, int n) {
   const ConvGeom& g = c.g;
-  const int taps = g.k * g.k, ncob = (g.cout + 7) / 8;
+  const int ncob = (g.cout + 7) / 8;
   const int64_t oplane = int64_t{g.ho()} * g.wo();
   ck::BlockArgs a;
   a.src_cstride = c.l.cstride;
-  a.tap_off = c.taps;
   a.cin = g.cin;
-  a.ntaps = taps;
   a.out_cstride = oplane;
-  a.relu = c.e.relu;
+  // Every 8-channel block of one pixel block: weights packed [cob][cin][ntaps][8].
+  auto channel_blocks = [&](const Block& b, const int* taps, int ntaps, const float* packed,
+                            const Epilogue& e, float* y) {
+    a.tap_off = taps;
+    a.ntaps = ntaps;
+    a.relu = e.relu;
+    for (int cob = 0; cob < ncob; ++cob) {
+      const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
+      a.w = packed + int64_t{cob} * g.cin * ntaps * 8;
+      a.out = y + off;
+      a.mr = std::min(8, g.cout - cob * 8);
+      a.bias = e.bias ? e.bias + cob * 8 : nullptr;
+      a.resid = e.residual ? e.residual + off : nullptr;
+      ck::ForwardBlock(a);
+    }
+  };
   for (int bi = b0; bi < b1; ++bi) {
     const Block& b = blocks[bi];
     SetBlock(b, a);
     a.src = c.q + n * c.l.sstride + b.src_off;
-    for (int cob = 0; cob < ncob; ++cob) {
-      const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
-      a.w = c.packed + int64_t{cob} * g.cin * taps * 8;
-      a.out = c.y + off;
-      a.mr = std::min(8, g.cout - cob * 8);
-      a.bias = c.e.bias ? c.e.bias + cob * 8 : nullptr;
-      a.resid = c.e.residual ? c.e.residual + off : nullptr;
-      ck::ForwardBlock(a);
-    }
-    if (!c.sc) continue;
+    channel_blocks(b, c.taps, g.k * g.k, c.packed, c.e, c.y);
     // The centre tap of a pad-1 3x3 window is the pixel a pad-0 1x1 one reads.
-    ck::BlockArgs d = a;
-    d.tap_off = &c.centre;
-    d.ntaps = 1;
-    d.relu = c.sc->e.relu;
-    for (int cob = 0; cob < ncob; ++cob) {
-      const int64_t off = (int64_t{n} * g.cout + cob * 8) * oplane + b.out_off;
-      d.w = c.sc->packed + int64_t{cob} * g.cin * 8;
-      d.out = c.sc->y + off;
-      d.mr = std::min(8, g.cout - cob * 8);
-      d.bias = c.sc->e.bias ? c.sc->e.bias + cob * 8 : nullptr;
-      d.resid = c.sc->e.residual ? c.sc->e.residual + off : nullptr;
-      ck::ForwardBlock(d);
-    }
+    if (c.sc) channel_blocks(b, &c.centre, 1, c.sc->packed, c.sc->e, c.sc->y);
   }
 }
 

@@ -14,21 +14,6 @@ namespace ck = conv_kernels;
 constexpr int kPixels = 8;    // output pixels per block: the kernel's row count
 constexpr int kMaxTaps = 64;  // k <= 8
 int PaddedCout(int cout) { return (cout + 15) / 16 * 16; }
-// tmp[m][co] of channels [c0, c1) back to NCHW with the epilogue; first: the offset of the block's
-// first pixel in channel 0 of y (and of the residual).
-void Store(int c0, int c1, int cp, int mr, const float* tmp, const conv::Epilogue& e, float* y,
-           int64_t first, int64_t oplane) {
-  for (int co = c0; co < c1; ++co) {
-    const int64_t base = first + co * oplane;
-    const float b = e.bias ? e.bias[co] : 0.0f;
-    for (int m = 0; m < mr; ++m) {
-      float v = tmp[m * cp + co] + b;
-      if (e.residual) v += e.residual[base + m];
-      if (e.relu) v = std::max(v, 0.0f);
-      y[base + m] = v;
-    }
-  }
-}
 }  // namespace
 
 bool Worthwhile(const conv::ConvGeom& g) {
@@ -49,6 +34,22 @@ void Pack(const conv::ConvGeom& g, const float* w, Tensor* packed) {
 }
 
 namespace {
+
+// tmp[m][co] of channels [c0, c1) back to NCHW with the epilogue; first: the offset of the block's
+// first pixel in channel 0 of y (and of the residual).
+void Store(int c0, int c1, int cp, int mr, const float* tmp, const conv::Epilogue& e, float* y,
+           int64_t first, int64_t oplane) {
+  for (int co = c0; co < c1; ++co) {
+    const int64_t base = first + co * oplane;
+    const float b = e.bias ? e.bias[co] : 0.0f;
+    for (int m = 0; m < mr; ++m) {
+      float v = tmp[m * cp + co] + b;
+      if (e.residual) v += e.residual[base + m];
+      if (e.relu) v = std::max(v, 0.0f);
+      y[base + m] = v;
+    }
+  }
+}
 
 // One call's constants.
 struct Call {

@@ -114,6 +114,18 @@ void InferenceEngine::RunBranch(int br, int n, const float* x, conv::Scratch& s)
   }
 }
 
+void InferenceEngine::RunOwnBranches(const std::vector<const Tensor*>& inputs,
+                                     std::exception_ptr* error) {
+  const int t = omp_get_thread_num();
+  for (int br = t; br < 2 && !error[t]; br += omp_get_num_threads()) {
+    try {
+      RunBranch(br, 1, inputs[br]->data(), branch_scratch_[br]);
+    } catch (...) {
+      error[t] = std::current_exception();
+    }
+  }
+}
+
 const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
   if (static_cast<int>(inputs.size()) != config_.branches) {
     throw sim::common::Error("InferenceEngine::Run: " + std::to_string(inputs.size()) +
@@ -139,14 +151,7 @@ const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
 #pragma omp parallel num_threads(2)
     {
       omp_set_num_threads(1);  // this thread's convolutions: one thread each
-      // A team of one (inside another parallel region) runs both branches itself.
-      for (int br = omp_get_thread_num(); br < 2; br += omp_get_num_threads()) {
-        try {
-          RunBranch(br, n, inputs[br]->data(), branch_scratch_[br]);
-        } catch (...) {
-          error[br] = std::current_exception();
-        }
-      }
+      RunOwnBranches(inputs, error);
     }
     for (const std::exception_ptr& e : error)
       if (e) std::rethrow_exception(e);

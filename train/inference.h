@@ -22,6 +22,7 @@
 #ifndef NAVFEAT_TRAIN_INFERENCE_H_
 #define NAVFEAT_TRAIN_INFERENCE_H_
 
+#include <exception>
 #include <vector>
 
 #include "train/conv.h"
@@ -71,6 +72,9 @@ class InferenceEngine {
   Block MakeBlock(const ResidualBlock& b, int size);
   void RunBlock(Block& b, int n, const float* x, float* out, conv::Scratch& s);
   void RunBranch(int br, int n, const float* x, conv::Scratch& s);
+  // Called by each thread of a parallel region of 2: its branch of a batch-1 two-branch
+  // model (a team of one runs both). An exception is kept in error[thread], not thrown.
+  void RunOwnBranches(const std::vector<const Tensor*>& inputs, std::exception_ptr* error);
 
   // The 2-thread schedule (train/inference_parts.cc): the steps of every convolution, in
   // order, after the branches of a two-branch model; part t is run by thread t of 2.

@@ -108,21 +108,18 @@ void InferenceEngine::RunTwoThreads(const std::vector<const Tensor*>& inputs) {
     // A team of one (inside another parallel region, or under a thread limit) runs both
     // halves of everything itself.
     const int team = omp_get_num_threads(), t = omp_get_thread_num();
-    auto guarded = [&](auto&& work) {
-      if (error[t]) return;
-      try {
-        work();
-      } catch (...) {
-        error[t] = std::current_exception();
-      }
-    };
     if (config_.branches == 2) {
-      for (int br = t; br < 2; br += team)
-        guarded([&] { RunBranch(br, 1, inputs[br]->data(), branch_scratch_[br]); });
+      RunOwnBranches(inputs, error);
 #pragma omp barrier
     }
     for (Step& st : steps_) {
-      for (int part = t; part < 2; part += team) guarded([&] { RunPart(st, part); });
+      for (int part = t; part < 2 && !error[t]; part += team) {
+        try {
+          RunPart(st, part);
+        } catch (...) {
+          error[t] = std::current_exception();
+        }
+      }
 #pragma omp barrier
     }
   }

@@ -178,15 +178,14 @@ void RunTrainStep(benchmark::State& state, bool winograd) {
 void BM_TrainStep(benchmark::State& state) { RunTrainStep(state, true); }
 void BM_TrainStepDirect(benchmark::State& state) { RunTrainStep(state, false); }
 
-// Batch-1 inference; RunInference(state, false) is the all-direct engine (BM_InferenceDirect).
-void RunInference(benchmark::State& state, bool winograd) {
-  const int branches = static_cast<int>(state.range(0));
-  Network net(BenchConfig(state));
+// Batch-1 inference; winograd = false: the all-direct engine (BM_InferenceDirect).
+void RunInference(benchmark::State& state, const NetworkConfig& config, bool winograd, bool parts) {
+  Network net(config);
   net.Init(1);
-  InferenceEngine engine(net, 1, winograd);
+  InferenceEngine engine(net, 1, winograd, parts);
   std::vector<Tensor> x;
   std::vector<const Tensor*> in;
-  for (int b = 0; b < branches; ++b) x.push_back(RandomInput(1, net.config().input_size, 20 + b));
+  for (int b = 0; b < config.branches; ++b) x.push_back(RandomInput(1, config.input_size, 20 + b));
   for (auto& t : x) in.push_back(&t);
   engine.Run(in);
   for (auto _ : state) benchmark::DoNotOptimize(engine.Run(in).data());
@@ -198,18 +197,8 @@ void RunInference(benchmark::State& state, bool winograd) {
 // range(1) = 1 the 2-thread schedule of parts (InferenceEngine's default), 0 without it:
 // every convolution's work items split between the threads.
 void BM_InferenceParts(benchmark::State& state) {
-  Network net(NetworkConfig::Shipped(static_cast<int>(state.range(0))));
-  net.Init(1);
-  InferenceEngine engine(net, 1, true, state.range(1) == 1);
-  std::vector<Tensor> x;
-  std::vector<const Tensor*> in;
-  for (int b = 0; b < state.range(0); ++b)
-    x.push_back(RandomInput(1, net.config().input_size, 20 + b));
-  for (auto& t : x) in.push_back(&t);
-  engine.Run(in);
-  for (auto _ : state) benchmark::DoNotOptimize(engine.Run(in).data());
-  state.counters["GFLOPs"] = benchmark::Counter(2 * ForwardMacs(net) * 1e-9,
-                                                benchmark::Counter::kIsIterationInvariantRate);
+  RunInference(state, NetworkConfig::Shipped(static_cast<int>(state.range(0))), true,
+               state.range(1) == 1);
 }
 
 // One convolution of the shipped one-branch network at batch 1: where a batch-1
@@ -289,8 +278,10 @@ void BM_ShippedShortcut(benchmark::State& state) {
   LabelLayer(state, g, state.range(2) == 1 ? "+ shortcut, one pass" : "+ shortcut", 1);
 }
 
-void BM_Inference(benchmark::State& state) { RunInference(state, true); }
-void BM_InferenceDirect(benchmark::State& state) { RunInference(state, false); }
+void BM_Inference(benchmark::State& state) { RunInference(state, BenchConfig(state), true, true); }
+void BM_InferenceDirect(benchmark::State& state) {
+  RunInference(state, BenchConfig(state), false, true);
+}
 
 BENCHMARK(BM_FmaPeak)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ConvLayer)
