@@ -120,6 +120,8 @@ Batch BatchLoader::Make(size_t b) const {
   batch.laser.resize(px * batch.size);
   batch.gmap.resize(px * batch.size);
   batch.targets.resize(cells * batch.size);
+  const size_t grid_cells = static_cast<size_t>(options_.grid.cells) * options_.grid.cells;
+  batch.target_weight.assign(grid_cells * batch.size, 1.0f);
   for (size_t k = first; k < last; ++k) {
     const size_t s = k - first;
     const size_t frame_index = order_[k];
@@ -127,8 +129,37 @@ Batch BatchLoader::Make(size_t b) const {
     const Similarity t = AugmentationFor(options_, epoch_, frame_index);
     RasterizeScan(frame.scan, t, options_.input, batch.laser.data() + s * px);
     ResampleLocalMap(frame.gmap, t, options_.input, batch.gmap.data() + s * px);
-    const EncodeStats st = EncodeTargets(TransformFeatures(frame.features, t), options_.grid,
-                                         batch.targets.data() + s * cells);
+    float* laser = batch.laser.data() + s * px;
+    float* gmap = batch.gmap.data() + s * px;
+    std::vector<FrameFeature> observable = TransformFeatures(frame.features, t), unobservable;
+    if (options_.observed_in != ObservedIn::kAll) {
+      std::vector<FrameFeature> all = std::move(observable);
+      observable.clear();
+      int row, col;
+      double x, y;
+      for (FrameFeature& f : all) {
+        const bool in_crop = LocateInGrid(f.position_m, options_.grid, row, col, x, y);
+        if (!in_crop ||
+            LabelObservable(options_.observed_in, laser, gmap, batch.size_px,
+                            options_.input.resolution_m(), f.position_m, options_.observability)) {
+          observable.push_back(std::move(f));
+        } else {
+          unobservable.push_back(std::move(f));
+        }
+      }
+    }
+    float* targets = batch.targets.data() + s * cells;
+    const EncodeStats st = EncodeTargets(observable, options_.grid, targets);
+    // A cell that holds an unobservable label and no observable one is left out of the loss.
+    for (const FrameFeature& f : unobservable) {
+      int row, col;
+      double x, y;
+      LocateInGrid(f.position_m, options_.grid, row, col, x, y);
+      const size_t cell = static_cast<size_t>(row) * options_.grid.cells + col;
+      if (targets[cell * kTargetChannels] == 0.0f)
+        batch.target_weight[s * grid_cells + cell] = 0.0f;
+      ++batch.unobservable;
+    }
     batch.stats.encoded += st.encoded;
     batch.stats.outside += st.outside;
     batch.stats.collisions += st.collisions;

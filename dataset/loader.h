@@ -9,7 +9,8 @@
 // by Next() for the batch that hit it.
 //
 // Tensor layouts (row-major): laser and gmap float[batch][size_px][size_px] (frame.h image
-// layout, augment.h encoding), targets float[batch][cells][cells][6] (targets.h).
+// layout, augment.h encoding), targets float[batch][cells][cells][6] (targets.h), target
+// weights float[batch][cells][cells].
 #ifndef NAVFEAT_DATASET_LOADER_H_
 #define NAVFEAT_DATASET_LOADER_H_
 
@@ -24,6 +25,7 @@
 
 #include "dataset/augment.h"
 #include "dataset/manifest.h"
+#include "dataset/observability.h"
 #include "dataset/shard.h"
 #include "dataset/targets.h"
 
@@ -40,6 +42,11 @@ struct LoaderOptions {
   InputOptions input;
   AugmentOptions augmentation;
   GridOptions grid;
+  // Which labels are targets (observability.h): every label in the crop (the paper's), or
+  // only those observable in the model's inputs; an unobservable label's cell is then
+  // neither positive nor negative (its target_weight is 0).
+  ObservedIn observed_in = ObservedIn::kAll;
+  ObservabilityOptions observability;
 };
 
 struct Batch {
@@ -48,9 +55,13 @@ struct Batch {
   std::vector<float> laser;
   std::vector<float> gmap;
   std::vector<float> targets;
+  // float[batch][cells][cells]: 1 where the cell's confidence counts in the loss, 0 where it
+  // holds only unobservable labels (all 1 with ObservedIn::kAll).
+  std::vector<float> target_weight;
   std::vector<size_t> frames;  // global frame index per sample
   std::vector<Similarity> transforms;
-  EncodeStats stats;  // summed over the batch
+  EncodeStats stats;     // summed over the batch
+  int unobservable = 0;  // labels in the crop left out as unobservable (cells ignored)
 };
 
 // The frames of `split` (all frames if nullopt), in dataset order.

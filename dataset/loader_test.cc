@@ -124,5 +124,62 @@ TEST(LoaderTest, CorruptShardErrorReachesTheConsumer) {
                   ::testing::HasSubstr(dir.File("b.nvfd")), ::testing::HasSubstr("frame 3"))));
 }
 
+// An 8 x 8 m GMap known (free) on the robot's left half only, a closed room on the left and
+// a corridor on the right: with observable targets only the first is a target and the
+// second's cell is left out of the loss.
+TEST(LoaderTest, UnobservableLabelsAreNeitherPositiveNorNegative) {
+  TempDir dir;
+  Frame f = TinyFrame(0);
+  f.split = Split::kTrain;
+  f.scan.ranges_m.clear();
+  f.scan.angles_rad.clear();
+  f.gmap.height_px = f.gmap.width_px = 16;
+  f.gmap.resolution_m = 0.5;
+  f.gmap.cells.assign(256, -1);
+  for (int r = 0; r < 16; ++r)
+    for (int c = 0; c < 8; ++c) f.gmap.cells[r * 16 + c] = 0;  // columns 0..7: robot left
+  FrameFeature left, right;
+  left.cls = FeatureClass::kClosedRoom;
+  left.position_m = {1.0, 2.0};  // cell (1, 1) of the 5 x 5 grid
+  right.cls = FeatureClass::kCorridor;
+  right.position_m = {1.0, -2.0};  // cell (1, 3)
+  f.features = {left, right};
+  WriteShard(dir.File("a.nvfd"), {f});
+  WriteManifest(dir.path(), {{"a.nvfd", 1}});
+  const Dataset data(dir.path());
+  LoaderOptions o = SmallOptions(1);
+  o.augment = false;
+  o.shuffle = false;
+  auto cell = [](const Batch& b, int row, int col) {
+    return b.targets.data() + (row * 5 + col) * 6;
+  };
+  auto weight = [](const Batch& b, int row, int col) { return b.target_weight[row * 5 + col]; };
+  {
+    BatchLoader paper(data, {0}, o);
+    const Batch b = Epoch(paper, 0)[0];
+    EXPECT_EQ(cell(b, 1, 1)[0], 1.0f);
+    EXPECT_EQ(cell(b, 1, 3)[0], 1.0f);
+    EXPECT_EQ(std::count(b.target_weight.begin(), b.target_weight.end(), 1.0f), 25);
+    EXPECT_EQ(b.unobservable, 0);
+  }
+  o.observed_in = ObservedIn::kGmap;
+  BatchLoader loader(data, {0}, o);
+  const Batch b = Epoch(loader, 0)[0];
+  EXPECT_EQ(cell(b, 1, 1)[0], 1.0f);
+  EXPECT_EQ(cell(b, 1, 1)[3], 1.0f);  // closed_room
+  EXPECT_EQ(cell(b, 1, 3)[0], 0.0f);
+  EXPECT_EQ(weight(b, 1, 3), 0.0f);
+  EXPECT_EQ(weight(b, 1, 1), 1.0f);
+  EXPECT_EQ(std::count(b.target_weight.begin(), b.target_weight.end(), 1.0f), 24);
+  EXPECT_EQ(b.unobservable, 1);
+  // The laser saw nothing (no beams): neither label is observable there.
+  o.observed_in = ObservedIn::kLaser;
+  BatchLoader laser(data, {0}, o);
+  EXPECT_EQ(Epoch(laser, 0)[0].unobservable, 2);
+  o.observed_in = ObservedIn::kLaserOrGmap;
+  BatchLoader either(data, {0}, o);
+  EXPECT_EQ(Epoch(either, 0)[0].unobservable, 1);
+}
+
 }  // namespace
 }  // namespace navfeat::dataset

@@ -63,6 +63,8 @@ void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network
   meta += "epochs_done=" + std::to_string(info.epochs_done) + "\n";
   meta += "best_epoch=" + std::to_string(info.best_epoch) + "\n";
   meta += "best_val_total=" + Hex(info.best_val_total) + "\n";
+  meta += "samples=" + std::to_string(info.samples) + "\n";
+  meta += "cpu_s=" + Hex(info.cpu_s) + "\n";
   for (const EpochRecord& r : info.log) {
     meta += "log=" + std::to_string(r.epoch) + " " + std::to_string(r.steps);
     for (const LossValues* l : {&r.train, &r.val})
@@ -138,6 +140,9 @@ CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Netwo
   info.epochs_done = static_cast<int>(ParseHex(path, "epochs_done", kv["epochs_done"]));
   info.best_epoch = static_cast<int>(ParseHex(path, "best_epoch", kv["best_epoch"]));
   info.best_val_total = ParseHex(path, "best_val_total", kv["best_val_total"]);
+  if (kv.count("samples"))
+    info.samples = static_cast<int64_t>(ParseHex(path, "samples", kv["samples"]));
+  if (kv.count("cpu_s")) info.cpu_s = ParseHex(path, "cpu_s", kv["cpu_s"]);
 
   std::map<std::string, Tensor> tensors;
   const uint32_t count = r.U32("tensor count");

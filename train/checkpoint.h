@@ -34,6 +34,9 @@ struct CheckpointInfo {
   int best_epoch = 0;  // 0: none yet
   double best_val_total = 0.0;
   std::vector<EpochRecord> log;
+  // Totals over every stretch of the training (optional keys: 0 in older checkpoints).
+  int64_t samples = 0;  // training samples seen
+  double cpu_s = 0.0;   // CPU time of the training processes (user + system)
 };
 
 // `best` holds the best epoch's weights (stored only if info.best_epoch > 0); same

@@ -15,6 +15,7 @@ struct TrainArgs {
   std::string model = "combined";
   std::string widths;
   std::string alpha = "0.61,0.14,0.25";
+  std::string targets = "all";
   bool no_progress = false;
 };
 
@@ -59,6 +60,11 @@ void Run(TrainArgs& a) {
     }
     o.widths = iw;
   }
+  if (a.targets == "observable") {
+    o.observable_targets = true;
+  } else if (a.targets != "all") {
+    throw sim::common::Error("--targets: \"" + a.targets + "\", expected all or observable");
+  }
   const TrainResult r = Train(o);
   if (r.epochs_run == 0) {
     std::cout << "nothing to train: the checkpoint already holds " << r.log.size()
@@ -81,7 +87,9 @@ void RegisterCommands(CLI::App& app) {
       "combined = branch 0 laser + branch 1 GMap. Training frames: split train of --data;\n"
       "validation: split val of --data plus every frame of --val-data.\n"
       "Writes into --out: best.nvw (weights of the best epoch, architecture and model kind\n"
-      "recorded), checkpoint.nvck (every epoch; --resume continues it, also with a larger\n"
+      "recorded), trained.nvw (the same weights with the whole training record: samples, steps,\n"
+      "CPU and wall time), checkpoint.nvck (every epoch; --resume continues it, also with a "
+      "larger\n"
       "--epochs), log.csv (every loss term per epoch, train and val) and curves.png.\n"
       "The same command gives the same bytes whatever --threads; a resumed run the same as\n"
       "an uninterrupted one. NaN or inf in the loss or weights stops with the batch named.\n"
@@ -118,6 +126,20 @@ void RegisterCommands(CLI::App& app) {
       ->capture_default_str();
   c->add_flag("--keep-epochs", o.keep_epochs, "also write --out/epoch-NNN.nvw every epoch");
   c->add_flag("--no-progress", a->no_progress, "no progress line on stderr");
+  c->add_option("--targets", a->targets,
+                "all = every label in the crop is a target (paper); observable = only labels "
+                "observable in the model's inputs, the cells of the others left out of the loss")
+      ->capture_default_str();
+  c->add_option("--positive-weight", o.positive_weight,
+                "weight of the confidence term on cells holding a feature (negatives 1)")
+      ->capture_default_str();
+  c->add_option("--init", o.init, "start from these weights (same architecture and model)");
+  c->add_option("--patience", o.patience,
+                "stop after this many epochs without a lower validation loss (0: never)")
+      ->capture_default_str();
+  c->add_option("--max-samples", o.max_samples,
+                "stop once this many training samples are seen, over every stretch (0: no cap)")
+      ->capture_default_str();
   c->callback([a] { Run(*a); });
 }
 

@@ -143,6 +143,15 @@ TEST(OpsGradient, Reductions) {
       [&](Tape& t, const std::vector<Var>& v) { return CrossEntropy(t, v[0], cls, mask); });
   CheckGradients("mse masked", {RandomTensor({2, 2, 2, 2}, 24)},
                  [&](Tape& t, const std::vector<Var>& v) { return Mse(t, v[0], target, &mask); });
+  const Tensor weights = [] {
+    Tensor w(2, 1, 2, 2);
+    const float k[8] = {3, 0, 1, 0.5f, 1, 2, 0, 1};
+    for (int i = 0; i < 8; ++i) w[i] = k[i];
+    return w;
+  }();
+  CheckGradients(
+      "mse weighted", {RandomTensor({2, 2, 2, 2}, 27)},
+      [&](Tape& t, const std::vector<Var>& v) { return Mse(t, v[0], target, &weights); });
   CheckGradients("sum", {RandomTensor({2, 2, 2, 2}, 25)},
                  [](Tape& t, const std::vector<Var>& v) { return Sum(t, v[0]); });
   CheckGradients("mean", {RandomTensor({2, 2, 2, 2}, 26)},
@@ -184,6 +193,21 @@ TEST(OpsHandMade, BatchNormRunningStats) {
   EXPECT_NEAR(st.running_mean[0], 0.3f, 1e-7);
   EXPECT_NEAR(st.running_var[0], 0.9f + 0.1f * 14.0f / 3.0f, 1e-6);
   EXPECT_NEAR(t.value(y)[3], 3.0 / std::sqrt(3.5 + 1e-5), 1e-6);
+}
+
+TEST(OpsHandMade, WeightedMseIsTheWeightedMean) {
+  // Cells weighted 3, 1, 0: (3 * 1^2 + 1 * 2^2 + 0 * 5^2) / (3 + 1 + 0) = 7 / 4.
+  Tape t;
+  Tensor x(1, 1, 1, 3), target(1, 1, 1, 3), w(1, 1, 1, 3);
+  const float xs[3] = {1, 2, 5}, ws[3] = {3, 1, 0};
+  for (int i = 0; i < 3; ++i) x[i] = xs[i], target[i] = 0.0f, w[i] = ws[i];
+  Var v = t.InputRef(x, true);
+  Var l = Mse(t, v, target, &w);
+  EXPECT_FLOAT_EQ(t.value(l)[0], 7.0f / 4.0f);
+  t.Backward(l);
+  EXPECT_FLOAT_EQ(t.grad(v)[0], 2.0f * 3.0f * 1.0f / 4.0f);
+  EXPECT_FLOAT_EQ(t.grad(v)[1], 2.0f * 1.0f * 2.0f / 4.0f);
+  EXPECT_FLOAT_EQ(t.grad(v)[2], 0.0f);
 }
 
 TEST(OpsHandMade, MaskedMeanOfNothingIsZero) {

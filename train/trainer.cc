@@ -1,6 +1,7 @@
 #include "train/trainer.h"
 
 #include <omp.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -76,9 +77,16 @@ void CheckChannels(const Source& s, ModelKind kind) {
   }
 }
 
-// Loader batch -> network inputs (branch order of the model kind) and loss targets.
-void ToTensors(const Batch& b, ModelKind kind, int grid, std::vector<Tensor>& inputs,
-               DetectionTargets& tg) {
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Loader batch -> network inputs (branch order of the model kind) and loss targets. The
+// confidence weights are set when `weighted` (observable targets or a positive weight).
+void ToTensors(const Batch& b, ModelKind kind, int grid, bool weighted, float positive_weight,
+               std::vector<Tensor>& inputs, DetectionTargets& tg) {
   const int n = b.size, s = b.size_px;
   std::vector<const std::vector<float>*> src;
   if (kind != ModelKind::kMap) src.push_back(&b.laser);
@@ -91,6 +99,12 @@ void ToTensors(const Batch& b, ModelKind kind, int grid, std::vector<Tensor>& in
   tg.conf.Resize({n, 1, grid, grid});
   tg.xy.Resize({n, 2, grid, grid});
   tg.cls.Resize({n, 1, grid, grid});
+  if (weighted) {
+    if (!tg.conf_weight) tg.conf_weight.emplace();
+    tg.conf_weight->Resize({n, 1, grid, grid});
+  } else {
+    tg.conf_weight.reset();
+  }
   for (int i = 0; i < n; ++i) {
     for (int r = 0; r < grid; ++r) {
       for (int c = 0; c < grid; ++c) {
@@ -102,6 +116,10 @@ void ToTensors(const Batch& b, ModelKind kind, int grid, std::vector<Tensor>& in
         for (int k = 1; k < 3; ++k)
           if (t[3 + k] > t[3 + cls]) cls = k;
         tg.cls.at(i, 0, r, c) = static_cast<float>(cls);
+        if (weighted) {
+          const float w = b.target_weight[(static_cast<size_t>(i) * grid + r) * grid + c];
+          tg.conf_weight->at(i, 0, r, c) = t[0] > 0.0f ? positive_weight : w;
+        }
       }
     }
   }
@@ -154,6 +172,7 @@ void CopyState(Network& from, Network& to) {
 }  // namespace
 
 std::string BestPath(const std::string& out) { return (fs::path(out) / "best.nvw").string(); }
+std::string TrainedPath(const std::string& out) { return (fs::path(out) / "trained.nvw").string(); }
 std::string CheckpointPath(const std::string& out) {
   return (fs::path(out) / "checkpoint.nvck").string();
 }
@@ -202,6 +221,38 @@ void ValidateOptions(const TrainOptions& o) {
       !std::isfinite(o.adadelta.weight_decay))
     throw Error("--lr must be > 0 and --weight-decay >= 0");
   if (o.data.empty() || o.out.empty()) throw Error("--data and --out are required");
+  if (!(o.positive_weight > 0) || !std::isfinite(o.positive_weight))
+    throw Error("--positive-weight: expected a finite weight > 0, got " + F(o.positive_weight));
+  if (o.patience < 0) throw Error("--patience: expected >= 0 epochs (0: never stop early)");
+  if (o.max_samples < 0) throw Error("--max-samples: expected >= 0 (0: no cap)");
+}
+
+std::string TrainingRecord(const TrainOptions& o, const NetworkConfig& config, int best_epoch,
+                           int64_t best_steps, int64_t samples, int64_t steps,
+                           std::optional<double> cpu_s, std::optional<double> wall_s) {
+  char buf[64];
+  auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return std::string(buf);
+  };
+  std::string r;
+  r += "model: " + std::string(ModelKindName(o.model)) + "\n";
+  r += "architecture: " + config.Describe() + "\n";
+  r += "data: " + fs::path(o.data).filename().string() + "\n";
+  if (!o.val_data.empty()) r += "val_data: " + fs::path(o.val_data).filename().string() + "\n";
+  r += "batch: " + std::to_string(o.batch) + "\n";
+  r += "seed: " + std::to_string(o.seed) + "\n";
+  r += "alpha: " + F(o.alpha.ce) + "," + F(o.alpha.xy) + "," + F(o.alpha.conf) + "\n";
+  r += std::string("targets: ") + (o.observable_targets ? "observable" : "all") + "\n";
+  r += "positive_weight: " + F(o.positive_weight) + "\n";
+  if (!o.init.empty()) r += "init: " + fs::path(o.init).filename().string() + "\n";
+  r += "best_epoch: " + std::to_string(best_epoch) + "\n";
+  r += "steps_at_best: " + std::to_string(best_steps) + "\n";
+  r += "samples: " + std::to_string(samples) + "\n";
+  r += "steps: " + std::to_string(steps) + "\n";
+  if (cpu_s) r += "cpu_s: " + num(*cpu_s) + "\n";
+  if (wall_s) r += "wall_s: " + num(*wall_s) + "\n";
+  return r;
 }
 
 TrainResult Train(const TrainOptions& o) {
@@ -218,6 +269,12 @@ TrainResult Train(const TrainOptions& o) {
   lo.input.size_px = config.input_size;
   lo.grid.cells = grid;
   lo.grid.crop_m = kCropM;
+  if (o.observable_targets) {
+    lo.observed_in = o.model == ModelKind::kLaser ? dataset::ObservedIn::kLaser
+                     : o.model == ModelKind::kMap ? dataset::ObservedIn::kGmap
+                                                  : dataset::ObservedIn::kLaserOrGmap;
+  }
+  const bool weighted = o.observable_targets || o.positive_weight != 1.0f;
   LoaderOptions vo = lo;
   vo.augment = false;
   vo.shuffle = false;
@@ -252,7 +309,7 @@ TrainResult Train(const TrainOptions& o) {
   }
   train.loader = std::make_unique<BatchLoader>(*train.data, train.frames, lo);
 
-  const Setup setup = {
+  Setup setup = {
       {"format", "navfeat-train 1"},
       {"model", ModelKindName(o.model)},
       {"architecture", config.Describe()},
@@ -268,9 +325,25 @@ TrainResult Train(const TrainOptions& o) {
                        " eps=" + F(o.adadelta.eps) + " weight_decay=" + F(o.adadelta.weight_decay)},
       {"max_steps", std::to_string(o.max_steps)},
   };
+  // Keys of the newer options only when they differ from the paper's, so that older
+  // checkpoints still resume.
+  if (o.observable_targets) setup.push_back({"targets", "observable"});
+  if (o.positive_weight != 1.0f) setup.push_back({"positive_weight", F(o.positive_weight)});
+  if (!o.init.empty())
+    setup.push_back({"init", fs::weakly_canonical(fs::absolute(o.init)).string()});
 
   Network net(config), best(config);
   net.Init(o.seed);
+  if (!o.init.empty() && !o.resume) {
+    if (!fs::exists(o.init)) throw FileError(o.init, "", "--init: no such weights file");
+    const ModelKind kind = ReadWeightsModel(o.init);
+    if (kind != o.model) {
+      throw FileError(o.init, "model kind",
+                      std::string("--init: the file holds a ") + ModelKindName(kind) +
+                          " model, this training is " + ModelKindName(o.model));
+    }
+    LoadWeights(o.init, net);  // names both architectures when they differ
+  }
   Adadelta opt(net.Parameters(), o.adadelta);
   CheckpointInfo info;
   info.setup = setup;
@@ -286,6 +359,32 @@ TrainResult Train(const TrainOptions& o) {
   fs::create_directories(o.out);
 
   TrainResult result;
+  // The stopping rules, checked before each epoch (also on resume: a finished training
+  // stays finished).
+  auto stop_reason = [&]() -> std::string {
+    if (o.max_samples > 0 && info.samples >= o.max_samples)
+      return "sample budget reached: " + std::to_string(info.samples) + " of --max-samples " +
+             std::to_string(o.max_samples);
+    if (o.patience > 0 && info.best_epoch > 0 && info.epochs_done - info.best_epoch >= o.patience)
+      return "validation loss not improved for " +
+             std::to_string(info.epochs_done - info.best_epoch) + " epochs (--patience " +
+             std::to_string(o.patience) + "): stopped; best.nvw keeps epoch " +
+             std::to_string(info.best_epoch) + " (val total " + F(info.best_val_total) + ")";
+    return "";
+  };
+  double cpu_mark = ProcessCpuSeconds();
+  // best.nvw's record holds only what the command determines (same bytes every run);
+  // trained.nvw adds the CPU and wall time of every stretch.
+  auto record = [&](bool with_times) {
+    const int64_t best_steps = info.best_epoch > 0 ? info.log[info.best_epoch - 1].steps : 0;
+    std::optional<double> cpu, wall;
+    if (with_times) {
+      cpu = info.cpu_s;
+      wall = info.log.empty() ? 0.0 : info.log.back().wall_s;
+    }
+    return TrainingRecord(o, config, info.best_epoch, best_steps, info.samples,
+                          info.log.empty() ? 0 : info.log.back().steps, cpu, wall);
+  };
   const int64_t per_epoch = static_cast<int64_t>(train.loader->batches_per_epoch());
   ProgressLine progress(o.progress, o.epochs,
                         o.max_steps > 0 ? std::min(o.max_steps, per_epoch) : per_epoch);
@@ -293,6 +392,7 @@ TrainResult Train(const TrainOptions& o) {
   std::vector<Tensor> inputs;
   DetectionTargets tg;
   for (int epoch = info.epochs_done + 1; epoch <= o.epochs; ++epoch) {
+    if (result.stopped = stop_reason(); !result.stopped.empty()) break;
     const auto t0 = Clock::now();
     EpochRecord rec;
     rec.epoch = epoch;
@@ -301,9 +401,10 @@ TrainResult Train(const TrainOptions& o) {
     train.loader->StartEpoch(epoch);
     progress.StartEpoch();
     for (int b = 1; o.max_steps == 0 || b <= o.max_steps; ++b) {
+      if (o.max_samples > 0 && info.samples + samples >= o.max_samples) break;
       std::optional<Batch> batch = train.loader->Next();
       if (!batch) break;
-      ToTensors(*batch, o.model, grid, inputs, tg);
+      ToTensors(*batch, o.model, grid, weighted, o.positive_weight, inputs, tg);
       if (o.on_batch) o.on_batch(epoch, b, inputs);
       tape.Clear();
       std::vector<Var> in;
@@ -341,7 +442,7 @@ TrainResult Train(const TrainOptions& o) {
       v.loader->StartEpoch(0);
       const Dataset& d = v.data ? *v.data : *train.data;
       while (std::optional<Batch> batch = v.loader->Next()) {
-        ToTensors(*batch, o.model, grid, inputs, tg);
+        ToTensors(*batch, o.model, grid, weighted, o.positive_weight, inputs, tg);
         tape.Clear();
         std::vector<Var> in;
         for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
@@ -360,6 +461,10 @@ TrainResult Train(const TrainOptions& o) {
     rec.wall_s = (info.log.empty() ? 0.0 : info.log.back().wall_s) + rec.epoch_s;
     info.log.push_back(rec);
     info.epochs_done = epoch;
+    info.samples += samples;
+    const double cpu_now = ProcessCpuSeconds();
+    info.cpu_s += cpu_now - cpu_mark;
+    cpu_mark = cpu_now;
     const bool improved = info.best_epoch == 0 || rec.val.total < info.best_val_total;
     if (improved) {
       info.best_epoch = epoch;
@@ -368,7 +473,7 @@ TrainResult Train(const TrainOptions& o) {
     }
     // best.nvw before the checkpoint: a crash in between repeats the epoch on resume and
     // rewrites the same bytes.
-    if (improved) SaveWeights(BestPath(o.out), best, o.model);
+    if (improved) SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
     if (o.keep_epochs) {
       char name[32];
       std::snprintf(name, sizeof name, "epoch-%03d.nvw", epoch);
@@ -383,11 +488,18 @@ TrainResult Train(const TrainOptions& o) {
   }
   if (result.epochs_run == 0) {
     // Nothing left to train: make sure the outputs exist and match the checkpoint.
-    if (info.best_epoch > 0) SaveWeights(BestPath(o.out), best, o.model);
+    if (info.best_epoch > 0)
+      SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
     sim::common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
     PlotCurves(CurvesPath(o.out), info.log,
                std::string(ModelKindName(o.model)) + " model, " + config.Describe());
   }
+  if (result.stopped.empty() && info.epochs_done >= o.epochs) result.stopped = stop_reason();
+  if (!result.stopped.empty()) std::fprintf(stderr, "navfeat train: %s\n", result.stopped.c_str());
+  if (info.best_epoch > 0)
+    SaveWeights(TrainedPath(o.out), best, o.model, std::nullopt, record(true));
+  result.samples = info.samples;
+  result.cpu_s = info.cpu_s;
   result.log = info.log;
   result.best_epoch = info.best_epoch;
   result.best_val_total = info.best_val_total;

@@ -94,6 +94,16 @@ std::string LossColumns(const std::string& csv) {
   return out;
 }
 
+// Every state tensor of a weights file, as bytes (the training record aside).
+std::string StateBytes(const std::string& path) {
+  Network net(ReadWeightsConfig(path));
+  LoadWeights(path, net);
+  std::string out;
+  for (const auto& [name, t] : net.StateTensors())
+    out.append(reinterpret_cast<const char*>(t->data()), 4 * t->size());
+  return out;
+}
+
 char EpochName[32];
 std::string EpochFile(const std::string& out, int e) {
   std::snprintf(EpochName, sizeof EpochName, "/epoch-%03d.nvw", e);
@@ -115,7 +125,9 @@ TEST(Trainer, SmokeLossFallsBestIsLowestValAndRuntimeReproducesIt) {
   // best.nvw is the epoch with the lowest validation loss of log.csv.
   const int best = BestEpoch(log);
   EXPECT_EQ(r.best_epoch, best);
-  EXPECT_EQ(ReadFile(BestPath(o.out)), ReadFile(EpochFile(o.out, best)));
+  EXPECT_EQ(StateBytes(BestPath(o.out)), StateBytes(EpochFile(o.out, best)));
+  EXPECT_TRUE(
+      Has(ReadWeightsRecord(BestPath(o.out)), "best_epoch: " + std::to_string(best) + "\n"));
   for (const EpochRecord& e : log) EXPECT_GE(e.val.total, log[best - 1].val.total);
 
   // The runtime code (train/inference.h, BN folded) on best.nvw against the trainer's
@@ -273,6 +285,108 @@ TEST(Trainer, BadInputsNameTheFileAndWhatWasExpected) {
   EXPECT_TRUE(Has(ErrorOf(o), o.data + ": split val: no validation frames")) << ErrorOf(o);
   o.val_data = Data();
   EXPECT_NO_THROW(Train(o));
+}
+
+// --init starts from given weights: 0 epochs of new training would give them back; one
+// epoch of init + training differs from one epoch from the seed. Another architecture or
+// model kind is refused, naming the file.
+TEST(Trainer, InitStartsFromGivenWeightsOfTheSameArchitecture) {
+  TrainOptions first = Tiny("init_a", 2);
+  Train(first);
+  TrainOptions o = Tiny("init_b", 1);
+  o.init = BestPath(first.out);
+  o.after_step = [&](int epoch, int batch, Network& net) {
+    if (epoch != 1 || batch != 1) return;
+    // After one step from the init weights the head differs from a seeded start's first step.
+    Network seeded(ConfigFor(o));
+    seeded.Init(o.seed);
+    EXPECT_NE(net.head_bias().value[0], seeded.head_bias().value[0]);
+  };
+  Train(o);
+  EXPECT_TRUE(Has(ReadWeightsRecord(BestPath(o.out)), "init: best.nvw\n"));
+  TrainOptions other = Tiny("init_c", 1);
+  other.init = BestPath(first.out);
+  other.model = ModelKind::kLaser;
+  EXPECT_TRUE(Has(ErrorOf(other), "best.nvw: model kind: --init: the file holds a combined model"))
+      << ErrorOf(other);
+  other.model = ModelKind::kCombined;
+  other.widths = std::array<int, 5>{4, 8, 8, 8, 16};
+  EXPECT_TRUE(Has(ErrorOf(other), "best.nvw: architecture: file holds")) << ErrorOf(other);
+  other.widths.reset();
+  other.init = Dir("nothing.nvw");
+  EXPECT_TRUE(Has(ErrorOf(other), "nothing.nvw: --init: no such weights file")) << ErrorOf(other);
+}
+
+// Early stopping on a run whose validation loss cannot improve after epoch 1 (every later
+// step puts back the state after the first step): it stops after epoch 1 + patience, the
+// message names it and best.nvw keeps epoch 1; a resume of a stopped training does nothing.
+TEST(Trainer, PatienceStopsAndKeepsTheBestEpoch) {
+  TrainOptions o = Tiny("patience", 40);
+  o.keep_epochs = false;
+  o.max_steps = 1;
+  o.patience = 2;
+  std::vector<Tensor> after_first;
+  o.after_step = [&](int, int, Network& net) {
+    const auto state = net.StateTensors();
+    if (after_first.empty()) {
+      for (const auto& [name, t] : state) after_first.push_back(*t);
+    } else {
+      for (size_t i = 0; i < state.size(); ++i) *state[i].second = after_first[i];
+    }
+  };
+  const TrainResult r = Train(o);
+  ASSERT_FALSE(r.stopped.empty());
+  EXPECT_TRUE(Has(r.stopped,
+                  "not improved for 2 epochs (--patience 2): stopped; best.nvw keeps "
+                  "epoch 1"))
+      << r.stopped;
+  EXPECT_EQ(r.log.size(), 3u);
+  EXPECT_EQ(r.best_epoch, 1);
+  o.after_step = nullptr;
+  o.resume = true;
+  const TrainResult again = Train(o);
+  EXPECT_EQ(again.epochs_run, 0);
+  EXPECT_EQ(again.stopped, r.stopped);
+}
+
+// The sample budget counts every stretch; the record holds samples, steps and (trained.nvw
+// only) the CPU time.
+TEST(Trainer, SampleBudgetAndTrainingRecord) {
+  TrainOptions o = Tiny("budget", 10);
+  o.keep_epochs = false;
+  o.max_samples = 12 * 6 + 12 * 3;  // one epoch of 6 batches of 12, then half an epoch
+  const TrainResult r = Train(o);
+  EXPECT_EQ(r.samples, 108);
+  EXPECT_EQ(r.log.size(), 2u);
+  EXPECT_EQ(r.log.back().steps, 9);
+  EXPECT_TRUE(Has(r.stopped, "sample budget reached: 108 of --max-samples 108")) << r.stopped;
+  const std::string best = ReadWeightsRecord(BestPath(o.out));
+  const std::string trained = ReadWeightsRecord(TrainedPath(o.out));
+  EXPECT_TRUE(Has(trained, "samples: 108\nsteps: 9\ncpu_s: ")) << trained;
+  EXPECT_TRUE(Has(trained, "wall_s: ")) << trained;
+  EXPECT_FALSE(Has(best, "cpu_s")) << best;  // best.nvw stays the same bytes every run
+  EXPECT_TRUE(Has(best, "targets: all\npositive_weight: 1\n")) << best;
+}
+
+// Observable targets and a positive weight change the loss (and so the weights), keep the
+// determinism, and are part of the setup a resume must match.
+TEST(Trainer, ObservableTargetsAndPositiveWeightArePartOfTheSetup) {
+  TrainOptions a = Tiny("obs_a", 1), b = Tiny("obs_b", 1), plain = Tiny("obs_plain", 1);
+  a.observable_targets = b.observable_targets = true;
+  a.positive_weight = b.positive_weight = 3.0f;
+  b.threads = 2;
+  const TrainResult ra = Train(a), rb = Train(b), rp = Train(plain);
+  EXPECT_EQ(ReadFile(BestPath(a.out)), ReadFile(BestPath(b.out)));
+  EXPECT_NE(ra.log[0].train.conf, rp.log[0].train.conf);
+  EXPECT_TRUE(Has(ReadWeightsRecord(BestPath(a.out)), "targets: observable\npositive_weight: 3\n"));
+  a.resume = true;
+  a.positive_weight = 2.0f;
+  a.epochs = 2;
+  EXPECT_TRUE(Has(ErrorOf(a), "positive_weight: the checkpoint was trained with \"3\""))
+      << ErrorOf(a);
+  a.positive_weight = -1.0f;
+  a.resume = false;
+  EXPECT_TRUE(Has(ErrorOf(a), "--positive-weight: expected a finite weight > 0")) << ErrorOf(a);
 }
 
 }  // namespace

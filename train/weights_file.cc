@@ -19,6 +19,7 @@ struct Parsed {
   std::string description;
   ModelKind model = ModelKind::kUnknown;
   std::optional<ClassThresholds> thresholds;
+  std::string record;
   std::vector<std::pair<std::string, Tensor>> tensors;
 };
 
@@ -63,6 +64,7 @@ Parsed Parse(const std::string& path) {
       p.thresholds = t;
     }
   }
+  if (version >= 4) p.record = r.Str("training record");
   const uint32_t count = r.U32("tensor count");
   for (uint32_t i = 0; i < count; ++i) {
     const std::string where = "tensor " + std::to_string(i);
@@ -116,7 +118,7 @@ int BranchesOf(ModelKind kind) {
 }
 
 void SaveWeights(const std::string& path, Network& net, ModelKind model,
-                 const std::optional<ClassThresholds>& thresholds) {
+                 const std::optional<ClassThresholds>& thresholds, const std::string& record) {
   if (thresholds) {
     for (float v : *thresholds) {
       if (!(v >= 0.0f && v <= 1.0f)) {
@@ -140,6 +142,8 @@ void SaveWeights(const std::string& path, Network& net, ModelKind model,
   s += kind;
   PutU32(s, thresholds ? 3u : 0u);
   if (thresholds) s.append(reinterpret_cast<const char*>(thresholds->data()), sizeof *thresholds);
+  PutU32(s, static_cast<uint32_t>(record.size()));
+  s += record;
   const auto state = net.StateTensors();
   PutU32(s, static_cast<uint32_t>(state.size()));
   for (const auto& [name, t] : state) {
@@ -194,6 +198,8 @@ ModelKind ReadWeightsModel(const std::string& path) { return Parse(path).model; 
 std::optional<ClassThresholds> ReadWeightsThresholds(const std::string& path) {
   return Parse(path).thresholds;
 }
+
+std::string ReadWeightsRecord(const std::string& path) { return Parse(path).record; }
 
 NetworkConfig ParseDescription(const std::string& text) {
   NetworkConfig c;

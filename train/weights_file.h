@@ -1,15 +1,18 @@
 // The network weights file (".nvw"): everything little-endian,
-//   "NVWT", u32 version (3),
+//   "NVWT", u32 version (4),
 //   u32 length + architecture description (NetworkConfig::Describe()),
 //   u32 length + model kind ("laser", "map", "combined" or "unknown"; version >= 2 only),
 //   u32 count (0 or 3) + that many float32 detection thresholds on P(class), in class
 //     order closed_room, open_room, corridor (version >= 3 only; 0: not calibrated),
+//   u32 length + training record (version >= 4 only): text, one "key: value" per line —
+//     what made the weights (samples, steps, CPU and wall time, data, options, the weights
+//     it started from); empty when unknown,
 //   u32 tensor count, per tensor: u32 length + name, 4 x i32 NCHW shape, float32 data,
 //   u32 CRC-32 (zlib's) of every byte before it.
 // Tensors are the network's StateTensors(): parameters and batch-norm running statistics
 // under torch's state_dict names. Written atomically (temporary file + rename).
 // Version 1 files (no model kind) still load; their kind reads as kUnknown. Version 1 and
-// 2 files have no thresholds.
+// 2 files have no thresholds, version 1 to 3 files no training record.
 // Model kinds and their inputs: laser = one branch on the laser image, map = one branch on
 // the GMap image, combined = branch 0 on the laser image and branch 1 on the GMap image.
 #ifndef NAVFEAT_TRAIN_WEIGHTS_FILE_H_
@@ -23,7 +26,7 @@
 
 namespace navfeat::train {
 
-inline constexpr uint32_t kWeightsVersion = 3;
+inline constexpr uint32_t kWeightsVersion = 4;
 
 // Per-class detection thresholds on P(class) = P(class | object) * P(object), in the
 // class order of sim::map::FeatureClass (closed_room, open_room, corridor); chosen on
@@ -43,7 +46,8 @@ int BranchesOf(ModelKind kind);
 
 // Thresholds, when given, must be finite and in [0, 1].
 void SaveWeights(const std::string& path, Network& net, ModelKind model = ModelKind::kUnknown,
-                 const std::optional<ClassThresholds>& thresholds = std::nullopt);
+                 const std::optional<ClassThresholds>& thresholds = std::nullopt,
+                 const std::string& record = "");
 
 // Loads into `net`. Errors name the file and what differs: truncated (where), wrong
 // magic / version / checksum, another architecture (both descriptions), or a tensor
@@ -56,6 +60,9 @@ NetworkConfig ReadWeightsConfig(const std::string& path);
 ModelKind ReadWeightsModel(const std::string& path);
 // The thresholds stored in a weights file (nullopt: none, as in every version 1 / 2 file).
 std::optional<ClassThresholds> ReadWeightsThresholds(const std::string& path);
+
+// The training record stored in a weights file ("" for version 1 to 3 files).
+std::string ReadWeightsRecord(const std::string& path);
 
 // Inverse of NetworkConfig::Describe(); throws an Error naming `text` when malformed.
 NetworkConfig ParseDescription(const std::string& text);

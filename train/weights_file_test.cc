@@ -138,12 +138,35 @@ TEST_F(WeightsFileTest, ThresholdsAreRecordedAndChecked) {
       << ErrorOf(path_, net_);
 }
 
+TEST_F(WeightsFileTest, TrainingRecordRoundTrips) {
+  SaveWeights(path_, net_, ModelKind::kUnknown, std::nullopt, "samples: 12\nsteps: 3\n");
+  EXPECT_EQ(ReadWeightsRecord(path_), "samples: 12\nsteps: 3\n");
+  Network other(NetworkConfig::Tiny(2));
+  LoadWeights(path_, other);
+  EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
+}
+
+TEST_F(WeightsFileTest, Version3FilesStillLoad) {
+  // Version 3 = version 4 without the training record's length (0 here).
+  std::string v3 = bytes_.substr(0, bytes_.size() - 4);
+  v3[4] = 3;
+  const size_t desc_len = static_cast<unsigned char>(v3[8]);
+  v3.erase(12 + desc_len + 4 + 7 + 4, 4);  // after "unknown" and the threshold count
+  const uint32_t crc = dataset::Crc32(v3.data(), v3.size());
+  v3.append(reinterpret_cast<const char*>(&crc), 4);
+  Write(v3);
+  Network other(NetworkConfig::Tiny(2));
+  LoadWeights(path_, other);
+  EXPECT_EQ(ReadWeightsRecord(path_), "");
+  EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
+}
+
 TEST_F(WeightsFileTest, Version2FilesStillLoad) {
-  // Version 2 = version 3 without the threshold count (0 here).
+  // Version 2 = version 4 without the threshold count and the record length (0 here).
   std::string v2 = bytes_.substr(0, bytes_.size() - 4);
   v2[4] = 2;
   const size_t desc_len = static_cast<unsigned char>(v2[8]);
-  v2.erase(12 + desc_len + 4 + 7, 4);  // after u32 length + "unknown"
+  v2.erase(12 + desc_len + 4 + 7, 8);  // after u32 length + "unknown"
   const uint32_t crc = dataset::Crc32(v2.data(), v2.size());
   v2.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v2);
@@ -154,11 +177,11 @@ TEST_F(WeightsFileTest, Version2FilesStillLoad) {
 }
 
 TEST_F(WeightsFileTest, Version1FilesStillLoad) {
-  // Version 1 = version 3 without the model kind string and the threshold count.
+  // Version 1 = version 4 without the model kind string, the threshold count and the record.
   std::string v1 = bytes_.substr(0, bytes_.size() - 4);
   v1[4] = 1;
   const size_t desc_len = static_cast<unsigned char>(v1[8]);
-  v1.erase(12 + desc_len, 4 + 7 + 4);  // u32 length + "unknown", u32 count
+  v1.erase(12 + desc_len, 4 + 7 + 4 + 4);  // u32 length + "unknown", u32 count, u32 length
   const uint32_t crc = dataset::Crc32(v1.data(), v1.size());
   v1.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v1);

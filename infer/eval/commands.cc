@@ -426,7 +426,7 @@ void RunThresholds(const ThresholdsArgs& a) {
   train::LoadWeights(a.det.weights, net);
   ModelKind kind = train::ReadWeightsModel(a.det.weights);
   if (kind == ModelKind::kUnknown && !a.det.model.empty()) kind = ParseKnownModelKind(a.det.model);
-  train::SaveWeights(a.out, net, kind, chosen);
+  train::SaveWeights(a.out, net, kind, chosen, train::ReadWeightsRecord(a.det.weights));
   std::cout << "\nchosen: " << ThresholdsText(chosen) << "\nwrote " << a.out << "\n";
 }
 

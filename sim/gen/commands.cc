@@ -19,6 +19,7 @@ struct GenerateArgs {
   std::string size = "50x40";
   double noise = -1, clutter = -1;
   double yaw_deg = 0;
+  double resolution_m = 0.05;
   std::string split = "none";
   std::string name;
   std::string out, labels_dir, preview;
@@ -58,6 +59,7 @@ void Run(const GenerateArgs& a, bool yaw_given) {
     m.options.size_m = ParseSize(a.size);
     m.options.noise = a.noise;
     m.options.clutter = a.clutter;
+    m.options.resolution_m = a.resolution_m;
     if (yaw_given) m.options.yaw_deg = a.yaw_deg;
     m.options.split = ParseSplit(a.split);
     jobs.push_back(m);
@@ -93,6 +95,9 @@ void RegisterCommands(CLI::App& app) {
                   "SLAM-like imperfections 0 (clean) .. 1 (rough); default: drawn from the seed");
   gen->add_option("--clutter", args->clutter,
                   "furniture density 0..2; default: drawn from the seed");
+  gen->add_option("--resolution", args->resolution_m,
+                  "metres per cell, 0.02..0.2 (real maps come at 0.025 to 0.1)")
+      ->capture_default_str();
   CLI::Option* yaw = gen->add_option("--yaw-deg", args->yaw_deg,
                                      "rotation of the building in the map; default: from the seed");
   gen->add_option("--split", args->split,
