@@ -181,6 +181,9 @@ GeneratedMap Generate(const GenOptions& o) {
   if (!(o.resolution_m >= 0.02 && o.resolution_m <= 0.2)) {
     throw common::Error("map generate: resolution: expected 0.02..0.2 m");
   }
+  if (!(o.recesses_per_m >= 0 && o.recesses_per_m <= 1)) {
+    throw common::Error("map generate: --recesses-per-m: expected 0..1 per metre of wall");
+  }
   if (!(o.noise <= 1) || !(o.clutter <= 2)) {
     throw common::Error("map generate: --noise expects 0..1, --clutter 0..2");
   }
@@ -225,6 +228,7 @@ GeneratedMap Generate(const GenOptions& o) {
   Canvas canvas(2 * nx, 2 * ny, res, Vec2(-nx * res, -ny * res), T);
 
   RoomParams rp;
+  rp.recesses_per_m = o.recesses_per_m;
   if (st.style == Style::kHall) rp.max_depth_m = 8.0, rp.large_room_prob = 0.25;
   Rng rr = Rng::ForStream(o.seed, kRooms);
   PlaceRooms(rp, &plan, &canvas, rr);

@@ -31,6 +31,9 @@ struct GenOptions {
   double clutter = -1;            // furniture density 0..1; < 0: drawn from the seed
   std::optional<double> yaw_deg;  // building rotation; unset: drawn from the seed
   double resolution_m = 0.05;
+  // Door-wide shallow notches in corridor walls that are not doors, per metre of frontage:
+  // real building maps show <= 0.01 (docs/generator.md); the shipped maps were drawn at 0.06.
+  double recesses_per_m = 0.01;
   SplitMode split = SplitMode::kNone;
 };
 

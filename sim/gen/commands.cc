@@ -20,6 +20,7 @@ struct GenerateArgs {
   double noise = -1, clutter = -1;
   double yaw_deg = 0;
   double resolution_m = 0.05;
+  double recesses_per_m = 0.01;
   std::string split = "none";
   std::string name;
   std::string out, labels_dir, preview;
@@ -60,6 +61,7 @@ void Run(const GenerateArgs& a, bool yaw_given) {
     m.options.noise = a.noise;
     m.options.clutter = a.clutter;
     m.options.resolution_m = a.resolution_m;
+    m.options.recesses_per_m = a.recesses_per_m;
     if (yaw_given) m.options.yaw_deg = a.yaw_deg;
     m.options.split = ParseSplit(a.split);
     jobs.push_back(m);
@@ -97,6 +99,10 @@ void RegisterCommands(CLI::App& app) {
                   "furniture density 0..2; default: drawn from the seed");
   gen->add_option("--resolution", args->resolution_m,
                   "metres per cell, 0.02..0.2 (real maps come at 0.025 to 0.1)")
+      ->capture_default_str();
+  gen->add_option("--recesses-per-m", args->recesses_per_m,
+                  "door-wide wall notches that are not doors, per metre of corridor wall "
+                  "(real maps: <= 0.01)")
       ->capture_default_str();
   CLI::Option* yaw = gen->add_option("--yaw-deg", args->yaw_deg,
                                      "rotation of the building in the map; default: from the seed");

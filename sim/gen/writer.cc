@@ -37,6 +37,9 @@ std::vector<DefaultMap> DefaultMaps() {
     m.options.size_m = Vec2(sx, sy);
     m.options.yaw_deg = yaw_deg;
     m.options.split = split;
+    // The shipped maps were drawn with the first recess rate; pinned so they stay the same
+    // bytes (new maps default to the rate measured on real maps, building.h).
+    m.options.recesses_per_m = 0.06;
     return m;
   };
   using enum SplitMode;
