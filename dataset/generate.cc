@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
 
 #include "dataset/crc32.h"
+#include "dataset/frame_input.h"
 #include "dataset/manifest.h"
 #include "dataset/presets.h"
 #include "dataset/shard.h"
@@ -17,7 +17,6 @@
 #include "sim/map/map_io.h"
 #include "sim/run/recorder.h"
 #include "sim/run/trajectory.h"
-#include "sim/slam/local_map.h"
 #include "sim/slam/slam.h"
 #include "sim/world/world.h"
 
@@ -81,22 +80,13 @@ std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
   const Eigen::Vector3d mount = o.sim.lidar.mount_offset;
   sim::run::Simulator simulator(std::move(world), path.points_m, path.start_yaw_rad, o.sim, seed);
   sim::slam::Slam slam;
-  sim::slam::LocalMapOptions lm;
-  lm.size_m = o.local_map_m;
   std::vector<Frame> frames;
   double last_record_s = -1e9;
   Eigen::Vector3d first_true(0, 0, 0);  // set by frame 0
   do {
     const sim::run::Frame f = simulator.Step();
     if (f.index == 0) first_true = f.true_pose;
-    sim::slam::Scan scan;
-    scan.time_s = f.time_s;
-    scan.odometry = sim::slam::Pose2(f.odom_pose);
-    scan.sensor_offset = sim::slam::Pose2(mount);
-    scan.ranges_m = f.scan.ranges_m;
-    for (size_t i = 0; i < f.scan.ranges_m.size(); ++i) {
-      scan.angles_rad.push_back(f.scan.BeamAngle(static_cast<int>(i)));
-    }
+    const sim::slam::Scan scan = SlamScanOf(f, mount);
     const sim::slam::AddScanResult r = slam.AddScan(scan);
     if (!r.map_updated && f.time_s - last_record_s < o.record_interval_s) continue;
     last_record_s = f.time_s;
@@ -110,21 +100,9 @@ std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
     const sim::slam::Pose2 est = slam.WorldFromMap(sim::slam::Pose2(first_true)) * slam.pose();
     out.estimated_pose = est.vector();
     out.split = FrameSplit(labels, f.true_pose);
-    out.scan.range_max_m = static_cast<float>(f.scan.max_range_m);
-    out.scan.sensor_pose = mount;
-    for (size_t i = 0; i < f.scan.ranges_m.size(); ++i) {
-      out.scan.ranges_m.push_back(static_cast<float>(f.scan.ranges_m[i]));
-      out.scan.angles_rad.push_back(static_cast<float>(scan.angles_rad[i]));
-    }
-    const cv::Mat local = sim::slam::LocalMap(slam.Map(), slam.pose(), lm);
-    out.gmap.height_px = local.rows;
-    out.gmap.width_px = local.cols;
-    out.gmap.resolution_m = lm.resolution_m;
-    out.gmap.cells.resize(static_cast<size_t>(local.rows) * local.cols);
-    for (int row = 0; row < local.rows; ++row) {
-      const int8_t* p = local.ptr<int8_t>(row);
-      std::copy(p, p + local.cols, out.gmap.cells.begin() + static_cast<size_t>(row) * local.cols);
-    }
+    // The network's inputs exactly as the runtime builds them (dataset/frame_input.h).
+    out.scan = LaserScanOf(scan, f.scan.max_range_m);
+    out.gmap = LocalMapOf(slam.Map(), slam.pose(), o.local_map_m);
     out.features = FeaturesAround(labels, f.true_pose, o.local_map_m, panel_deg);
     frames.push_back(std::move(out));
     if (on_frame) {
@@ -277,8 +255,8 @@ GenerateSummary Generate(const GenerateOptions& o,
   std::string failed;
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (errors[i].empty()) continue;
-    failed += "\n  run " + std::to_string(i) + " (" + jobs[i].labels_path + ", " +
-              jobs[i].shard + "): " + errors[i];
+    failed += "\n  run " + std::to_string(i) + " (" + jobs[i].labels_path + ", " + jobs[i].shard +
+              "): " + errors[i];
     summary.failed.push_back({jobs[i].shard, errors[i]});
   }
   const size_t num_failed = summary.failed.size();
@@ -293,7 +271,8 @@ GenerateSummary Generate(const GenerateOptions& o,
                              " runs failed (their shards were not written; the " +
                              std::to_string(jobs.size() - num_failed) +
                              " others are complete and a rerun keeps them; no manifest "
-                             "written):" + failed);
+                             "written):" +
+                             failed);
   }
   WriteManifest(o.out_dir, shards, summary.failed);
   summary.frames = p.frames;

@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "infer/frame_input.h"
+#include "dataset/frame_input.h"
 #include "sim/common/error.h"
 #include "sim/log/carmen.h"
 #include "sim/map/map_io.h"
@@ -101,7 +101,7 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
   in.time_s = scan.time_s;
   in.robot_pose = frame.slam_pose;
   in.scan = laser;
-  in.gmap = LocalMapOf(slam_.Map(), frame.slam_pose, options_.local_map_m);
+  in.gmap = dataset::LocalMapOf(slam_.Map(), frame.slam_pose, options_.local_map_m);
   st.input_wall_s += SecondsSince(t0);
   ++st.detector_frames;
   if (options_.explored) frame_scans_.push_back(laser);
@@ -141,7 +141,7 @@ void Pipeline::RunExploredPass() {
     in.time_s = f.time_s;
     in.robot_pose = traj[f.scan_index].pose;
     in.scan = frame_scans_[i];
-    in.gmap = LocalMapOf(map, in.robot_pose, options_.local_map_m);
+    in.gmap = dataset::LocalMapOf(map, in.robot_pose, options_.local_map_m);
     shared_.input_wall_s += SecondsSince(t0);
     for (size_t k = 0; k < lanes_.size(); ++k) {
       PipelineStats& ls = lanes_[k].result.stats;
@@ -242,10 +242,10 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
     if (f.index == 0) first_true = f.true_pose;
     if (options.max_time_s > 0 && f.time_s > options.max_time_s) break;
     true_trajectory.push_back(f.true_pose);
-    const sim::slam::Scan scan = SlamScanOf(f, mount);
+    const sim::slam::Scan scan = dataset::SlamScanOf(f, mount);
     const Pose2 true_pose(f.true_pose);
     const PipelineFrame* frame =
-        pipeline.AddScan(scan, LaserScanOf(scan, f.scan.max_range_m), true_pose);
+        pipeline.AddScan(scan, dataset::LaserScanOf(scan, f.scan.max_range_m), true_pose);
     if (frame) {
       const Pose2 sensor = true_pose * Pose2(mount);
       for (size_t i = 0; i < run_labels.features.size(); ++i) {
@@ -292,7 +292,7 @@ RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
     const sim::slam::Scan& s = scans.scans[i];
     if (options.max_time_s > 0 && s.time_s - t_first > options.max_time_s) break;
     const double max_range_m = i < lasers.size() ? lasers[i]->max_range_m : 81.91;
-    pipeline.AddScan(s, LaserScanOf(s, max_range_m));
+    pipeline.AddScan(s, dataset::LaserScanOf(s, max_range_m));
   }
   RunResult result = pipeline.Finish();
   result.source = log_path;

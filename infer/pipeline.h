@@ -3,7 +3,7 @@
 // module): a scan source — the simulator driving a planned trajectory, or a CARMEN log
 // replayed — feeds the SLAM (sim/slam); at every SLAM map update, and at least every
 // detect_interval_s besides, a detector frame is built exactly as the dataset records one
-// (infer/frame_input.h: the raw scan and the 16 x 16 m local map of the SLAM map around the
+// (dataset/frame_input.h: the raw scan and the 16 x 16 m local map of the SLAM map around the
 // SLAM pose), the detector runs, the tracker (infer/tracker.h) stores the detections in the
 // SLAM map frame, and the describer (infer/describe.h) turns them into sentences.
 //

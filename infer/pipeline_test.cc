@@ -4,9 +4,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
+#include "dataset/generate.h"
 #include "infer/feature_map.h"
 #include "sim/common/error.h"
+#include "sim/common/random.h"
 #include "sim/log/carmen.h"
 #include "sim/map/map_io.h"
 #include "sim/run/recorder.h"
@@ -177,6 +180,49 @@ TEST(Pipeline, SameSeedSameRun) {
 }
 
 // Map updates only: fewer frames than with the 0.5 s interval, all of them map updates.
+// Keeps every detector input it is given, by scan time; detects nothing.
+class RecordingDetector : public FeatureDetector {
+ public:
+  std::vector<Detection> Detect(const DetectorInput& in) override {
+    inputs[in.time_s] = in;
+    return {};
+  }
+  std::string Name() const override { return "recording"; }
+  std::map<double, DetectorInput> inputs;
+};
+
+// One input path (dataset/frame_input.h): the frames the dataset generator records of a
+// drive and the detector inputs the runtime builds on the same drive (same world and
+// simulator seed) hold the same scan and GMap at the same scan times, byte for byte: what
+// the network learns from is what it sees at run time.
+TEST(Pipeline, DetectorInputsAreTheDatasetFramesOfTheSameDrive) {
+  dataset::GenerateOptions g;
+  g.seed = 5;
+  g.max_frames_per_run = 40;
+  dataset::RunJob job;
+  job.map_yaml = Office().map_yaml;
+  job.labels_path = Office().labels_path;
+  job.name = "gen_office_c";
+  const std::vector<dataset::Frame> frames = dataset::GenerateRun(job, g, {});
+  ASSERT_EQ(frames.size(), 40u);
+  SimSource src = Office();
+  src.seed = sim::common::Rng::ForStream(g.seed, job.run_id).NextU64();  // GenerateRun's
+  src.trajectory = g.trajectory;
+  RecordingDetector rec;
+  PipelineOptions o;
+  o.max_time_s = frames.back().time_s;
+  RunSimulation(src, rec, o);
+  int compared = 0;
+  for (const dataset::Frame& f : frames) {
+    const auto it = rec.inputs.find(f.time_s);
+    if (it == rec.inputs.end()) continue;
+    EXPECT_EQ(it->second.scan, f.scan) << "t = " << f.time_s;
+    EXPECT_EQ(it->second.gmap, f.gmap) << "t = " << f.time_s;
+    ++compared;
+  }
+  EXPECT_GE(compared, 30);  // the frames at SLAM map updates, at least
+}
+
 TEST(Pipeline, DetectionAtMapUpdatesOnly) {
   const SimSource src = Office();
   OracleDetector oracle(RunLabels(src));

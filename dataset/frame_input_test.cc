@@ -1,8 +1,8 @@
-#include "infer/frame_input.h"
+#include "dataset/frame_input.h"
 
 #include <gtest/gtest.h>
 
-namespace navfeat::infer {
+namespace navfeat::dataset {
 namespace {
 
 TEST(FrameInput, SlamScanAndLaserScanOfASimulatedFrame) {
@@ -19,7 +19,7 @@ TEST(FrameInput, SlamScanAndLaserScanOfASimulatedFrame) {
   EXPECT_EQ(s.angles_rad, (std::vector<double>{-1.0, -0.5, 0.0}));
   EXPECT_EQ(s.ranges_m, f.scan.ranges_m);
   EXPECT_EQ(s.sensor_offset.x_m, 0.2);
-  const dataset::LaserScan l = LaserScanOf(s, 20.0);
+  const LaserScan l = LaserScanOf(s, 20.0);
   EXPECT_EQ(l.ranges_m, (std::vector<float>{1.0f, 2.5f, 20.0f}));
   EXPECT_EQ(l.angles_rad, (std::vector<float>{-1.0f, -0.5f, 0.0f}));
   EXPECT_EQ(l.range_max_m, 20.0f);
@@ -35,7 +35,7 @@ TEST(FrameInput, LocalMapIsRobotAligned) {
   info.resolution_m = 1.0;
   sim::map::OccupancyGrid grid(4, 4, info, sim::map::kFree);
   grid.at(3, 2) = sim::map::kOccupied;
-  const dataset::LocalMap m = LocalMapOf(grid, sim::slam::Pose2(2.0, 2.0, 0.0), 4.0, 1.0);
+  const LocalMap m = LocalMapOf(grid, sim::slam::Pose2(2.0, 2.0, 0.0), 4.0, 1.0);
   ASSERT_EQ(m.height_px, 4);
   ASSERT_EQ(m.width_px, 4);
   EXPECT_EQ(m.resolution_m, 1.0);
@@ -44,9 +44,9 @@ TEST(FrameInput, LocalMapIsRobotAligned) {
   for (int8_t v : m.cells) occupied += v == 100;
   EXPECT_EQ(occupied, 1);
   // Facing +y: the centre is at robot x = 0.5, y = -1.5 (right) -> row 1, column 3.
-  const dataset::LocalMap r = LocalMapOf(grid, sim::slam::Pose2(2.0, 2.0, M_PI / 2), 4.0, 1.0);
+  const LocalMap r = LocalMapOf(grid, sim::slam::Pose2(2.0, 2.0, M_PI / 2), 4.0, 1.0);
   EXPECT_EQ(r.at(1, 3), 100);
 }
 
 }  // namespace
-}  // namespace navfeat::infer
+}  // namespace navfeat::dataset

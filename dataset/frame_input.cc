@@ -1,11 +1,11 @@
-#include "infer/frame_input.h"
+#include "dataset/frame_input.h"
 
 #include <algorithm>
 #include <opencv2/core.hpp>
 
 #include "sim/slam/local_map.h"
 
-namespace navfeat::infer {
+namespace navfeat::dataset {
 
 sim::slam::Scan SlamScanOf(const sim::run::Frame& f, const Eigen::Vector3d& mount) {
   sim::slam::Scan scan;
@@ -20,8 +20,8 @@ sim::slam::Scan SlamScanOf(const sim::run::Frame& f, const Eigen::Vector3d& moun
   return scan;
 }
 
-dataset::LaserScan LaserScanOf(const sim::slam::Scan& scan, double max_range_m) {
-  dataset::LaserScan out;
+LaserScan LaserScanOf(const sim::slam::Scan& scan, double max_range_m) {
+  LaserScan out;
   out.range_max_m = static_cast<float>(max_range_m);
   out.sensor_pose = scan.sensor_offset.vector();
   out.ranges_m.reserve(scan.ranges_m.size());
@@ -33,13 +33,13 @@ dataset::LaserScan LaserScanOf(const sim::slam::Scan& scan, double max_range_m) 
   return out;
 }
 
-dataset::LocalMap LocalMapOf(const sim::map::OccupancyGrid& map, const sim::slam::Pose2& robot,
-                             double size_m, double resolution_m) {
+LocalMap LocalMapOf(const sim::map::OccupancyGrid& map, const sim::slam::Pose2& robot,
+                    double size_m, double resolution_m) {
   sim::slam::LocalMapOptions lm;
   lm.size_m = size_m;
   lm.resolution_m = resolution_m;
   const cv::Mat local = sim::slam::LocalMap(map, robot, lm);
-  dataset::LocalMap out;
+  LocalMap out;
   out.height_px = local.rows;
   out.width_px = local.cols;
   out.resolution_m = resolution_m;
@@ -51,4 +51,4 @@ dataset::LocalMap LocalMapOf(const sim::map::OccupancyGrid& map, const sim::slam
   return out;
 }
 
-}  // namespace navfeat::infer
+}  // namespace navfeat::dataset
