@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "dataset/observability.h"
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
 
@@ -56,6 +57,20 @@ void DrawLabels(cv::Mat& panel, const std::vector<FrameFeature>& features, doubl
   }
 }
 
+// A black cross over each label of the crop that is not observable in `image`
+// (observability.h): the training targets leave those out with --targets observable.
+void MarkUnobservable(cv::Mat& panel, const std::vector<FrameFeature>& features,
+                      const std::vector<float>& image, const InputOptions& input) {
+  for (const FrameFeature& f : features) {
+    const Eigen::Vector2d& q = f.position_m;
+    if (std::abs(q.x()) >= input.crop_m / 2 || std::abs(q.y()) >= input.crop_m / 2) continue;
+    if (ObservableIn(image.data(), input.size_px, input.resolution_m(), q)) continue;
+    const cv::Point2d p = ToPanelPx(q, input.crop_m);
+    cv::line(panel, p + cv::Point2d(-6, -6), p + cv::Point2d(6, 6), {0, 0, 0}, 2, cv::LINE_AA);
+    cv::line(panel, p + cv::Point2d(-6, 6), p + cv::Point2d(6, -6), {0, 0, 0}, 2, cv::LINE_AA);
+  }
+}
+
 void DrawRobot(cv::Mat& panel, const Similarity& t, double extent_m) {
   const cv::Point2d o = ToPanelPx(t.Apply({0, 0}), extent_m);
   const cv::Point2d f = ToPanelPx(t.Apply({0.5, 0}), extent_m);
@@ -79,6 +94,7 @@ cv::Mat RenderFrame(const Frame& frame, const Similarity& t, const InputOptions&
   for (cv::Mat* p : {&laser, &gmap}) {
     DrawGrid(*p, grid.cells);
     DrawLabels(*p, s.features, input.crop_m);
+    MarkUnobservable(*p, s.features, p == &laser ? s.laser : s.gmap, input);
     DrawRobot(*p, t, input.crop_m);
   }
   // The whole local map, unaugmented, with the crop's (moved) outline.

@@ -1,6 +1,7 @@
 // Renders a frame as the network sees it, for `navfeat dataset show`: four panels side by
 // side — the laser input, the GMap input (both the crop_m crop, augmented or not, with the
-// 5 x 5 target grid and the moved labels), the whole GMap local map with the crop's outline
+// 5 x 5 target grid and the moved labels; a black cross marks a label not observable in
+// that image, observability.h), the whole GMap local map with the crop's outline
 // and every label with its door jambs, and the target grid itself (cells coloured by class,
 // a dot at each encoded position). Images follow dataset/frame.h (robot forward = up).
 // Colours as the paper's Fig. 1: closed_room green, open_room blue, corridor purple.
