@@ -150,6 +150,10 @@ Batch BatchLoader::Make(size_t b) const {
     }
     float* targets = batch.targets.data() + s * cells;
     const EncodeStats st = EncodeTargets(observable, options_.grid, targets);
+    for (size_t c = 0; c < grid_cells; ++c) {
+      const float* v = targets + c * kTargetChannels;
+      if (v[0] > 0.0f) ++batch.positives[v[3] > 0.0f ? 0 : v[4] > 0.0f ? 1 : 2];
+    }
     // A cell that holds an unobservable label and no observable one is left out of the loss.
     for (const FrameFeature& f : unobservable) {
       int row, col;

@@ -14,6 +14,7 @@
 #ifndef NAVFEAT_DATASET_LOADER_H_
 #define NAVFEAT_DATASET_LOADER_H_
 
+#include <array>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -60,8 +61,9 @@ struct Batch {
   std::vector<float> target_weight;
   std::vector<size_t> frames;  // global frame index per sample
   std::vector<Similarity> transforms;
-  EncodeStats stats;     // summed over the batch
-  int unobservable = 0;  // labels in the crop left out as unobservable (cells ignored)
+  EncodeStats stats;               // summed over the batch
+  int unobservable = 0;            // labels in the crop left out as unobservable (cells ignored)
+  std::array<int, 3> positives{};  // target cells per class (FeatureClass order)
 };
 
 // The frames of `split` (all frames if nullopt), in dataset order.

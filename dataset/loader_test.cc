@@ -161,6 +161,7 @@ TEST(LoaderTest, UnobservableLabelsAreNeitherPositiveNorNegative) {
     EXPECT_EQ(cell(b, 1, 3)[0], 1.0f);
     EXPECT_EQ(std::count(b.target_weight.begin(), b.target_weight.end(), 1.0f), 25);
     EXPECT_EQ(b.unobservable, 0);
+    EXPECT_EQ(b.positives, (std::array<int, 3>{1, 0, 1}));
   }
   o.observed_in = ObservedIn::kGmap;
   BatchLoader loader(data, {0}, o);
@@ -172,6 +173,7 @@ TEST(LoaderTest, UnobservableLabelsAreNeitherPositiveNorNegative) {
   EXPECT_EQ(weight(b, 1, 1), 1.0f);
   EXPECT_EQ(std::count(b.target_weight.begin(), b.target_weight.end(), 1.0f), 24);
   EXPECT_EQ(b.unobservable, 1);
+  EXPECT_EQ(b.positives, (std::array<int, 3>{1, 0, 0}));
   // The laser saw nothing (no beams): neither label is observable there.
   o.observed_in = ObservedIn::kLaser;
   BatchLoader laser(data, {0}, o);

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
 #include "sim/common/random.h"
+#include "sim/map/labels.h"
 #include "train/checkpoint.h"
 
 namespace navfeat::train {
@@ -74,6 +76,21 @@ void CheckChannels(const Source& s, ModelKind kind) {
     throw FileError(s.data->shard(shard).path(), where,
                     std::string("no GMap local map, which the ") + ModelKindName(kind) +
                         " model needs (expected a dataset with GMap local maps)");
+  }
+}
+
+// "navfeat train: warning: DATA: no closed_room target in the training samples of epoch 1
+// (...)": a class the loss never sees.
+void WarnMissingClasses(const std::array<int64_t, 3>& positives, const std::string& data,
+                        const std::string& where, bool observable) {
+  for (int k = 0; k < 3; ++k) {
+    if (positives[k] > 0) continue;
+    std::fprintf(stderr,
+                 "navfeat train: warning: %s: no %s%s label in the %s: the loss cannot %s that "
+                 "class\n",
+                 data.c_str(), observable ? "observable " : "",
+                 sim::map::ToString(static_cast<sim::map::FeatureClass>(k)), where.c_str(),
+                 where.rfind("validation", 0) == 0 ? "judge" : "learn");
   }
 }
 
@@ -398,6 +415,7 @@ TrainResult Train(const TrainOptions& o) {
     rec.epoch = epoch;
     rec.steps = info.log.empty() ? 0 : info.log.back().steps;
     int64_t samples = 0;
+    std::array<int64_t, 3> positives{};  // this epoch's target cells per class
     train.loader->StartEpoch(epoch);
     progress.StartEpoch();
     for (int b = 1; o.max_steps == 0 || b <= o.max_steps; ++b) {
@@ -428,6 +446,7 @@ TrainResult Train(const TrainOptions& o) {
       for (const auto& [name, t] : net.StateTensors())
         if (!t->flat().allFinite()) throw fail("non-finite weights in " + name);
       AddScaled(rec.train, v, batch->size);
+      for (int k = 0; k < 3; ++k) positives[k] += batch->positives[k];
       samples += batch->size;
       ++rec.steps;
       progress.Batch(epoch, b, Divided(rec.train, samples), batch->size);
@@ -436,6 +455,13 @@ TrainResult Train(const TrainOptions& o) {
     rec.train = Divided(rec.train, samples);
     rec.samples_per_s = samples / std::max(Seconds(t0, t1), 1e-9);
 
+    // A class without a single target cannot be learnt (training) or judged (validation):
+    // said once, on the first epoch of this call.
+    const bool first_of_call = result.epochs_run == 0;
+    if (first_of_call)
+      WarnMissingClasses(positives, o.data, "training samples of epoch " + std::to_string(epoch),
+                         o.observable_targets);
+    std::array<int64_t, 3> val_positives{};
     // Validation: eval mode (running statistics), no augmentation, every loss term.
     for (Source& v : vals) {
       if (v.frames.empty()) continue;
@@ -454,7 +480,12 @@ TrainResult Train(const TrainOptions& o) {
                       FramesText(*batch, d) + "): non-finite loss " + FormatLoss(lv));
         }
         AddScaled(rec.val, lv, batch->size);
+        for (int k = 0; k < 3; ++k) val_positives[k] += batch->positives[k];
       }
+    }
+    if (first_of_call) {
+      WarnMissingClasses(val_positives, o.val_data.empty() ? o.data : o.data + " / " + o.val_data,
+                         "validation frames", o.observable_targets);
     }
     rec.val = Divided(rec.val, static_cast<double>(val_frames));
     rec.epoch_s = Seconds(t0, Clock::now());

@@ -389,5 +389,26 @@ TEST(Trainer, ObservableTargetsAndPositiveWeightArePartOfTheSetup) {
   EXPECT_TRUE(Has(ErrorOf(a), "--positive-weight: expected a finite weight > 0")) << ErrorOf(a);
 }
 
+// A class without a single target in training or validation is said, naming the dataset.
+TEST(Trainer, AClassWithoutTargetsIsWarnedAbout) {
+  TrainOptions o = Tiny("noclosed", 1);
+  o.max_steps = 2;
+  o.data = MakeData("noclosed_data", 1, [](dataset::Frame& f) {
+    std::erase_if(f.features, [](const dataset::FrameFeature& x) {
+      return x.cls == dataset::FeatureClass::kClosedRoom;
+    });
+  });
+  ::testing::internal::CaptureStderr();
+  Train(o);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(Has(err, "warning: " + o.data +
+                           ": no closed_room label in the training samples of epoch 1: the loss "
+                           "cannot learn that class"))
+      << err;
+  EXPECT_TRUE(Has(err, ": no closed_room label in the validation frames: the loss cannot judge"))
+      << err;
+  EXPECT_FALSE(Has(err, "no open_room")) << err;
+}
+
 }  // namespace
 }  // namespace navfeat::train
