@@ -18,10 +18,43 @@ using sim::common::FileError;
 struct Parsed {
   std::string description;
   ModelKind model = ModelKind::kUnknown;
-  std::optional<ClassThresholds> thresholds;
+  std::optional<ClassThresholds> thresholds, frame_thresholds;
   std::string record;
   std::vector<std::pair<std::string, Tensor>> tensors;
 };
+
+// u32 count (0 or 3) + that many probabilities.
+std::optional<ClassThresholds> ReadThresholds(ByteReader& r, const std::string& path,
+                                              const std::string& where) {
+  const uint32_t n = r.U32(where);
+  if (n != 0 && n != 3) {
+    throw FileError(path, where, std::to_string(n) + " values, expected 0 or 3");
+  }
+  if (n == 0) return std::nullopt;
+  ClassThresholds t;
+  r.Take(t.data(), sizeof t, where);
+  for (float v : t) {
+    if (!(v >= 0.0f && v <= 1.0f)) {
+      throw FileError(path, where, std::to_string(v) + ", expected a probability in [0, 1]");
+    }
+  }
+  return t;
+}
+
+void PutThresholds(std::string& s, const std::optional<ClassThresholds>& t) {
+  PutU32(s, t ? 3u : 0u);
+  if (t) s.append(reinterpret_cast<const char*>(t->data()), sizeof *t);
+}
+
+void CheckThresholds(const std::string& path, const std::optional<ClassThresholds>& t) {
+  if (!t) return;
+  for (float v : *t) {
+    if (!(v >= 0.0f && v <= 1.0f)) {
+      throw Error("SaveWeights " + path + ": threshold " + std::to_string(v) +
+                  ", expected a probability in [0, 1]");
+    }
+  }
+}
 
 Parsed Parse(const std::string& path) {
   const std::string bytes = sim::common::ReadFile(path);
@@ -47,23 +80,8 @@ Parsed Parse(const std::string& path) {
     }
     p.model = *k;
   }
-  if (version >= 3) {
-    const uint32_t n = r.U32("thresholds");
-    if (n != 0 && n != 3) {
-      throw FileError(path, "thresholds", std::to_string(n) + " values, expected 0 or 3");
-    }
-    if (n == 3) {
-      ClassThresholds t;
-      r.Take(t.data(), sizeof t, "thresholds");
-      for (float v : t) {
-        if (!(v >= 0.0f && v <= 1.0f)) {
-          throw FileError(path, "thresholds",
-                          std::to_string(v) + ", expected a probability in [0, 1]");
-        }
-      }
-      p.thresholds = t;
-    }
-  }
+  if (version >= 3) p.thresholds = ReadThresholds(r, path, "thresholds");
+  if (version >= 4) p.frame_thresholds = ReadThresholds(r, path, "frame thresholds");
   if (version >= 4) p.record = r.Str("training record");
   const uint32_t count = r.U32("tensor count");
   for (uint32_t i = 0; i < count; ++i) {
@@ -118,15 +136,10 @@ int BranchesOf(ModelKind kind) {
 }
 
 void SaveWeights(const std::string& path, Network& net, ModelKind model,
-                 const std::optional<ClassThresholds>& thresholds, const std::string& record) {
-  if (thresholds) {
-    for (float v : *thresholds) {
-      if (!(v >= 0.0f && v <= 1.0f)) {
-        throw Error("SaveWeights " + path + ": threshold " + std::to_string(v) +
-                    ", expected a probability in [0, 1]");
-      }
-    }
-  }
+                 const std::optional<ClassThresholds>& thresholds, const std::string& record,
+                 const std::optional<ClassThresholds>& frame_thresholds) {
+  CheckThresholds(path, thresholds);
+  CheckThresholds(path, frame_thresholds);
   if (model != ModelKind::kUnknown && BranchesOf(model) != net.config().branches) {
     throw Error("SaveWeights: a " + std::string(ModelKindName(model)) + " model needs " +
                 std::to_string(BranchesOf(model)) + " branches, the network has " +
@@ -140,8 +153,8 @@ void SaveWeights(const std::string& path, Network& net, ModelKind model,
   const std::string kind = ModelKindName(model);
   PutU32(s, static_cast<uint32_t>(kind.size()));
   s += kind;
-  PutU32(s, thresholds ? 3u : 0u);
-  if (thresholds) s.append(reinterpret_cast<const char*>(thresholds->data()), sizeof *thresholds);
+  PutThresholds(s, thresholds);
+  PutThresholds(s, frame_thresholds);
   PutU32(s, static_cast<uint32_t>(record.size()));
   s += record;
   const auto state = net.StateTensors();
@@ -200,6 +213,10 @@ std::optional<ClassThresholds> ReadWeightsThresholds(const std::string& path) {
 }
 
 std::string ReadWeightsRecord(const std::string& path) { return Parse(path).record; }
+
+std::optional<ClassThresholds> ReadWeightsFrameThresholds(const std::string& path) {
+  return Parse(path).frame_thresholds;
+}
 
 NetworkConfig ParseDescription(const std::string& text) {
   NetworkConfig c;

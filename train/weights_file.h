@@ -4,6 +4,9 @@
 //   u32 length + model kind ("laser", "map", "combined" or "unknown"; version >= 2 only),
 //   u32 count (0 or 3) + that many float32 detection thresholds on P(class), in class
 //     order closed_room, open_room, corridor (version >= 3 only; 0: not calibrated),
+//   u32 count (0 or 3) + float32 frame thresholds (version >= 4 only): the operating point
+//     for single frames (Experiment One, a whole map annotated at once); the thresholds above
+//     are the tracked one (navfeat run, Experiment Two),
 //   u32 length + training record (version >= 4 only): text, one "key: value" per line —
 //     what made the weights (samples, steps, CPU and wall time, data, options, the weights
 //     it started from); empty when unknown,
@@ -47,7 +50,8 @@ int BranchesOf(ModelKind kind);
 // Thresholds, when given, must be finite and in [0, 1].
 void SaveWeights(const std::string& path, Network& net, ModelKind model = ModelKind::kUnknown,
                  const std::optional<ClassThresholds>& thresholds = std::nullopt,
-                 const std::string& record = "");
+                 const std::string& record = "",
+                 const std::optional<ClassThresholds>& frame_thresholds = std::nullopt);
 
 // Loads into `net`. Errors name the file and what differs: truncated (where), wrong
 // magic / version / checksum, another architecture (both descriptions), or a tensor
@@ -61,6 +65,8 @@ ModelKind ReadWeightsModel(const std::string& path);
 // The thresholds stored in a weights file (nullopt: none, as in every version 1 / 2 file).
 std::optional<ClassThresholds> ReadWeightsThresholds(const std::string& path);
 
+// The frame thresholds stored in a weights file (nullopt: none, as in every file before v4).
+std::optional<ClassThresholds> ReadWeightsFrameThresholds(const std::string& path);
 // The training record stored in a weights file ("" for version 1 to 3 files).
 std::string ReadWeightsRecord(const std::string& path);
 

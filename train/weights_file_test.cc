@@ -138,6 +138,18 @@ TEST_F(WeightsFileTest, ThresholdsAreRecordedAndChecked) {
       << ErrorOf(path_, net_);
 }
 
+TEST_F(WeightsFileTest, FrameThresholdsAreKeptApartFromTrackedOnes) {
+  SaveWeights(path_, net_, ModelKind::kUnknown, ClassThresholds{0.4f, 0.8f, 0.9f}, "r",
+              ClassThresholds{0.2f, 0.3f, 0.35f});
+  EXPECT_EQ(ReadWeightsThresholds(path_), (ClassThresholds{0.4f, 0.8f, 0.9f}));
+  EXPECT_EQ(ReadWeightsFrameThresholds(path_), (ClassThresholds{0.2f, 0.3f, 0.35f}));
+  SaveWeights(path_, net_);
+  EXPECT_EQ(ReadWeightsFrameThresholds(path_), std::nullopt);
+  EXPECT_THROW(SaveWeights(path_, net_, ModelKind::kUnknown, std::nullopt, "",
+                           ClassThresholds{0.2f, 1.5f, 0.3f}),
+               sim::common::Error);
+}
+
 TEST_F(WeightsFileTest, TrainingRecordRoundTrips) {
   SaveWeights(path_, net_, ModelKind::kUnknown, std::nullopt, "samples: 12\nsteps: 3\n");
   EXPECT_EQ(ReadWeightsRecord(path_), "samples: 12\nsteps: 3\n");
@@ -147,11 +159,11 @@ TEST_F(WeightsFileTest, TrainingRecordRoundTrips) {
 }
 
 TEST_F(WeightsFileTest, Version3FilesStillLoad) {
-  // Version 3 = version 4 without the training record's length (0 here).
+  // Version 3 = version 4 without the frame threshold count and the record length (0 here).
   std::string v3 = bytes_.substr(0, bytes_.size() - 4);
   v3[4] = 3;
   const size_t desc_len = static_cast<unsigned char>(v3[8]);
-  v3.erase(12 + desc_len + 4 + 7 + 4, 4);  // after "unknown" and the threshold count
+  v3.erase(12 + desc_len + 4 + 7 + 4, 8);  // after "unknown" and the threshold count
   const uint32_t crc = dataset::Crc32(v3.data(), v3.size());
   v3.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v3);
@@ -166,7 +178,7 @@ TEST_F(WeightsFileTest, Version2FilesStillLoad) {
   std::string v2 = bytes_.substr(0, bytes_.size() - 4);
   v2[4] = 2;
   const size_t desc_len = static_cast<unsigned char>(v2[8]);
-  v2.erase(12 + desc_len + 4 + 7, 8);  // after u32 length + "unknown"
+  v2.erase(12 + desc_len + 4 + 7, 12);  // after u32 length + "unknown"
   const uint32_t crc = dataset::Crc32(v2.data(), v2.size());
   v2.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v2);
@@ -181,7 +193,7 @@ TEST_F(WeightsFileTest, Version1FilesStillLoad) {
   std::string v1 = bytes_.substr(0, bytes_.size() - 4);
   v1[4] = 1;
   const size_t desc_len = static_cast<unsigned char>(v1[8]);
-  v1.erase(12 + desc_len, 4 + 7 + 4 + 4);  // u32 length + "unknown", u32 count, u32 length
+  v1.erase(12 + desc_len, 4 + 7 + 4 + 4 + 4);  // "unknown", both counts, record length
   const uint32_t crc = dataset::Crc32(v1.data(), v1.size());
   v1.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v1);

@@ -152,13 +152,18 @@ std::vector<NamedDetector> ParseDetectorList(const std::vector<std::string>& lis
   return out;
 }
 
-// The reported operating point per class: --threshold, else what a detector made without
-// it would use.
+// The frame-level operating point per class: --threshold, else the file's frame
+// thresholds, else its tracked ones (what a detector made without --threshold uses), else
+// 0.5.
 train::ClassThresholds OperatingPoint(const DetectorArgs& a) {
   train::ClassThresholds t;
   t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
   if (!a.threshold && a.detector == "network") {
-    if (const auto file = train::ReadWeightsThresholds(a.weights)) t = *file;
+    if (const auto frame = train::ReadWeightsFrameThresholds(a.weights)) {
+      t = *frame;
+    } else if (const auto file = train::ReadWeightsThresholds(a.weights)) {
+      t = *file;
+    }
   }
   return t;
 }
@@ -426,8 +431,14 @@ void RunThresholds(const ThresholdsArgs& a) {
   train::LoadWeights(a.det.weights, net);
   ModelKind kind = train::ReadWeightsModel(a.det.weights);
   if (kind == ModelKind::kUnknown && !a.det.model.empty()) kind = ParseKnownModelKind(a.det.model);
-  train::SaveWeights(a.out, net, kind, chosen, train::ReadWeightsRecord(a.det.weights));
-  std::cout << "\nchosen: " << ThresholdsText(chosen) << "\nwrote " << a.out << "\n";
+  // Tracked mode (--labels) sets the tracked thresholds, frames mode (--data) the frame
+  // thresholds; the other set is kept as the file has it.
+  std::optional<train::ClassThresholds> tracked = train::ReadWeightsThresholds(a.det.weights);
+  std::optional<train::ClassThresholds> frame = train::ReadWeightsFrameThresholds(a.det.weights);
+  (a.data.empty() ? tracked : frame) = chosen;
+  train::SaveWeights(a.out, net, kind, tracked, train::ReadWeightsRecord(a.det.weights), frame);
+  std::cout << "\nchosen (" << (a.data.empty() ? "tracked" : "frame")
+            << " thresholds): " << ThresholdsText(chosen) << "\nwrote " << a.out << "\n";
 }
 
 struct MapArgs {

@@ -68,8 +68,10 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
   EXPECT_EQ(train::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
   Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"), "--out",
         path("calibrated.nvw")});
-  const auto t = train::ReadWeightsThresholds(path("calibrated.nvw"));
+  // Frames mode writes the frame thresholds; the tracked ones stay as the file had them.
+  const auto t = train::ReadWeightsFrameThresholds(path("calibrated.nvw"));
   ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(train::ReadWeightsThresholds(path("calibrated.nvw")), std::nullopt);
   for (float v : *t) EXPECT_TRUE(v == 0.5f || (v >= 0.05f - 1e-6f && v <= 0.95f + 1e-6f)) << v;
   // The same network and kind, the input file untouched.
   EXPECT_EQ(train::ReadWeightsModel(path("calibrated.nvw")), train::ModelKind::kMap);
@@ -94,6 +96,14 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
         "--threshold", "0.25", "--out", path("frames")});
   j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
   EXPECT_EQ(j["classes"]["corridor"]["threshold"].get<float>(), 0.25f);
+  // Frame thresholds, where the file has them, come before the tracked ones.
+  const train::ClassThresholds frame = {0.125f, 0.25f, 0.375f};
+  train::SaveWeights(path("both.nvw"), a, train::ModelKind::kMap, known, "", frame);
+  Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("both.nvw"), "--out",
+        path("frames")});
+  j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
+  EXPECT_EQ(j["threshold"]["closed_room"].get<float>(), frame[0]);
+  EXPECT_EQ(j["threshold"]["corridor"].get<float>(), frame[2]);
 }
 
 // Tracked mode: a short simulated run of a shipped map, one tracker per grid threshold.
@@ -106,6 +116,7 @@ TEST_F(EvalCommandsTest, TrackedThresholdsComeFromTheGrid) {
         "--out", path("tracked.nvw")});
   const auto t = train::ReadWeightsThresholds(path("tracked.nvw"));
   ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(train::ReadWeightsFrameThresholds(path("tracked.nvw")), std::nullopt);
   for (float v : *t) EXPECT_TRUE(v == 0.0f || v == 0.3f || v == 0.5f) << v;
   auto error_of = [](const std::vector<std::string>& args) {
     try {
