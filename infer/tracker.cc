@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <set>
 #include <string>
@@ -29,6 +30,63 @@ Tracker::Tracker(const TrackerOptions& options) : options_(options) {
   if (!(options_.lifetime_s > 0.0)) {
     throw Error("tracker: lifetime_s must be positive, got " + std::to_string(options_.lifetime_s));
   }
+  if (options_.support.min_frames < 1) {
+    throw Error("tracker: support.min_frames must be at least 1, got " +
+                std::to_string(options_.support.min_frames));
+  }
+  if (!(options_.support.min_support >= 0.0) || !std::isfinite(options_.support.min_support)) {
+    throw Error("tracker: support.min_support must be finite and >= 0, got " +
+                std::to_string(options_.support.min_support));
+  }
+}
+
+TrackSupport ParseTrackSupport(const std::string& text) {
+  const std::string expected = "track support \"" + text +
+                               "\": expected paper, frames=N, support=S or frames=N+support=S "
+                               "(N >= 1 frames, S >= 0)";
+  TrackSupport rule = TrackSupport::Paper();
+  if (text == "paper") return rule;
+  bool frames = false, support = false;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t plus = std::min(text.find('+', start), text.size());
+    const std::string part = text.substr(start, plus - start);
+    const size_t eq = part.find('=');
+    if (eq == std::string::npos) throw Error(expected);
+    const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
+    size_t used = 0;
+    try {
+      if (key == "frames" && !frames) {
+        rule.min_frames = std::stoi(value, &used);
+        frames = true;
+      } else if (key == "support" && !support) {
+        rule.min_support = std::stod(value, &used);
+        support = true;
+      } else {
+        throw Error(expected);
+      }
+    } catch (const std::logic_error&) {  // stoi / stod: not a number, out of range
+      throw Error(expected);
+    }
+    if (used != value.size() || rule.min_frames < 1 || !(rule.min_support >= 0.0) ||
+        !std::isfinite(rule.min_support)) {
+      throw Error(expected);
+    }
+    start = plus + 1;
+  }
+  return rule;
+}
+
+std::string TrackSupportName(const TrackSupport& support) {
+  if (support == TrackSupport::Paper()) return "paper";
+  std::string name;
+  if (support.min_frames != 1) name = "frames=" + std::to_string(support.min_frames);
+  if (support.min_support != 0.0) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", support.min_support);
+    name += std::string(name.empty() ? "" : "+") + "support=" + buf;
+  }
+  return name;
 }
 
 namespace {
@@ -125,6 +183,7 @@ TrackedFeature Tracker::Summarise(const std::vector<int>& cluster) const {
   for (int i : cluster) {
     const Point& p = points_[i];
     for (int c = 0; c < 3; ++c) sum[c] += p.probability[c];
+    f.support += p.probability[static_cast<int>(p.cls)];
     frames.push_back(p.frame);
     f.last_seen_s = std::max(f.last_seen_s, p.time_s);
   }
@@ -193,7 +252,9 @@ std::vector<int> Tracker::AssignIds(const std::vector<std::vector<int>>& cluster
       ++it;
       continue;
     }
-    if (!with_points[it->first] && it->second.final) {
+    // A final confirmed feature without points goes to the map; an unconfirmed one is
+    // dropped like a feature that never left the view.
+    if (!with_points[it->first] && it->second.final && it->second.confirmed) {
       archive_[it->first] = it->second.frozen;
     }
     it = states_.erase(it);
@@ -218,6 +279,7 @@ std::vector<int> Tracker::AssignIds(const std::vector<std::vector<int>>& cluster
       s.created_s = best->first_seen_s;
       s.cls = best->cls;
       s.class_since_s = best->class_since_s;
+      s.confirmed = best->confirmed;  // only confirmed features are archived
       archive_.erase(best->id);
     } else {
       id[c] = next_id_++;
@@ -248,13 +310,27 @@ const std::vector<TrackedFeature>& Tracker::Update(
         {robot.Apply(d.position_m), d.class_probability, d.cls, time_s, frame_, next_seq_++, 0});
   }
 
+  // Confirmation is kept through merges and splits: the ids confirmed so far, before
+  // AssignIds ends the ids that found no cluster.
+  std::set<int> confirmed_ids;
+  for (const auto& [id, s] : states_) {
+    if (s.confirmed) confirmed_ids.insert(id);
+  }
   const std::vector<std::vector<int>> clusters = Cluster();
   const std::vector<int> ids = AssignIds(clusters, time_s);
   features_.clear();
+  tentative_.clear();
   for (size_t c = 0; c < clusters.size(); ++c) {
-    for (int i : clusters[c]) points_[i].id = ids[c];
     State& s = states_.at(ids[c]);
+    for (int i : clusters[c]) {
+      if (confirmed_ids.count(points_[i].id)) s.confirmed = true;
+      points_[i].id = ids[c];
+    }
     TrackedFeature f = Summarise(clusters[c]);
+    if (f.num_frames >= options_.support.min_frames && f.support >= options_.support.min_support) {
+      s.confirmed = true;
+    }
+    f.confirmed = s.confirmed;
     f.id = ids[c];
     f.first_seen_s = s.created_s;
     if (f.cls != s.cls) {
@@ -271,10 +347,13 @@ const std::vector<TrackedFeature>& Tracker::Update(
       f.final = true;
       s.frozen = f;
     }
-    features_.push_back(s.final ? s.frozen : f);
+    // A track confirmed while final reports its frozen values, now confirmed.
+    s.frozen.confirmed = s.confirmed;
+    (s.confirmed ? features_ : tentative_).push_back(s.final ? s.frozen : f);
   }
-  std::sort(features_.begin(), features_.end(),
-            [](const TrackedFeature& a, const TrackedFeature& b) { return a.id < b.id; });
+  const auto by_id = [](const TrackedFeature& a, const TrackedFeature& b) { return a.id < b.id; };
+  std::sort(features_.begin(), features_.end(), by_id);
+  std::sort(tentative_.begin(), tentative_.end(), by_id);
   return features_;
 }
 
@@ -291,6 +370,7 @@ void Tracker::ApplyCorrection(const Pose2& new_from_old) {
   for (auto& [id, s] : states_) s.frozen.position_m = new_from_old.Apply(s.frozen.position_m);
   for (auto& [id, f] : archive_) f.position_m = new_from_old.Apply(f.position_m);
   for (TrackedFeature& f : features_) f.position_m = new_from_old.Apply(f.position_m);
+  for (TrackedFeature& f : tentative_) f.position_m = new_from_old.Apply(f.position_m);
 }
 
 }  // namespace navfeat::infer

@@ -25,6 +25,20 @@
 // comes back into view it is live again. When all points of a final feature have expired it
 // moves to the archive (Map()); a non-final feature whose points expire is dropped.
 //
+// Support (confirmation, not in the paper): a track is reported — features(), Map(), and so
+// the describer, features.json and the evaluation — only once it is confirmed: its cluster
+// holds live points of at least `support.min_frames` distinct updates AND the sum of its
+// live points' detection probabilities P(own class) reaches `support.min_support`. So one
+// frame's false detection, which a low detection threshold lets through, never becomes a
+// feature, while a real one is seen in frame after frame. Confirmation is kept: a cluster
+// holding a point of a confirmed track (after a merge or split) is confirmed, and so is an
+// archived feature given back on a revisit. An unconfirmed track follows the deletion rule
+// above except that it is never archived: when its points expire it is dropped, final or
+// not (tentative() lists the unconfirmed live tracks). Unconfirmed tracks take ids too, so
+// reported ids may have gaps. Class and position are the same evidence-weighted cluster
+// values as before (the class's mean P over all points), confirmed or not. The paper's rule
+// (every track reported at once) is min_frames 1, min_support 0 (TrackSupport::Paper()).
+//
 // Frames: robot frame x forward, y left (REP 103); robot poses and all feature positions are
 // in the global map frame of sim/map/grid.h, Pose2 conventions (sim/slam/pose2.h).
 #ifndef NAVFEAT_INFER_TRACKER_H_
@@ -35,6 +49,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "dataset/targets.h"
@@ -56,9 +71,26 @@ struct FieldOfView {
 // count as inside).
 bool InFieldOfView(const FieldOfView& view, const Pose2& robot, const Eigen::Vector2d& p_m);
 
+// When a track is confirmed (reported): both conditions, over its cluster's live points.
+struct TrackSupport {
+  int min_frames = 3;        // distinct updates with a point in the cluster
+  double min_support = 0.0;  // sum of the points' P(own class)
+  // The paper: every track is reported from its first detection.
+  static TrackSupport Paper() { return {1, 0.0}; }
+  bool operator==(const TrackSupport&) const = default;
+};
+
+// "paper" (1 frame, support 0), "frames=N", "support=S" or "frames=N+support=S"; the
+// condition not named keeps the paper's value (1 frame, support 0). Throws Error naming
+// what was expected.
+TrackSupport ParseTrackSupport(const std::string& text);
+// The canonical text of a rule: "paper", "frames=3", "support=1.5", "frames=2+support=1".
+std::string TrackSupportName(const TrackSupport& support);
+
 struct TrackerOptions {
   double cluster_radius_m = 1.0;  // single-linkage link length; a link of exactly this joins
   double lifetime_s = 30.0;       // a point's life after its detection
+  TrackSupport support;           // when a track is reported
   FieldOfView view;
 };
 
@@ -72,6 +104,8 @@ struct TrackedFeature {
   double first_seen_s = 0.0;   // when the id was created
   double last_seen_s = 0.0;    // the latest detection in the cluster
   double class_since_s = 0.0;  // since when `cls` has been the cluster's class
+  double support = 0.0;        // sum of the live points' P(own class)
+  bool confirmed = false;      // TrackSupport met (now or earlier); features() holds only these
   bool in_view = true;
   bool final = false;  // out of view; the values are those of the moment it left
 };
@@ -85,9 +119,11 @@ class Tracker {
   const std::vector<TrackedFeature>& Update(double time_s, const Pose2& robot,
                                             const std::vector<dataset::Detection>& detections);
 
-  // The live features of the last update, by id.
+  // The live confirmed features of the last update, by id.
   const std::vector<TrackedFeature>& features() const { return features_; }
-  // Every feature known: the live ones and the archived final ones, by id.
+  // The live tracks of the last update not (yet) confirmed, by id.
+  const std::vector<TrackedFeature>& tentative() const { return tentative_; }
+  // Every confirmed feature known: the live ones and the archived final ones, by id.
   std::vector<TrackedFeature> Map() const;
 
   // A correction of the global frame (SLAM loop closure): every stored point and feature p
@@ -112,6 +148,7 @@ class Tracker {
     FeatureClass cls = FeatureClass::kClosedRoom;
     double class_since_s = 0.0;
     bool final = false;
+    bool confirmed = false;
     TrackedFeature frozen;  // valid while final
   };
 
@@ -126,6 +163,7 @@ class Tracker {
   std::map<int, State> states_;            // live ids
   std::map<int, TrackedFeature> archive_;  // final features without live points
   std::vector<TrackedFeature> features_;
+  std::vector<TrackedFeature> tentative_;
   int next_id_ = 1;
   int64_t frame_ = 0;
   int64_t next_seq_ = 0;

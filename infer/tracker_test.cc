@@ -25,6 +25,14 @@ dataset::Detection Det(double x_m, double y_m, std::array<float, 3> probs = {0.9
 
 const Pose2 kOrigin(0, 0, 0);
 
+// The paper's tracker: every track reported from its first detection. The clustering, id,
+// finality and lifetime tests below use it, so that each frame's effect shows at once.
+TrackerOptions Paper() {
+  TrackerOptions o;
+  o.support = TrackSupport::Paper();
+  return o;
+}
+
 TEST(FieldOfViewTest, CropSquareAndFanBoundaries) {
   const FieldOfView view;
   const Pose2 robot(10, 5, M_PI / 2);  // facing +y: robot x = world +y, robot y = world -x
@@ -47,18 +55,18 @@ TEST(FieldOfViewTest, CropSquareAndFanBoundaries) {
 }
 
 TEST(TrackerTest, ClusterRadiusJoinsAt099AndSplitsAt101) {
-  Tracker join;
+  Tracker join(Paper());
   EXPECT_EQ(join.Update(0, kOrigin, {Det(1, 0), Det(1.99, 0)}).size(), 1u);
   EXPECT_EQ(join.features()[0].num_points, 2);
-  Tracker apart;
+  Tracker apart(Paper());
   EXPECT_EQ(apart.Update(0, kOrigin, {Det(1, 0), Det(2.01, 0)}).size(), 2u);
   // Diagonal links: 0.99 m joins, 1.018 m does not.
-  Tracker diagonal;
+  Tracker diagonal(Paper());
   EXPECT_EQ(diagonal.Update(0, kOrigin, {Det(1, 0), Det(1.7, 0.7)}).size(), 1u);
-  Tracker diagonal_apart;
+  Tracker diagonal_apart(Paper());
   EXPECT_EQ(diagonal_apart.Update(0, kOrigin, {Det(1, 0), Det(1.72, 0.72)}).size(), 2u);
   // Across frames too.
-  Tracker frames;
+  Tracker frames(Paper());
   frames.Update(0, kOrigin, {Det(1, 0)});
   EXPECT_EQ(frames.Update(1, kOrigin, {Det(1, 0.99)}).size(), 1u);
   EXPECT_EQ(frames.Update(2, kOrigin, {Det(1, -1.01)}).size(), 2u);
@@ -68,7 +76,7 @@ TEST(TrackerTest, SingleLinkageChainsAndIgnoresOrder) {
   // 0.9 m links chain three points 1.8 m apart end to end; a fourth point stays alone.
   const std::vector<dataset::Detection> a = {Det(1, 0), Det(1.9, 0), Det(2.8, 0), Det(1, 3)};
   const std::vector<dataset::Detection> b = {a[3], a[2], a[0], a[1]};
-  Tracker ta, tb;
+  Tracker ta(Paper()), tb(Paper());
   const auto fa = ta.Update(0, kOrigin, a);
   const auto fb = tb.Update(0, kOrigin, b);
   ASSERT_EQ(fa.size(), 2u);
@@ -87,7 +95,7 @@ TEST(TrackerTest, SingleLinkageChainsAndIgnoresOrder) {
 }
 
 TEST(TrackerTest, StoresDetectionsInTheGlobalFrame) {
-  Tracker t;
+  Tracker t(Paper());
   // Robot at (10, 5) facing +y: 2 m ahead is world (10, 7), 1 m left is world (9, 5).
   const auto f = t.Update(0, Pose2(10, 5, M_PI / 2), {Det(2, 0), Det(0, 1)});
   ASSERT_EQ(f.size(), 2u);
@@ -98,7 +106,7 @@ TEST(TrackerTest, StoresDetectionsInTheGlobalFrame) {
 }
 
 TEST(TrackerTest, AveragesClassesOverFrames) {
-  Tracker t;
+  Tracker t(Paper());
   EXPECT_EQ(t.Update(0, kOrigin, {Det(1.0, 0.0, {0.6f, 0.3f, 0.1f})}).at(0).cls, kClosed);
   // Means (0.35, 0.40, 0.15): the open-room wins, at its own point only.
   const auto f = t.Update(1, kOrigin, {Det(1.4, 0.2, {0.1f, 0.5f, 0.2f})});
@@ -117,7 +125,7 @@ TEST(TrackerTest, AveragesClassesOverFrames) {
 }
 
 TEST(TrackerTest, ClassIsTheBestMeanProbabilityAndPositionTheMeanOfItsPoints) {
-  Tracker t;
+  Tracker t(Paper());
   const auto f = t.Update(0, kOrigin,
                           {Det(1.0, 0.0, {0.6f, 0.3f, 0.1f}), Det(1.4, 0.2, {0.1f, 0.5f, 0.2f}),
                            Det(1.6, 0.4, {0.2f, 0.6f, 0.1f})});
@@ -133,7 +141,7 @@ TEST(TrackerTest, ClassIsTheBestMeanProbabilityAndPositionTheMeanOfItsPoints) {
 }
 
 TEST(TrackerTest, WinnerWithoutItsOwnPointsUsesProbabilityWeights) {
-  Tracker t;
+  Tracker t(Paper());
   // Means (0.275, 0.45, 0.275): open-room wins though neither point is an open-room.
   const auto f = t.Update(
       0, kOrigin, {Det(1.0, 0.0, {0.5f, 0.45f, 0.05f}), Det(1.5, 0.0, {0.05f, 0.45f, 0.5f})});
@@ -143,7 +151,7 @@ TEST(TrackerTest, WinnerWithoutItsOwnPointsUsesProbabilityWeights) {
 }
 
 TEST(TrackerTest, PointsLiveThirtySeconds) {
-  Tracker t;
+  Tracker t(Paper());
   t.Update(0, kOrigin, {Det(1, 0, {0.9f, 0.05f, 0.05f})});
   t.Update(10, kOrigin, {Det(1.2, 0, {0.05f, 0.9f, 0.05f}), Det(1.3, 0, {0.05f, 0.8f, 0.15f})});
   EXPECT_EQ(t.Update(29.9, kOrigin, {}).at(0).num_points, 3);
@@ -160,7 +168,7 @@ TEST(TrackerTest, PointsLiveThirtySeconds) {
 }
 
 TEST(TrackerTest, LifetimeIsConfigurable) {
-  TrackerOptions o;
+  TrackerOptions o = Paper();
   o.lifetime_s = 5;
   Tracker t(o);
   t.Update(0, kOrigin, {Det(1, 0)});
@@ -169,7 +177,7 @@ TEST(TrackerTest, LifetimeIsConfigurable) {
 }
 
 TEST(TrackerTest, IdsAreStableAcrossFramesAndDetectionOrder) {
-  Tracker t;
+  Tracker t(Paper());
   const auto f1 = t.Update(0, kOrigin, {Det(1, 0), Det(1, 3)});
   ASSERT_EQ(f1.size(), 2u);
   EXPECT_EQ(f1[0].id, 1);
@@ -188,7 +196,7 @@ TEST(TrackerTest, IdsAreStableAcrossFramesAndDetectionOrder) {
 }
 
 TEST(TrackerTest, MergeKeepsTheOldestId) {
-  Tracker t;
+  Tracker t(Paper());
   t.Update(0, kOrigin, {Det(1, 0), Det(1, 1.8)});
   // A point 0.9 m from both bridges the two clusters.
   const auto f = t.Update(1, kOrigin, {Det(1, 0.9)});
@@ -200,7 +208,7 @@ TEST(TrackerTest, MergeKeepsTheOldestId) {
 }
 
 TEST(TrackerTest, SplitLeavesTheIdWithTheLargerPart) {
-  Tracker t;
+  Tracker t(Paper());
   t.Update(0, kOrigin, {Det(1, 0), Det(1, 0.9)});
   t.Update(10, kOrigin, {Det(1, 1.8), Det(1, 1.85)});
   EXPECT_EQ(t.Update(20, kOrigin, {Det(1.05, 0)}).size(), 1u);
@@ -217,7 +225,7 @@ TEST(TrackerTest, SplitLeavesTheIdWithTheLargerPart) {
 }
 
 TEST(TrackerTest, FinalOnceOutOfViewFrozenThenArchived) {
-  Tracker t;
+  Tracker t(Paper());
   t.Update(0, kOrigin, {Det(2, 0)});
   auto f = t.Update(10, kOrigin, {Det(2, 0.5)});
   ASSERT_EQ(f.size(), 1u);
@@ -252,7 +260,7 @@ TEST(TrackerTest, FinalOnceOutOfViewFrozenThenArchived) {
 }
 
 TEST(TrackerTest, BackInViewIsLiveAgain) {
-  Tracker t;
+  Tracker t(Paper());
   t.Update(0, kOrigin, {Det(2, 0)});
   EXPECT_TRUE(t.Update(1, Pose2(0, 0, M_PI), {}).at(0).final);  // turned around
   const auto f = t.Update(2, kOrigin, {Det(2, 0.4)});
@@ -263,7 +271,7 @@ TEST(TrackerTest, BackInViewIsLiveAgain) {
 }
 
 TEST(TrackerTest, GlobalFrameCorrectionMovesEverything) {
-  Tracker t;
+  Tracker t(Paper());
   t.Update(0, kOrigin, {Det(2, 0)});
   t.ApplyCorrection(Pose2(1, 0, M_PI / 2));  // new = R(90°) old + (1, 0)
   EXPECT_NEAR(t.features()[0].position_m.x(), 1.0, 1e-12);
@@ -284,6 +292,198 @@ TEST(TrackerTest, RejectsBadInput) {
   EXPECT_THROW(Tracker{o}, sim::common::Error);
   o = {};
   o.lifetime_s = -1;
+  EXPECT_THROW(Tracker{o}, sim::common::Error);
+}
+
+// --- Support: only confirmed tracks are reported. ---
+
+TEST(TrackSupportTest, DefaultIsThreeFramesAndPaperIsOneFrame) {
+  EXPECT_EQ(TrackerOptions().support, (TrackSupport{3, 0.0}));
+  EXPECT_EQ(TrackSupport::Paper(), (TrackSupport{1, 0.0}));
+}
+
+TEST(TrackSupportTest, OneFrameFalseDetectionIsNeverReportedByDefault) {
+  Tracker t;
+  EXPECT_TRUE(t.Update(0, kOrigin, {Det(2, 0)}).empty());
+  ASSERT_EQ(t.tentative().size(), 1u);
+  EXPECT_EQ(t.tentative()[0].id, 1);
+  EXPECT_EQ(t.tentative()[0].num_frames, 1);
+  EXPECT_NEAR(t.tentative()[0].support, 0.9, 1e-6);
+  EXPECT_FALSE(t.tentative()[0].confirmed);
+  // The robot drives on: the track leaves the view (final) unconfirmed, and is dropped, not
+  // archived, when its point expires.
+  EXPECT_TRUE(t.Update(11, Pose2(6, 0, 0), {}).empty());
+  ASSERT_EQ(t.tentative().size(), 1u);
+  EXPECT_TRUE(t.tentative()[0].final);
+  EXPECT_TRUE(t.Map().empty());
+  EXPECT_TRUE(t.Update(30, Pose2(6, 0, 0), {}).empty());
+  EXPECT_TRUE(t.tentative().empty());
+  EXPECT_TRUE(t.Map().empty());
+  EXPECT_EQ(t.num_points(), 0u);
+  // A detection there later is a new track (nothing archived to revisit).
+  t.Update(40, kOrigin, {Det(2, 0)});
+  ASSERT_EQ(t.tentative().size(), 1u);
+  EXPECT_EQ(t.tentative()[0].id, 2);
+}
+
+TEST(TrackSupportTest, FeatureSeenInThreeFramesIsReported) {
+  Tracker t;
+  EXPECT_TRUE(t.Update(0, kOrigin, {Det(2, 0)}).empty());
+  EXPECT_TRUE(t.Update(0.5, kOrigin, {Det(2, 0.2)}).empty());
+  const auto f = t.Update(1.0, kOrigin, {Det(2, 0.4)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_TRUE(t.tentative().empty());
+  EXPECT_EQ(f[0].id, 1);
+  EXPECT_TRUE(f[0].confirmed);
+  EXPECT_EQ(f[0].num_frames, 3);
+  EXPECT_NEAR(f[0].support, 3 * 0.9, 1e-6);
+  EXPECT_EQ(f[0].first_seen_s, 0.0);  // the id's creation, not its confirmation
+  EXPECT_NEAR(f[0].position_m.x(), 2.0, 1e-12);
+  EXPECT_NEAR(f[0].position_m.y(), 0.2, 1e-12);
+  // It leaves the view, its points expire: archived in the map, confirmed.
+  t.Update(11, Pose2(6, 0, 0), {});
+  EXPECT_TRUE(t.Update(31, Pose2(6, 0, 0), {}).empty());
+  const auto map = t.Map();
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_EQ(map[0].id, 1);
+  EXPECT_TRUE(map[0].confirmed);
+  EXPECT_TRUE(map[0].final);
+  // A revisit gets its id back and is reported at once (confirmed before).
+  const auto again = t.Update(50, kOrigin, {Det(2.1, 0.2)});
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].id, 1);
+  EXPECT_EQ(again[0].num_frames, 1);
+}
+
+TEST(TrackSupportTest, PaperRuleReportsBoth) {
+  Tracker t(Paper());
+  // A one-frame detection at y = 3 and a feature seen in three frames at y = 0.
+  EXPECT_EQ(t.Update(0, kOrigin, {Det(2, 0), Det(2, 3)}).size(), 2u);
+  t.Update(0.5, kOrigin, {Det(2, 0.2)});
+  const auto f = t.Update(1.0, kOrigin, {Det(2, 0.4)});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_TRUE(t.tentative().empty());
+  EXPECT_EQ(f[0].num_frames, 3);
+  EXPECT_EQ(f[1].num_frames, 1);
+  EXPECT_TRUE(f[1].confirmed);
+  t.Update(11, Pose2(6, 0, 0), {});
+  t.Update(31, Pose2(6, 0, 0), {});
+  ASSERT_EQ(t.Map().size(), 2u);
+  // The default rule on the same frames: the three-frame feature only.
+  Tracker d;
+  d.Update(0, kOrigin, {Det(2, 0), Det(2, 3)});
+  d.Update(0.5, kOrigin, {Det(2, 0.2)});
+  d.Update(1.0, kOrigin, {Det(2, 0.4)});
+  d.Update(11, Pose2(6, 0, 0), {});
+  d.Update(31, Pose2(6, 0, 0), {});
+  const auto map = d.Map();
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_EQ(map[0].id, 1);
+  EXPECT_EQ(map[0].num_frames, 3);
+}
+
+TEST(TrackSupportTest, MinSupportSumsTheDetectionsProbabilities) {
+  TrackerOptions o;
+  o.support = {2, 1.0};  // two frames and a summed P(own class) of 1
+  Tracker t(o);
+  const std::array<float, 3> p = {0.4f, 0.1f, 0.1f};
+  t.Update(0, kOrigin, {Det(2, 0, p)});
+  EXPECT_TRUE(t.Update(1, kOrigin, {Det(2, 0.1, p)}).empty());  // 2 frames, support 0.8
+  EXPECT_NEAR(t.tentative().at(0).support, 0.8, 1e-6);
+  const auto f = t.Update(2, kOrigin, {Det(2, 0.2, p)});  // 3 frames, support 1.2
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NEAR(f[0].support, 1.2, 1e-6);
+  // Support alone: one frame of two detections joined in one cluster is enough.
+  o.support = {1, 1.0};
+  Tracker one_frame(o);
+  EXPECT_EQ(
+      one_frame.Update(0, kOrigin, {Det(2, 0, {0.6f, 0.1f, 0.1f}), Det(2, 0.5, {0.6f, 0.1f, 0.1f})})
+          .size(),
+      1u);
+  // Frames alone do not count two detections of one frame twice.
+  o.support = {2, 0.0};
+  Tracker frames(o);
+  EXPECT_TRUE(frames.Update(0, kOrigin, {Det(2, 0), Det(2, 0.5)}).empty());
+}
+
+TEST(TrackSupportTest, ConfirmationIsKeptWhenPointsExpire) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(2, 0)});
+  t.Update(1, kOrigin, {Det(2, 0)});
+  t.Update(2, kOrigin, {Det(2, 0)});
+  t.Update(29, kOrigin, {Det(2, 0.3)});
+  // At 32 s only the point of 29 s is left: one frame, still confirmed.
+  const auto f = t.Update(32, kOrigin, {});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].num_frames, 1);
+  EXPECT_TRUE(f[0].confirmed);
+}
+
+TEST(TrackSupportTest, ConfirmationIsKeptThroughSplits) {
+  Tracker t;
+  t.Update(0, kOrigin, {Det(1, 0), Det(1, 0.9)});
+  t.Update(10, kOrigin, {Det(1, 1.8), Det(1, 1.85)});
+  EXPECT_EQ(t.Update(20, kOrigin, {Det(1.05, 0)}).size(), 1u);  // 3 frames: confirmed
+  // At 30 s the bridge expires: both parts (one frame each) stay confirmed, the new id too.
+  const auto f = t.Update(30, kOrigin, {});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].id, 1);
+  EXPECT_EQ(f[0].num_frames, 1);
+  EXPECT_EQ(f[1].id, 2);
+  EXPECT_EQ(f[1].num_frames, 1);
+  EXPECT_TRUE(t.tentative().empty());
+}
+
+TEST(TrackSupportTest, ConfirmationIsKeptThroughMergesIntoAnOlderId) {
+  TrackerOptions o;
+  o.lifetime_s = 5;
+  o.support = {1, 2.5};
+  Tracker t(o);
+  const std::array<float, 3> weak = {0.3f, 0.05f, 0.05f};
+  t.Update(0, kOrigin, {Det(1, 1.8, weak)});  // id 1, support 0.3
+  t.Update(1, kOrigin, {Det(1, 0)});          // id 2
+  t.Update(1.5, kOrigin, {Det(1, 0)});
+  ASSERT_EQ(t.Update(2, kOrigin, {Det(1, 0)}).size(), 1u);  // id 2 confirmed: 2.7
+  EXPECT_EQ(t.features()[0].id, 2);
+  t.Update(4, kOrigin, {Det(1, 1.8, weak)});  // id 1: 0.6, tentative
+  EXPECT_EQ(t.tentative().at(0).id, 1);
+  // At 6.6 s the points of 0, 1 and 1.5 s are gone; a bridge joins (1, 1.8) and (1, 0).
+  // The merged track keeps the older id 1 and support 0.3 + 0.9 + 0.3 = 1.5 < 2.5, but it
+  // holds a point of the confirmed id 2: confirmed.
+  const auto f = t.Update(6.6, kOrigin, {Det(1, 0.9, weak)});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].id, 1);
+  EXPECT_EQ(f[0].num_points, 3);
+  EXPECT_NEAR(f[0].support, 1.5, 1e-6);
+  EXPECT_TRUE(t.tentative().empty());
+}
+
+TEST(TrackSupportTest, ParsesAndNamesRules) {
+  EXPECT_EQ(ParseTrackSupport("paper"), TrackSupport::Paper());
+  EXPECT_EQ(ParseTrackSupport("frames=3"), (TrackSupport{3, 0.0}));
+  EXPECT_EQ(ParseTrackSupport("support=1.5"), (TrackSupport{1, 1.5}));
+  EXPECT_EQ(ParseTrackSupport("frames=2+support=1"), (TrackSupport{2, 1.0}));
+  EXPECT_EQ(ParseTrackSupport("support=1+frames=2"), (TrackSupport{2, 1.0}));
+  EXPECT_EQ(TrackSupportName(TrackSupport::Paper()), "paper");
+  EXPECT_EQ(TrackSupportName({3, 0.0}), "frames=3");
+  EXPECT_EQ(TrackSupportName({1, 1.5}), "support=1.5");
+  EXPECT_EQ(TrackSupportName({2, 1.0}), "frames=2+support=1");
+  EXPECT_EQ(ParseTrackSupport("frames=1"), TrackSupport::Paper());
+  for (const char* bad :
+       {"", "Paper", "frames", "frames=", "frames=0", "frames=2.5", "frames=x", "support=-1",
+        "support=nan", "frames=2+frames=3", "frames=2+", "depth=1"}) {
+    EXPECT_THROW(ParseTrackSupport(bad), sim::common::Error) << bad;
+  }
+  try {
+    ParseTrackSupport("frames=0");
+    FAIL();
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected paper, frames=N"), std::string::npos);
+  }
+  TrackerOptions o;
+  o.support.min_frames = 0;
+  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  o.support = {1, -0.5};
   EXPECT_THROW(Tracker{o}, sim::common::Error);
 }
 
