@@ -23,6 +23,7 @@ struct RunArgs {
   std::string out_dir = "out/run";
   uint64_t seed = 1;
   std::optional<float> threshold;
+  std::string track_support = TrackSupportName(TrackSupport());
   double detect_interval_s = PipelineOptions().detect_interval_s;
   double max_time_s = 0.0;
   int threads = 1;
@@ -80,6 +81,7 @@ void Run(const RunArgs& a) {
   options.detect_interval_s = a.detect_interval_s;
   options.explored = a.explored;
   options.max_time_s = a.max_time_s;
+  options.tracker.support = ParseTrackSupport(a.track_support);
   Speaker speaker(a.speak);
   const FrameCallback narrate = [&](const PipelineFrame& f) {
     for (const Sentence& s : f.sentences) {
@@ -128,6 +130,8 @@ void Run(const RunArgs& a) {
         << detector.thresholds()[c] << (c < 2 ? "," : "");
   }
   sum << (a.threshold ? " (--threshold)\n" : " (the weights file's)\n");
+  sum << "  track support: " << TrackSupportName(options.tracker.support)
+      << " (features reported once confirmed)\n";
   sum << "  wall s: sim " << st.sim_wall_s << ", slam " << st.slam_wall_s << ", local map "
       << st.input_wall_s << ", detector " << st.detect_wall_s << ", tracking " << st.track_wall_s
       << "\n";
@@ -176,6 +180,11 @@ void RegisterCommands(CLI::App& app) {
                   "one detection threshold on P(class) for every class (default: the weights "
                   "file's per-class thresholds, else 0.5)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--track-support", a->track_support,
+                  "when a track becomes a feature (reported, narrated, written): paper (every "
+                  "track at once, the paper's rule), frames=N (detections in >= N frames), "
+                  "support=S (their P(class) sum to >= S) or frames=N+support=S")
+      ->capture_default_str();
   cmd->add_option("--detect-interval", a->detect_interval_s,
                   "detect at every SLAM map update and at least this often, s (0: updates only)")
       ->capture_default_str();

@@ -113,6 +113,12 @@ std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* 
                 {"duration_s", s.duration_s},
                 {"wall_s", s.wall_s},
                 {"real_time_factor", s.real_time_factor()}};
+  const TrackerOptions& t = run.tracker;
+  j["tracker"] = {{"cluster_radius_m", t.cluster_radius_m},
+                  {"lifetime_s", t.lifetime_s},
+                  {"track_support", TrackSupportName(t.support)},
+                  {"min_frames", t.support.min_frames},
+                  {"min_support", t.support.min_support}};
   auto features_json = [&](const std::vector<TrackedFeature>& fs, const FeatureMatch* m) {
     ordered_json arr = ordered_json::array();
     for (size_t i = 0; i < fs.size(); ++i) {
@@ -126,6 +132,7 @@ std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* 
         o["position_world_m"] = Point(run.world_from_map->Apply(f.position_m));
       o["num_points"] = f.num_points;
       o["num_frames"] = f.num_frames;
+      o["support"] = f.support;
       o["first_seen_s"] = f.first_seen_s;
       o["last_seen_s"] = f.last_seen_s;
       o["final"] = f.final;

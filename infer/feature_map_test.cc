@@ -60,6 +60,8 @@ RunResult SmallRun() {
   run.world_from_map = Pose2(1.0, 0.0, 0.0);
   run.source = "m.yaml";
   run.detector = "oracle";
+  run.features[0].support = 2.5;
+  run.tracker.support = {2, 1.5};
   Sentence s;
   s.time_s = 3.0;
   s.text = "closed-room on the left";
@@ -80,6 +82,11 @@ TEST(FeatureMap, JsonHoldsFeaturesSentencesAndScore) {
   EXPECT_DOUBLE_EQ(j["features"][0]["position_m"][0].get<double>(), 2.25);
   EXPECT_DOUBLE_EQ(j["features"][0]["position_world_m"][0].get<double>(), 3.25);
   EXPECT_EQ(j["features"][1]["label"], nullptr);
+  EXPECT_DOUBLE_EQ(j["features"][0]["support"].get<double>(), 2.5);
+  EXPECT_EQ(j["tracker"]["track_support"], "frames=2+support=1.5");
+  EXPECT_EQ(j["tracker"]["min_frames"], 2);
+  EXPECT_DOUBLE_EQ(j["tracker"]["min_support"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(j["tracker"]["lifetime_s"].get<double>(), 30.0);
   EXPECT_EQ(j["sentences"][0]["text"], "closed-room on the left");
   EXPECT_EQ(j["score"]["closed_room"]["tp"], 1);
   EXPECT_EQ(j["score"]["corridor"]["fp"], 1);

@@ -48,11 +48,19 @@ Pipeline::Pipeline(const std::vector<FeatureDetector*>& detectors, const Pipelin
     throw sim::common::Error("pipeline: detect_interval_s must be >= 0");
   }
   if (detectors.empty()) throw sim::common::Error("pipeline: no detector");
+  const std::vector<TrackerOptions>& own = options.detector_trackers;
+  if (!own.empty() && own.size() != detectors.size()) {
+    throw sim::common::Error("pipeline: detector_trackers holds " + std::to_string(own.size()) +
+                             " tracker options, expected one per detector (" +
+                             std::to_string(detectors.size()) + ") or none");
+  }
   lanes_.reserve(detectors.size());
-  for (FeatureDetector* d : detectors) {
+  for (size_t k = 0; k < detectors.size(); ++k) {
+    FeatureDetector* d = detectors[k];
     if (!d) throw sim::common::Error("pipeline: null detector");
-    lanes_.emplace_back(d, options);
+    lanes_.emplace_back(d, own.empty() ? options.tracker : own[k], options.describe);
     lanes_.back().result.detector = d->Name();
+    lanes_.back().result.tracker = lanes_.back().tracker.options();
   }
 }
 
@@ -132,7 +140,8 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
 void Pipeline::RunExploredPass() {
   const std::vector<sim::slam::TrajectoryPoint> traj = slam_.Trajectory();
   const sim::map::OccupancyGrid& map = slam_.Map();
-  std::vector<Tracker> trackers(lanes_.size(), Tracker(options_.tracker));
+  std::vector<Tracker> trackers;
+  for (const Lane& lane : lanes_) trackers.emplace_back(lane.tracker.options());
   const std::vector<PipelineFrame>& frames0 = lanes_[0].result.frames;
   for (size_t i = 0; i < frames0.size(); ++i) {
     const PipelineFrame& f = frames0[i];

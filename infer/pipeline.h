@@ -54,6 +54,10 @@ struct PipelineOptions {
   // the run is scored on what the robot saw until then.
   bool end_on_sim_error = false;
   TrackerOptions tracker;
+  // Per detector (the constructor's order), its own tracker options instead of `tracker`,
+  // e.g. one detector under several support rules on the same run; empty: `tracker` for
+  // every detector. The labels' field of view (RunResult::label_in_view) is `tracker.view`.
+  std::vector<TrackerOptions> detector_trackers;
   DescribeOptions describe;
   sim::slam::Options slam;
 };
@@ -119,6 +123,7 @@ struct RunResult {
   std::string ended_early;  // the simulator's error if end_on_sim_error ended the run
   std::string source;       // the map or log path
   std::string detector;     // FeatureDetector::Name()
+  TrackerOptions tracker;   // the options this detector's trackers ran with
 };
 
 // Called for each detector frame as it happens (sentences are in frame.sentences).
@@ -150,10 +155,10 @@ class Pipeline {
  private:
   // One detector and what it keeps of the run.
   struct Lane {
-    Lane(FeatureDetector* d, const PipelineOptions& o)
-        : detector(d), tracker(o.tracker), describer(o.describe) {}
+    Lane(FeatureDetector* d, const TrackerOptions& t, const DescribeOptions& o)
+        : detector(d), tracker(t), describer(o) {}
     FeatureDetector* detector;
-    Tracker tracker;
+    Tracker tracker;  // its options() also make the explored pass's tracker
     Describer describer;
     RunResult result;
   };

@@ -48,11 +48,14 @@ class OracleDetector : public FeatureDetector {
   sim::map::MapLabels labels_;
 };
 
-// A corridor 1 m ahead in every frame: a detector that differs from the oracle.
+// A corridor 1 m ahead in every frame: a detector that differs from the oracle; with
+// `only_call` k, at its k-th frame only (a one-frame false detection).
 class AheadDetectorForTest : public FeatureDetector {
  public:
+  explicit AheadDetectorForTest(int only_call = 0) : only_call_(only_call) {}
   std::vector<Detection> Detect(const DetectorInput& in) override {
     ++calls;
+    if (only_call_ > 0 && calls != only_call_) return {};
     dataset::Detection d;
     d.cls = FeatureClass::kCorridor;
     d.probability = 0.9f;
@@ -60,8 +63,11 @@ class AheadDetectorForTest : public FeatureDetector {
     d.position_m = {1.0, 0.0};
     return PlaceDetections({d}, in.robot_pose);
   }
-  std::string Name() const override { return "ahead"; }
+  std::string Name() const override { return only_call_ > 0 ? "once" : "ahead"; }
   int calls = 0;
+
+ private:
+  int only_call_;
 };
 
 // The labels of the run (door classes follow the doors the world draws from the seed).
@@ -256,6 +262,39 @@ TEST(Pipeline, SharedRunEqualsSeparateRuns) {
   EXPECT_THROW(Pipeline(std::vector<FeatureDetector*>{}, o), sim::common::Error);
   Pipeline two(std::vector<FeatureDetector*>{&shared_a, &shared_b}, o);
   EXPECT_THROW(two.Finish(), sim::common::Error);  // two results: FinishAll()
+}
+
+// Each detector of a shared run may have its own tracker options: the paper's rule reports
+// a one-frame detection, the default rule (3 frames) never does.
+TEST(Pipeline, DetectorsMayHaveTheirOwnTrackerOptions) {
+  const SimSource src = Source(TestDir("support"));
+  PipelineOptions paper;
+  paper.max_time_s = 10.0;
+  paper.tracker.support = TrackSupport::Paper();
+  AheadDetectorForTest alone(5);
+  const RunResult ra = RunSimulation(src, alone, paper);
+  ASSERT_EQ(ra.features.size(), 1u);
+  EXPECT_EQ(ra.features[0].num_frames, 1);
+  EXPECT_EQ(ra.tracker.support, TrackSupport::Paper());
+
+  PipelineOptions o;
+  o.max_time_s = 10.0;
+  o.detector_trackers = {paper.tracker, o.tracker};
+  AheadDetectorForTest a(5), b(5);
+  const std::vector<RunResult> both = RunSimulation(src, std::vector<FeatureDetector*>{&a, &b}, o);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(Fingerprint(both[0]), Fingerprint(ra));
+  EXPECT_TRUE(both[1].features.empty());
+  EXPECT_EQ(both[1].stats.detections, 1);
+  EXPECT_EQ(both[1].tracker.support, TrackSupport());
+  o.detector_trackers = {paper.tracker};
+  try {
+    Pipeline p(std::vector<FeatureDetector*>{&a, &b}, o);
+    FAIL() << "one tracker option for two detectors";
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected one per detector (2) or none"),
+              std::string::npos);
+  }
 }
 
 // A simulator failure (here its time limit, as a stuck robot would) throws by default;
