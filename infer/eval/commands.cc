@@ -167,6 +167,12 @@ std::optional<float> AsFloat(const std::optional<double>& v) {
   return v ? std::optional<float>(static_cast<float>(*v)) : std::nullopt;
 }
 
+// --track-support (infer/tracker.h): when a tracked feature is reported.
+const char kTrackSupportHelp[] =
+    "when a track is reported (infer/tracker.h): paper (every track at once, the paper's "
+    "rule), frames=N (its cluster holds detections of >= N frames), support=S (their "
+    "P(class) sum to >= S) or frames=N+support=S";
+
 std::optional<sim::map::Split> ParseSplit(const std::string& s) {
   if (s == "all") return std::nullopt;
   const std::optional<sim::map::Split> v = sim::map::SplitFromString(s);
@@ -287,6 +293,7 @@ struct ThresholdsArgs {
   uint64_t seed = 1;
   double max_time_s = 0.0;
   bool verify = true;
+  std::string track_support = TrackSupportName(TrackSupport());
   DetectorArgs det;
 };
 
@@ -365,6 +372,7 @@ std::vector<MapExperimentResult> RunThresholdViews(const ThresholdsArgs& a,
   o.explored = false;
   o.score.split = ParseSplit(a.split);
   o.pipeline.max_time_s = a.max_time_s;
+  o.pipeline.tracker.support = ParseTrackSupport(a.track_support);
   return RunMapExperiments(ExpandLabels(a.labels), sets, o,
                            [](int done, int total, const MapRunRecord& rec) {
                              std::cerr << "\rrun " << done << " / " << total << " ("
@@ -405,7 +413,8 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   }
   if (a.verify) table += TrackedRow("chosen", RunThresholdViews(a, {chosen})[0]);
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
-            << " maps x " << a.runs << " seeds, split " << a.split
+            << " maps x " << a.runs << " seeds, split " << a.split << ", track support "
+            << TrackSupportName(ParseTrackSupport(a.track_support))
             << ", counts summed over the runs"
             << (a.verify ? "; last row: the chosen thresholds" : "") << ":\n\n"
             << table;
@@ -433,6 +442,7 @@ void RunThresholds(const ThresholdsArgs& a) {
 struct MapArgs {
   std::vector<std::string> labels, detectors;
   std::string split = "test", out, name, trajectory = "coverage";
+  std::vector<std::string> track_support = {TrackSupportName(TrackSupport())};
   int runs = 30, threads = 1;
   uint64_t seed = 1;
   double max_time_s = 0.0;
@@ -454,8 +464,9 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
   sim::common::WriteFileAtomically(dir + "/map.json", j.dump(1) + "\n");
   std::string md =
       "Map-level (tracked), " + name +
-      (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") + ", split " +
-      a.split + ", " + std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
+      (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") + ", track support " +
+      TrackSupportName(o.pipeline.tracker.support) + ", split " + a.split + ", " +
+      std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
       std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
       (r.ended_early
            ? "; " + std::to_string(r.ended_early) + " of " + std::to_string(r.runs.size()) +
@@ -467,10 +478,26 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
   std::cout << md;
 }
 
+// The --track-support list, parsed; a rule given twice (also in another spelling) is an
+// error.
+std::vector<TrackSupport> ParseTrackSupportList(const std::vector<std::string>& list) {
+  if (list.empty()) throw Error("--track-support: at least one rule expected");
+  std::vector<TrackSupport> rules;
+  for (const std::string& text : list) {
+    const TrackSupport r = ParseTrackSupport(text);
+    if (std::find(rules.begin(), rules.end(), r) != rules.end()) {
+      throw Error("--track-support: " + TrackSupportName(r) + " given twice");
+    }
+    rules.push_back(r);
+  }
+  return rules;
+}
+
 void RunMap(const MapArgs& a) {
   if (a.threads < 1) throw Error("--threads must be >= 1");
   // The detectors under test and their output folders: one (--weights / --detector, OUT)
-  // or a list (--detectors, OUT/<name>).
+  // or a list (--detectors, OUT/<name>); with several --track-support rules, each detector
+  // under each rule (OUT[/<name>]/<rule>).
   std::vector<NamedDetector> list;
   if (a.detectors.empty()) {
     list.push_back({a.name, a.det});
@@ -481,15 +508,8 @@ void RunMap(const MapArgs& a) {
     }
     list = ParseDetectorList(a.detectors, a.det);
   }
-  // One detector set per worker (a detector is not shared between threads).
-  std::vector<std::vector<std::unique_ptr<FeatureDetector>>> owned(a.threads);
-  DetectorSets sets(a.threads);
-  for (int w = 0; w < a.threads; ++w) {
-    for (const NamedDetector& d : list) {
-      owned[w].push_back(MakeDetector(d.args, AsFloat(d.args.threshold)));
-      sets[w].push_back(owned[w].back().get());
-    }
-  }
+  const std::vector<TrackSupport> rules = ParseTrackSupportList(a.track_support);
+  const size_t num_rules = rules.size();
   MapExperimentOptions o;
   o.runs = a.runs;
   o.first_seed = a.seed;
@@ -498,6 +518,37 @@ void RunMap(const MapArgs& a) {
   o.score.split = ParseSplit(a.split);
   o.score.only_final = a.only_final;
   o.pipeline.max_time_s = a.max_time_s;
+  o.pipeline.tracker.support = rules[0];
+  // One detector set per worker (a detector is not shared between threads). Several rules:
+  // the detector runs once per frame (SharedDetections) and feeds one lane per rule at its
+  // own operating point, each lane with its own tracker.
+  std::vector<std::vector<std::unique_ptr<FeatureDetector>>> owned(a.threads);
+  std::vector<std::vector<std::unique_ptr<ThresholdView>>> views(a.threads);
+  std::vector<std::string> base_names;
+  DetectorSets sets(a.threads);
+  for (int w = 0; w < a.threads; ++w) {
+    for (const NamedDetector& d : list) {
+      if (num_rules == 1) {
+        owned[w].push_back(MakeDetector(d.args, AsFloat(d.args.threshold)));
+        sets[w].push_back(owned[w].back().get());
+        if (w == 0) base_names.push_back(sets[0].back()->Name());
+        continue;
+      }
+      const train::ClassThresholds op = OperatingPoint(d.args);
+      auto shared = std::make_shared<SharedDetections>(
+          MakeDetector(d.args, *std::min_element(op.begin(), op.end())));
+      if (w == 0) base_names.push_back(shared->Name());
+      for (const TrackSupport& rule : rules) {
+        views[w].push_back(std::make_unique<ThresholdView>(shared, op));
+        sets[w].push_back(views[w].back().get());
+        if (w == 0) {
+          TrackerOptions t = o.pipeline.tracker;
+          t.support = rule;
+          o.pipeline.detector_trackers.push_back(t);
+        }
+      }
+    }
+  }
   const std::vector<MapExperimentResult> results = RunMapExperiments(
       ExpandLabels(a.labels), sets, o, [](int done, int total, const MapRunRecord& rec) {
         std::cerr << "run " << done << " / " << total << ": "
@@ -509,17 +560,21 @@ void RunMap(const MapArgs& a) {
                   << (rec.ended_early.empty() ? "" : " ended early: " + rec.ended_early) << "\n";
       });
   for (size_t d = 0; d < list.size(); ++d) {
-    const std::string name = list[d].name.empty() ? sets[0][d]->Name() : list[d].name;
+    const std::string name = list[d].name.empty() ? base_names[d] : list[d].name;
     const std::string dir = a.detectors.empty() ? a.out : a.out + "/" + list[d].name;
     std::optional<train::ClassThresholds> thresholds;
-    if (const auto* net = dynamic_cast<const NetworkDetector*>(sets[0][d])) {
-      thresholds = net->thresholds();
+    if (list[d].args.detector == "network") thresholds = OperatingPoint(list[d].args);
+    for (size_t k = 0; k < num_rules; ++k) {
+      MapExperimentOptions ok = o;
+      ok.pipeline.tracker.support = rules[k];
+      WriteMapResult(results[d * num_rules + k], ok, a, name, thresholds,
+                     num_rules == 1 ? dir : dir + "/" + TrackSupportName(rules[k]));
     }
-    WriteMapResult(results[d], o, a, name, thresholds, dir);
   }
-  std::cerr << "eval map: " << list.size() << " detector(s), " << results[0].runs.size()
-            << " runs, " << FormatMetric(results[0].cpu_s, 0) << " s CPU, "
-            << FormatMetric(results[0].wall_s, 0) << " s wall on " << a.threads << " worker(s)\n";
+  std::cerr << "eval map: " << list.size() << " detector(s) x " << num_rules
+            << " track support rule(s), " << results[0].runs.size() << " runs, "
+            << FormatMetric(results[0].cpu_s, 0) << " s CPU, " << FormatMetric(results[0].wall_s, 0)
+            << " s wall on " << a.threads << " worker(s)\n";
 }
 
 }  // namespace
@@ -573,6 +628,10 @@ void RegisterCommands(CLI::App& app) {
   th->add_option("--max-time-s", ta->max_time_s,
                  "tracked mode: stop each run at this time (0: whole run)")
       ->capture_default_str();
+  th->add_option(
+        "--track-support", ta->track_support,
+        std::string("tracked mode: the rule the thresholds are chosen under, ") + kTrackSupportHelp)
+      ->capture_default_str();
   th->callback([ta] { RunThresholds(*ta); });
 
   auto ma = std::make_shared<MapArgs>();
@@ -605,6 +664,12 @@ void RegisterCommands(CLI::App& app) {
                 "laser=weights/laser.nvw,map=weights/map.nvw,classical; replaces --weights, "
                 "--detector, --model, --name")
       ->delimiter(',');
+  m->add_option("--track-support", ma->track_support,
+                std::string(kTrackSupportHelp) +
+                    "; several, comma-separated: every detector under each rule on the same "
+                    "runs (one detector pass per frame), written to OUT[/<name>]/<rule>/")
+      ->delimiter(',')
+      ->capture_default_str();
   m->add_option("--threads", ma->threads,
                 "worker threads, each running whole (seed, map) runs; the results do not "
                 "depend on it")

@@ -130,6 +130,41 @@ TEST_F(EvalCommandsTest, TrackedThresholdsComeFromTheGrid) {
   EXPECT_FALSE(fs::exists(path("y.nvw")));
 }
 
+// eval map with two --track-support rules: one run feeds a lane per rule, written to
+// OUT/<rule>/; each lane equals a run with that rule alone.
+TEST_F(EvalCommandsTest, MapRunsEveryTrackSupportRuleOnTheSameRuns) {
+  const std::string labels = std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_office_c.yaml";
+  const std::vector<std::string> common = {
+      "map",     "--labels",  labels,          "--runs",      "1",    "--max-time-s",
+      "8",       "--weights", path("map.nvw"), "--threshold", "0.05", "--no-explored",
+      "--split", "all"};
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    Eval(args);
+  };
+  auto read = [&](const std::string& file) {
+    return nlohmann::json::parse(std::ifstream(path(file)));
+  };
+  run({"--track-support", "paper,frames=3", "--out", path("both")});
+  run({"--track-support", "paper", "--out", path("paper")});
+  run({"--out", path("default")});
+  const nlohmann::json both_paper = read("both/paper/map.json");
+  const nlohmann::json both_default = read("both/frames=3/map.json");
+  EXPECT_EQ(both_paper["track_support"], "paper");
+  EXPECT_EQ(both_paper["min_frames"], 1);
+  EXPECT_EQ(both_default["track_support"], "frames=3");
+  EXPECT_EQ(both_default["min_frames"], 3);
+  EXPECT_EQ(both_paper["unexplored"], read("paper/map.json")["unexplored"]);
+  EXPECT_EQ(both_default["unexplored"], read("default/map.json")["unexplored"]);
+  try {
+    run({"--track-support", "frames=1,paper", "--out", path("dup")});
+    FAIL() << "a rule given twice";
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--track-support: paper given twice"), std::string::npos);
+  }
+}
+
 TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
   try {
     Eval({"thresholds", "--data", path("data"), "--weights", path("missing.nvw"), "--out",
