@@ -199,6 +199,7 @@ FrameEvaluation EvaluateSplit(const std::string& data_dir, const std::string& sp
   }
   std::unique_ptr<FeatureDetector> d = MakeDetector(det, 0.0f);
   if (name->empty()) *name = d->Name();
+  options->observability = ObservabilityFor(*d);
   options->stride = stride;
   options->max_frames = max_frames;
   return EvaluateFrames(data, frames, *d, *options,
@@ -220,12 +221,20 @@ void RunFrames(const FramesArgs& a) {
   const FrameEvaluation e =
       EvaluateSplit(a.data, a.split, a.det, a.stride, a.max_frames, &o, &name);
   const train::ClassThresholds op = OperatingPoint(a.det);
-  ClassCounts at;
-  nlohmann::json classes, curves, thresholds;
+  ClassCounts at, at_observable;
+  std::array<int64_t, kNumClasses> ignored{};
+  nlohmann::json classes, curves, thresholds, observable_classes;
   for (int k = 0; k < kNumClasses; ++k) {
     const FeatureClass c = static_cast<FeatureClass>(k);
     const char* cname = sim::map::ToString(c);
     at[k] = e.matches.At(c, op[k]);
+    at_observable[k] = e.observable_matches.At(c, op[k]);
+    ignored[k] = e.observable_matches.IgnoredAt(c, op[k]);
+    nlohmann::json oj = CountsJson(at_observable[k]);
+    oj["labels"] = e.observable_matches.labels(c);
+    oj["unobservable_labels"] = e.unobservable[k];
+    oj["ignored_detections"] = ignored[k];
+    observable_classes[cname] = oj;
     nlohmann::json j = CountsJson(at[k]);
     j["labels"] = e.matches.labels(c);
     j["collided_labels"] = e.collided[k];
@@ -244,18 +253,32 @@ void RunFrames(const FramesArgs& a) {
     WritePrCurvePng(a.out + "/pr_" + cname + ".png", curve, op[k],
                     name + " " + a.split + ": " + cname);
   }
-  const nlohmann::json out = {{"experiment", "frames"},
-                              {"detector", name},
-                              {"data", a.data},
-                              {"split", a.split},
-                              {"frames", e.frames},
-                              {"threshold", thresholds},
-                              {"match_radius_m", o.match.radius_m},
-                              {"detect_s_per_frame", e.frames ? e.detect_seconds / e.frames : 0},
-                              {"classes", classes},
-                              {"pr_curve", curves}};
+  const nlohmann::json out = {
+      {"experiment", "frames"},
+      {"detector", name},
+      {"data", a.data},
+      {"split", a.split},
+      {"frames", e.frames},
+      {"threshold", thresholds},
+      {"match_radius_m", o.match.radius_m},
+      {"detect_s_per_frame", e.frames ? e.detect_seconds / e.frames : 0},
+      {"classes", classes},
+      {"pr_curve", curves},
+      {"observable",
+       {{"observed_in", dataset::ObservedInName(o.observability.observed_in)},
+        {"input_size_px", o.observability.input.size_px},
+        {"crop_m", o.observability.input.crop_m},
+        {"radius_m", o.observability.rule.radius_m},
+        {"min_known_fraction", o.observability.rule.min_known_fraction},
+        {"classes", observable_classes}}}};
   sim::common::WriteFileAtomically(a.out + "/frames.json", out.dump(1) + "\n");
-  const std::string table = MetricsTable(at);
+  const std::string table =
+      MetricsTable(at) + "\nAll labels in view vs observable labels (dataset/observability.h, " +
+      dataset::ObservedInName(o.observability.observed_in) + " input, " +
+      std::to_string(o.observability.input.size_px) +
+      " px; the observable score drops unobservable labels and the detections that match only "
+      "them):\n\n" +
+      AllVsObservableTable(at, at_observable, e.unobservable, ignored);
   sim::common::WriteFileAtomically(a.out + "/frames.md",
                                    "Experiment One, " + name + ", split " + a.split + ", " +
                                        std::to_string(e.frames) + " frames, thresholds " +

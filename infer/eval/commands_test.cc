@@ -90,6 +90,15 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
   EXPECT_EQ(j["threshold"]["open_room"].get<float>(), known[1]);
   EXPECT_EQ(j["threshold"]["corridor"].get<float>(), known[2]);
   EXPECT_EQ(j["classes"]["corridor"]["threshold"].get<float>(), known[2]);
+  // The observable-labels score beside it: the Map model's GMap rule at the network's input
+  // size; the free 8 x 8 m local map makes every label observable.
+  EXPECT_EQ(j["observable"]["observed_in"], "gmap");
+  EXPECT_EQ(j["observable"]["input_size_px"], train::NetworkConfig::Tiny(1).input_size);
+  for (const char* c : {"closed_room", "open_room", "corridor"}) {
+    EXPECT_EQ(j["observable"]["classes"][c]["unobservable_labels"], 0) << c;
+    EXPECT_EQ(j["observable"]["classes"][c]["labels"], j["classes"][c]["labels"]) << c;
+    EXPECT_EQ(j["observable"]["classes"][c]["tp"], j["classes"][c]["tp"]) << c;
+  }
   Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("calibrated.nvw"),
         "--threshold", "0.25", "--out", path("frames")});
   j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));

@@ -36,6 +36,36 @@ FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
   return out;
 }
 
+ObservabilityCheck ObservabilityFor(const FeatureDetector& detector, double crop_m) {
+  ObservabilityCheck c;
+  c.observed_in = dataset::ObservedIn::kLaserOrGmap;
+  c.input = {crop_m, 160};
+  if (const auto* net = dynamic_cast<const NetworkDetector*>(&detector)) {
+    c.input.size_px = net->config().input_size;
+    if (net->kind() == ModelKind::kLaser) c.observed_in = dataset::ObservedIn::kLaser;
+    if (net->kind() == ModelKind::kMap) c.observed_in = dataset::ObservedIn::kGmap;
+  }
+  return c;
+}
+
+dataset::Sample UnaugmentedInputs(const dataset::Frame& frame, const dataset::InputOptions& input) {
+  return dataset::MakeSample(frame, dataset::Similarity{}, input);
+}
+
+void MarkObservable(const dataset::Sample& sample, const ObservabilityCheck& check,
+                    FrameLabels& labels) {
+  labels.observable.assign(labels.labels.size(), true);
+  labels.unobservable_per_class.fill(0);
+  if (check.observed_in == dataset::ObservedIn::kAll) return;
+  for (size_t k = 0; k < labels.labels.size(); ++k) {
+    labels.observable[k] = dataset::LabelObservable(
+        check.observed_in, sample.laser.data(), sample.gmap.data(), check.input.size_px,
+        check.input.resolution_m(), labels.labels[k].position_m, check.rule);
+    if (!labels.observable[k])
+      ++labels.unobservable_per_class[static_cast<int>(labels.labels[k].cls)];
+  }
+}
+
 std::vector<ScoredPoint> ToScoredPoints(const std::vector<Detection>& detections) {
   std::vector<ScoredPoint> out;
   out.reserve(detections.size());
@@ -46,7 +76,11 @@ std::vector<ScoredPoint> ToScoredPoints(const std::vector<Detection>& detections
 void FrameEvaluation::Add(const std::vector<ScoredPoint>& detections, const FrameLabels& labels,
                           const MatchOptions& options) {
   matches.Add(detections, labels.labels, options);
-  for (int k = 0; k < kNumClasses; ++k) collided[k] += labels.collided_per_class[k];
+  observable_matches.Add(detections, labels.labels, options, labels.observable);
+  for (int k = 0; k < kNumClasses; ++k) {
+    collided[k] += labels.collided_per_class[k];
+    unobservable[k] += labels.unobservable_per_class[k];
+  }
   ++frames;
 }
 
@@ -71,7 +105,12 @@ FrameEvaluation EvaluateFrames(const dataset::Dataset& dataset, const std::vecto
     for (const ScoredPoint& p : ToScoredPoints(detections)) {
       if (p.probability >= options.min_threshold) kept.push_back(p);
     }
-    eval.Add(kept, LabelsInView(frame.features, options.grid), options.match);
+    FrameLabels labels = LabelsInView(frame.features, options.grid);
+    if (options.observability.observed_in != dataset::ObservedIn::kAll) {
+      MarkObservable(UnaugmentedInputs(frame, options.observability.input), options.observability,
+                     labels);
+    }
+    eval.Add(kept, labels, options.match);
     if (progress) progress(k + 1, chosen.size());
   }
   return eval;

@@ -6,6 +6,8 @@
 #include <filesystem>
 
 #include "dataset/shard.h"
+#include "infer/eval/classical.h"
+#include "train/network.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -107,6 +109,65 @@ TEST(EvaluateFramesTest, ExactCountsOverADataset) {
   o.stride = 1;
   o.max_frames = 1;
   EXPECT_EQ(EvaluateFrames(data, {0, 1, 2}, det, o).frames, 1u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ObservabilityForTest, KindAndInputSize) {
+  const ObservabilityCheck classical = ObservabilityFor(ClassicalDetector(ClassicalOptions{}));
+  EXPECT_EQ(classical.observed_in, dataset::ObservedIn::kLaserOrGmap);
+  EXPECT_EQ(classical.input.size_px, 160);
+  EXPECT_EQ(classical.input.crop_m, 8.0);
+  NetworkDetectorOptions o;
+  o.kind = ModelKind::kMap;
+  const NetworkDetector map(std::make_unique<train::Network>(train::NetworkConfig::Tiny(1)), o);
+  const ObservabilityCheck m = ObservabilityFor(map);
+  EXPECT_EQ(m.observed_in, dataset::ObservedIn::kGmap);
+  EXPECT_EQ(m.input.size_px, train::NetworkConfig::Tiny(1).input_size);
+  o.kind = ModelKind::kLaser;
+  const NetworkDetector laser(std::make_unique<train::Network>(train::NetworkConfig::Tiny(1)), o);
+  EXPECT_EQ(ObservabilityFor(laser).observed_in, dataset::ObservedIn::kLaser);
+  o.kind = ModelKind::kCombined;
+  const NetworkDetector both(std::make_unique<train::Network>(train::NetworkConfig::Tiny(2)), o);
+  EXPECT_EQ(ObservabilityFor(both).observed_in, dataset::ObservedIn::kLaserOrGmap);
+}
+
+TEST(EvaluateFramesTest, ObservableLabelsScoredBesideAllLabels) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("navfeat_eval_frames_obs_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // A free 4 x 4 m GMap around the robot: beyond 2 m everything reads unknown, so with the
+  // GMap rule the labels at x = 3 m are not observable, those at 1 m are.
+  dataset::Frame frame;
+  frame.map = "m";
+  frame.gmap.height_px = frame.gmap.width_px = 80;
+  frame.gmap.cells.assign(80 * 80, 0);
+  frame.features = {F(FeatureClass::kClosedRoom, 1.0, 1.0), F(FeatureClass::kClosedRoom, 3.0, 0.0),
+                    F(FeatureClass::kOpenRoom, 3.0, -3.0), F(FeatureClass::kCorridor, -1.0, 0.0)};
+  dataset::WriteShard((dir / "s.nvfd").string(), {frame});
+  dataset::WriteManifest(dir.string(), {{"s.nvfd", 1}});
+  const dataset::Dataset data(dir.string());
+
+  FixedDetector det({D(FeatureClass::kClosedRoom, 1.2, 1.0, 0.9f),   // TP
+                     D(FeatureClass::kClosedRoom, 3.1, 0.0, 0.8f),   // unobservable label: ignored
+                     D(FeatureClass::kClosedRoom, 2.9, 0.1, 0.7f),   // its duplicate: FP
+                     D(FeatureClass::kOpenRoom, -3.0, 3.0, 0.6f)});  // nothing there: FP
+  FrameEvalOptions o;
+  o.observability.observed_in = dataset::ObservedIn::kGmap;
+  o.observability.input = {8.0, 40};
+  const FrameEvaluation e = EvaluateFrames(data, {0}, det, o);
+  EXPECT_EQ(e.matches.At(FeatureClass::kClosedRoom, 0.0), (Counts{2, 1, 0}));
+  EXPECT_EQ(e.matches.At(FeatureClass::kOpenRoom, 0.0), (Counts{0, 1, 1}));
+  EXPECT_EQ(e.matches.At(FeatureClass::kCorridor, 0.0), (Counts{0, 0, 1}));
+  EXPECT_EQ(e.observable_matches.At(FeatureClass::kClosedRoom, 0.0), (Counts{1, 1, 0}));
+  EXPECT_EQ(e.observable_matches.IgnoredAt(FeatureClass::kClosedRoom, 0.0), 1);
+  EXPECT_EQ(e.observable_matches.At(FeatureClass::kOpenRoom, 0.0), (Counts{0, 1, 0}));
+  EXPECT_EQ(e.observable_matches.At(FeatureClass::kCorridor, 0.0), (Counts{0, 0, 1}));
+  EXPECT_EQ(e.unobservable, (std::array<int64_t, 3>{1, 1, 0}));
+  // Without the check every label is observable: the two scores agree.
+  const FrameEvaluation all = EvaluateFrames(data, {0}, det, FrameEvalOptions{});
+  EXPECT_EQ(all.observable_matches.AllAt(0.0), all.matches.AllAt(0.0));
+  EXPECT_EQ(all.unobservable, (std::array<int64_t, 3>{0, 0, 0}));
   std::filesystem::remove_all(dir);
 }
 

@@ -134,5 +134,66 @@ TEST(ScoredMatchesTest, SweepEqualsMatchingAtEachThreshold) {
   }
 }
 
+// Observable-labels scoring: labels 1, 2 and 5 are not counted.
+struct WithUncounted {
+  std::vector<ScoredPoint> labels = {
+      P(kClosed, 0, 0),      // 0 counted
+      P(kClosed, 2, 0),      // 1 uncounted
+      P(kOpen, 5, 0),        // 2 uncounted
+      P(kOpen, 8, 0),        // 3 counted, never detected: FN
+      P(kClosed, 10, 0),     // 4 counted
+      P(kClosed, 10.3, 0)};  // 5 uncounted, nearer to detection 6 than label 4
+  std::vector<bool> counted = {true, false, false, true, true, false};
+  std::vector<ScoredPoint> dets = {
+      P(kClosed, 0.1, 0, 0.9f),     // 0 -> label 0: TP
+      P(kClosed, 2.2, 0, 0.8f),     // 1 -> uncounted label 1: ignored
+      P(kClosed, 2.1, 0, 0.7f),     // 2 label 1 already taken (one-to-one): FP
+      P(kClosed, 4.0, 0, 0.6f),     // 3 nothing near: FP
+      P(kOpen, 5.3, 0, 0.5f),       // 4 -> uncounted label 2: ignored
+      P(kOpen, 0.2, 0, 0.4f),       // 5 at a closed-room label, other class: FP
+      P(kClosed, 10.25, 0, 0.3f)};  // 6 counted label 4 first (stage 1): TP
+};
+
+TEST(MatchCountedTest, UncountedLabelsExcuseOnlyTheirOwnMatches) {
+  const WithUncounted f;
+  const Matching m = MatchCounted(f.dets, f.labels, f.counted);
+  EXPECT_EQ(m.label_of_detection, (std::vector<int>{0, 1, -1, -1, 2, -1, 4}));
+  std::vector<bool> ignored;
+  for (size_t d = 0; d < f.dets.size(); ++d) ignored.push_back(IsIgnored(m, f.counted, d));
+  EXPECT_EQ(ignored, (std::vector<bool>{false, true, false, false, true, false, false}));
+  const ClassCounts c = CountMatches(f.dets, f.labels, m, f.counted);
+  EXPECT_EQ(c[0], (Counts{2, 2, 0}));
+  EXPECT_EQ(c[1], (Counts{0, 1, 1}));
+  EXPECT_EQ(c[2], (Counts{0, 0, 0}));
+  // Every label counted: the plain matching (detection 6 takes the nearer label 5).
+  const Matching all = MatchCounted(f.dets, f.labels, {});
+  EXPECT_EQ(all.label_of_detection, MatchGreedy(f.dets, f.labels).label_of_detection);
+  EXPECT_EQ(CountMatches(f.dets, f.labels, all)[0], (Counts{3, 2, 1}));  // label 4 missed
+}
+
+TEST(MatchCountedTest, SweepEqualsMatchingAtEachThreshold) {
+  const WithUncounted f;
+  ScoredMatches s;
+  s.Add(f.dets, f.labels, {}, f.counted);
+  EXPECT_EQ(s.labels(kClosed), 2);
+  EXPECT_EQ(s.labels(kOpen), 1);
+  EXPECT_EQ(s.At(kClosed, 0.75), (Counts{1, 0, 1}));
+  EXPECT_EQ(s.IgnoredAt(kClosed, 0.75), 1);
+  EXPECT_EQ(s.IgnoredAt(kOpen, 0.0), 1);
+  for (double t = 0.0; t <= 1.0; t += 0.05) {
+    std::vector<ScoredPoint> kept;
+    for (const ScoredPoint& d : f.dets) {
+      if (d.probability >= t) kept.push_back(d);
+    }
+    const Matching m = MatchCounted(kept, f.labels, f.counted);
+    EXPECT_EQ(s.AllAt(t), CountMatches(kept, f.labels, m, f.counted)) << "threshold " << t;
+    int64_t ignored = 0;
+    for (size_t d = 0; d < kept.size(); ++d) {
+      ignored += kept[d].cls == kClosed && IsIgnored(m, f.counted, d);
+    }
+    EXPECT_EQ(s.IgnoredAt(kClosed, t), ignored) << "threshold " << t;
+  }
+}
+
 }  // namespace
 }  // namespace navfeat::infer::eval

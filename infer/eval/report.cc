@@ -68,6 +68,24 @@ std::string MetricsTable(const ClassCounts& counts) {
   return s.str();
 }
 
+std::string AllVsObservableTable(const ClassCounts& all, const ClassCounts& observable,
+                                 const std::array<int64_t, kNumClasses>& unobservable,
+                                 const std::array<int64_t, kNumClasses>& ignored) {
+  std::ostringstream s;
+  s << "| class | all: labels | P | R | F1 | observable: labels | P | R | F1 | unobservable "
+       "labels | ignored detections |\n"
+    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (int k = 0; k < kNumClasses; ++k) {
+    s << "| " << sim::map::ToString(static_cast<FeatureClass>(k));
+    for (const Counts& c : {all[k], observable[k]}) {
+      s << " | " << c.tp + c.fn << " | " << FormatMetric(c.precision()) << " | "
+        << FormatMetric(c.recall()) << " | " << FormatMetric(c.f1());
+    }
+    s << " | " << unobservable[k] << " | " << ignored[k] << " |\n";
+  }
+  return s.str();
+}
+
 void WritePrCurvePng(const std::string& path, const std::vector<PrPoint>& curve, double threshold,
                      const std::string& title) {
   constexpr int kSize = 520, kLeft = 60, kTop = 40, kPlot = 420;

@@ -39,6 +39,13 @@ nlohmann::json CountsJson(const Counts& c);
 // The markdown table of one result: a row per class.
 std::string MetricsTable(const ClassCounts& counts);
 
+// Two scores of the same detections side by side (Experiment One): every label in view and
+// the observable labels only (frames.h), with the unobservable labels per class and the
+// detections the observable score ignores.
+std::string AllVsObservableTable(const ClassCounts& all, const ClassCounts& observable,
+                                 const std::array<int64_t, kNumClasses>& unobservable,
+                                 const std::array<int64_t, kNumClasses>& ignored);
+
 // A 520 x 520 PNG of one class's curve, the operating point `threshold` marked. Throws
 // common::Error naming the file if it cannot be written.
 void WritePrCurvePng(const std::string& path, const std::vector<PrPoint>& curve, double threshold,
