@@ -25,19 +25,7 @@ cv::Scalar ClassColour(FeatureClass c) {  // BGR
   return {0, 0, 0};
 }
 
-// Input values (0 free, 0.5 unknown, 1 occupied) -> grey, free white, occupied black.
-cv::Mat ToPanel(const std::vector<float>& v, int n) {
-  cv::Mat grey(n, n, CV_8UC1);
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      grey.at<uint8_t>(r, c) = cv::saturate_cast<uint8_t>(255.0f * (1.0f - v[r * n + c]));
-    }
-  }
-  cv::Mat big, bgr;
-  cv::resize(grey, big, cv::Size(kPanelPx, kPanelPx), 0, 0, cv::INTER_NEAREST);
-  cv::cvtColor(big, bgr, cv::COLOR_GRAY2BGR);
-  return bgr;
-}
+cv::Mat ToPanel(const std::vector<float>& v, int n) { return InputImage(v.data(), n, kPanelPx); }
 
 // Robot-frame point -> panel pixel for a panel showing extent_m x extent_m.
 cv::Point2d ToPanelPx(const Eigen::Vector2d& p, double extent_m) {
@@ -71,6 +59,19 @@ void DrawGrid(cv::Mat& panel, int cells) {
 }
 
 }  // namespace
+
+cv::Mat InputImage(const float* values, int n, int out_px) {
+  cv::Mat grey(n, n, CV_8UC1);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      grey.at<uint8_t>(r, c) = cv::saturate_cast<uint8_t>(255.0f * (1.0f - values[r * n + c]));
+    }
+  }
+  cv::Mat big, bgr;
+  cv::resize(grey, big, cv::Size(out_px, out_px), 0, 0, cv::INTER_NEAREST);
+  cv::cvtColor(big, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
 
 cv::Mat RenderFrame(const Frame& frame, const Similarity& t, const InputOptions& input,
                     const GridOptions& grid, const std::string& caption) {

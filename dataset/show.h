@@ -15,6 +15,10 @@
 
 namespace navfeat::dataset {
 
+// A network input image (n x n values: 0 free, 0.5 unknown, 1 occupied) as a BGR image of
+// out_px x out_px: free white, occupied black, unknown grey, nearest-neighbour scaling.
+cv::Mat InputImage(const float* values, int n, int out_px);
+
 // `caption` is printed above the panels.
 cv::Mat RenderFrame(const Frame& frame, const Similarity& t, const InputOptions& input,
                     const GridOptions& grid, const std::string& caption);

@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "dataset/loader.h"
+#include "dataset/show.h"
 #include "infer/eval/classical.h"
+#include "infer/eval/diagnose.h"
 #include "infer/eval/experiment.h"
 #include "infer/eval/frames.h"
 #include "infer/eval/report.h"
@@ -187,16 +189,21 @@ struct FramesArgs {
   DetectorArgs det;
 };
 
+// The frames of a split; an error when there are none.
+std::vector<size_t> SplitFrames(const dataset::Dataset& data, const std::string& split_name) {
+  const std::vector<size_t> frames = dataset::FramesOfSplit(data, ParseSplit(split_name));
+  if (frames.empty()) {
+    throw sim::common::FileError(data.dir(), "split " + split_name, "no frames in this split");
+  }
+  return frames;
+}
+
 // Every frame of the split through the detector at threshold 0 (all its detections).
 FrameEvaluation EvaluateSplit(const std::string& data_dir, const std::string& split_name,
                               const DetectorArgs& det, size_t stride, size_t max_frames,
                               FrameEvalOptions* options, std::string* name) {
   const dataset::Dataset data(data_dir);
-  const std::optional<sim::map::Split> split = ParseSplit(split_name);
-  const std::vector<size_t> frames = dataset::FramesOfSplit(data, split);
-  if (frames.empty()) {
-    throw sim::common::FileError(data_dir, "split " + split_name, "no frames in this split");
-  }
+  const std::vector<size_t> frames = SplitFrames(data, split_name);
   std::unique_ptr<FeatureDetector> d = MakeDetector(det, 0.0f);
   if (name->empty()) *name = d->Name();
   options->observability = ObservabilityFor(*d);
@@ -284,6 +291,56 @@ void RunFrames(const FramesArgs& a) {
                                        std::to_string(e.frames) + " frames, thresholds " +
                                        ThresholdsText(op) + "\n\n" + table);
   std::cout << table;
+}
+
+struct DiagnoseArgs {
+  std::string data, split = "test", out, name, maps, labels;
+  size_t stride = 1, max_frames = 0, gallery = 12;
+  DetectorArgs det;
+};
+
+// The labels folder that locates a dataset's maps: --labels, else the generated validation
+// maps' (DATA/val-maps/labels), else the shipped labels/ (generation.json records map names,
+// not folders).
+std::string DefaultLabelsDir(const DiagnoseArgs& a) {
+  if (!a.labels.empty() || !a.maps.empty()) return a.labels;
+  const std::filesystem::path val = std::filesystem::path(a.data) / "val-maps" / "labels";
+  return std::filesystem::is_directory(val) ? val.string() : "labels";
+}
+
+void RunDiagnose(const DiagnoseArgs& a) {
+  const dataset::Dataset data(a.data);
+  const std::vector<size_t> frames = SplitFrames(data, a.split);
+  std::unique_ptr<FeatureDetector> detector = MakeDetector(a.det, 0.0f);
+  const std::string name = a.name.empty() ? detector->Name() : a.name;
+  DiagnoseOptions o;
+  o.thresholds = OperatingPoint(a.det);
+  o.observability = ObservabilityFor(*detector);
+  o.stride = a.stride;
+  o.max_frames = a.max_frames;
+  MapCatalog maps(DefaultLabelsDir(a), a.maps);
+  const Diagnosis d = Diagnose(
+      data, frames, *detector, [&](const std::string& m) -> const auto& { return maps.Get(m); }, o,
+      [](size_t done, size_t total) { Progress(done, total, "frames"); });
+  const std::vector<DiagnosedCase> worst = WorstCases(d, a.gallery);
+  std::filesystem::create_directories(a.out);
+  const std::string md = DiagnosisMarkdown(
+      d, "Diagnosis, " + name + ", " + a.data + " split " + a.split + ", " +
+             std::to_string(d.frames) + " frames, thresholds " + ThresholdsText(o.thresholds) +
+             ", observability: " + dataset::ObservedInName(o.observability.observed_in) +
+             " input at " + std::to_string(o.observability.input.size_px) + " px");
+  sim::common::WriteFileAtomically(a.out + "/diagnose.md", md);
+  nlohmann::json j = DiagnosisJson(d, worst);
+  j["detector"] = name;
+  j["data"] = a.data;
+  j["split"] = a.split;
+  for (int k = 0; k < kNumClasses; ++k) {
+    j["threshold"][sim::map::ToString(static_cast<FeatureClass>(k))] = o.thresholds[k];
+  }
+  j["observed_in"] = dataset::ObservedInName(o.observability.observed_in);
+  sim::common::WriteFileAtomically(a.out + "/diagnose.json", j.dump(1) + "\n");
+  dataset::WriteFramePng(a.out + "/gallery.png", RenderGallery(data, worst, *detector, o));
+  std::cout << md;
 }
 
 std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
@@ -567,6 +624,37 @@ void RegisterCommands(CLI::App& app) {
   f->add_option("--max-frames", fa->max_frames, "at most N frames (0: all)")->capture_default_str();
   AddDetectorOptions(f, fa->det);
   f->callback([fa] { RunFrames(*fa); });
+
+  auto da = std::make_shared<DiagnoseArgs>();
+  CLI::App* dg = group->add_subcommand(
+      "diagnose",
+      "Why a detector misses and fires falsely, per class: Experiment One's frames and "
+      "matching at the operating point; for every false positive and false negative what "
+      "stands there in the map (a label within 0.6 m, a confusion with another class, a "
+      "recess, a plain wall, other wall shapes, clutter, open space: rules in "
+      "infer/eval/diagnose.h), its distance from the robot and (misses) whether the label "
+      "was observable in the model's input; a confusion table labels vs the most probable "
+      "detection within 0.5 m. Writes OUT/diagnose.md, OUT/diagnose.json and OUT/gallery.png "
+      "(the worst cases on the model's GMap and laser inputs).");
+  dg->add_option("--data", da->data, "dataset folder")->required();
+  dg->add_option("--split", da->split, "train | val | test | all")->capture_default_str();
+  dg->add_option("--out", da->out, "output folder")->required();
+  dg->add_option("--name", da->name, "the detector's name in the tables");
+  dg->add_option("--stride", da->stride, "every N-th frame")->capture_default_str();
+  dg->add_option("--max-frames", da->max_frames, "at most N frames (0: all)")
+      ->capture_default_str();
+  dg->add_option("--maps", da->maps,
+                 "folder of the dataset's map YAMLs (<map name>.yaml); default: the map each "
+                 "labels file of --labels names");
+  dg->add_option("--labels", da->labels,
+                 "folder of the dataset's labels files (<map name>.yaml), used to find the maps; "
+                 "default: DATA/val-maps/labels if present, else labels/");
+  dg->add_option("--gallery", da->gallery,
+                 "cases per kind in gallery.png: the most probable false positives and the "
+                 "false negatives with the lowest predicted probability")
+      ->capture_default_str();
+  AddDetectorOptions(dg, da->det);
+  dg->callback([da] { RunDiagnose(*da); });
 
   auto ta = std::make_shared<ThresholdsArgs>();
   CLI::App* th = group->add_subcommand(

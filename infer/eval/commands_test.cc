@@ -10,6 +10,7 @@
 #include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "sim/common/error.h"
+#include "sim/map/map_io.h"
 #include "train/network.h"
 #include "train/weights_file.h"
 
@@ -152,6 +153,41 @@ TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
                      "test", "--out", path("x.nvw")}),
                sim::common::Error);  // no test frames
   EXPECT_FALSE(fs::exists(path("x.nvw")));
+}
+
+// eval diagnose end to end on the fixture's four frames and an empty 8 x 8 m map "m".
+TEST_F(EvalCommandsTest, DiagnoseWritesTablesJsonAndGallery) {
+  fs::create_directories(dir_ / "maps");
+  sim::map::MapInfo info;
+  info.origin = {-4.0, -4.0, 0.0};
+  sim::map::SaveMap(sim::map::OccupancyGrid(160, 160, info, sim::map::kFree), path("maps/m.yaml"));
+  Eval({"diagnose", "--data", path("data"), "--split", "all", "--weights", path("map.nvw"),
+        "--threshold", "0.0", "--maps", path("maps"), "--gallery", "2", "--out", path("diag")});
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(path("diag/diagnose.json")));
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["observed_in"], "gmap");
+  int64_t fp = 0, fn = 0, labels = 0;
+  for (const char* c : {"closed_room", "open_room", "corridor"}) {
+    const nlohmann::json& k = j["classes"][c];
+    int64_t fp_cat = 0, fn_cat = 0;
+    for (const auto& [name, n] : k["fp_categories"].items()) fp_cat += n.get<int64_t>();
+    for (const auto& [name, n] : k["fn_categories"].items()) fn_cat += n.get<int64_t>();
+    EXPECT_EQ(fp_cat, k["fp"].get<int64_t>()) << c;
+    EXPECT_EQ(fn_cat, k["fn"].get<int64_t>()) << c;
+    fp += fp_cat;
+    fn += fn_cat;
+    labels += k["tp"].get<int64_t>() + k["fn"].get<int64_t>();
+  }
+  EXPECT_EQ(labels, 12);  // one label of each class in each frame's view
+  // At threshold 0 every output cell of a frame detects something (the tiny network: 2 x 2).
+  EXPECT_EQ(fp + (labels - fn), 4 * 4);
+  EXPECT_EQ(j["cases"].size(), static_cast<size_t>(fp + fn));
+  EXPECT_LE(j["gallery"].size(), 4u);
+  EXPECT_TRUE(fs::file_size(dir_ / "diag/gallery.png") > 1000);
+  std::ifstream md(path("diag/diagnose.md"));
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| label \\ detection | closed_room | open_room | corridor | nothing |"),
+            std::string::npos);
 }
 
 }  // namespace

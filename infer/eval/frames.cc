@@ -12,7 +12,8 @@ FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
   std::vector<int> winner(static_cast<size_t>(grid.cells) * grid.cells, -1);
   std::vector<double> best_d2(winner.size(), 0.0);
   std::vector<int> cell_of;
-  for (const dataset::FrameFeature& f : features) {
+  for (size_t index = 0; index < features.size(); ++index) {
+    const dataset::FrameFeature& f = features[index];
     int row, col;
     double x, y;
     if (!dataset::LocateInGrid(f.position_m, grid, row, col, x, y)) continue;
@@ -20,6 +21,7 @@ FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
     const double d2 = (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5);
     const int k = static_cast<int>(out.labels.size());
     out.labels.push_back({f.cls, 1.0f, f.position_m});
+    out.feature_index.push_back(static_cast<int>(index));
     cell_of.push_back(cell);
     const int w = winner[cell];
     if (w < 0 || d2 < best_d2[cell] ||
@@ -84,15 +86,20 @@ void FrameEvaluation::Add(const std::vector<ScoredPoint>& detections, const Fram
   ++frames;
 }
 
+std::vector<size_t> ChooseFrames(const std::vector<size_t>& frames, size_t stride,
+                                 size_t max_frames) {
+  std::vector<size_t> chosen;
+  for (size_t k = 0; k < frames.size(); k += std::max<size_t>(1, stride)) {
+    if (max_frames > 0 && chosen.size() >= max_frames) break;
+    chosen.push_back(frames[k]);
+  }
+  return chosen;
+}
+
 FrameEvaluation EvaluateFrames(const dataset::Dataset& dataset, const std::vector<size_t>& frames,
                                FeatureDetector& detector, const FrameEvalOptions& options,
                                const std::function<void(size_t, size_t)>& progress) {
-  std::vector<size_t> chosen;
-  const size_t stride = std::max<size_t>(1, options.stride);
-  for (size_t k = 0; k < frames.size(); k += stride) {
-    if (options.max_frames > 0 && chosen.size() >= options.max_frames) break;
-    chosen.push_back(frames[k]);
-  }
+  const std::vector<size_t> chosen = ChooseFrames(frames, options.stride, options.max_frames);
   FrameEvaluation eval;
   for (size_t k = 0; k < chosen.size(); ++k) {
     const dataset::Frame frame = dataset.Read(chosen[k]);

@@ -37,6 +37,7 @@ namespace navfeat::infer::eval {
 
 struct FrameLabels {
   std::vector<ScoredPoint> labels;  // in the view, robot frame, in the frame's order
+  std::vector<int> feature_index;   // per label: its index in the frame's features
   std::vector<bool> collided;       // per label: lost to a same-cell label
   std::array<int64_t, kNumClasses> collided_per_class{};
   std::vector<bool> observable;  // per label (MarkObservable); empty: all observable
@@ -88,6 +89,10 @@ struct FrameEvaluation {
   void Add(const std::vector<ScoredPoint>& detections, const FrameLabels& labels,
            const MatchOptions& options);
 };
+
+// Every stride-th of `frames` (stride 0 = 1), at most max_frames of them (0: all).
+std::vector<size_t> ChooseFrames(const std::vector<size_t>& frames, size_t stride,
+                                 size_t max_frames);
 
 // Runs `detector` on the frames (global indices into `dataset`) and accumulates.
 // `progress(done, total)` is called after each frame when given.
