@@ -189,6 +189,17 @@ struct FramesArgs {
   DetectorArgs det;
 };
 
+// The options of a command over a dataset split's frames (eval frames, eval diagnose).
+void AddFramesOptions(CLI::App* c, FramesArgs& a) {
+  c->add_option("--data", a.data, "dataset folder")->required();
+  c->add_option("--split", a.split, "train | val | test | all")->capture_default_str();
+  c->add_option("--out", a.out, "output folder")->required();
+  c->add_option("--name", a.name, "the detector's name in the tables");
+  c->add_option("--stride", a.stride, "every N-th frame")->capture_default_str();
+  c->add_option("--max-frames", a.max_frames, "at most N frames (0: all)")->capture_default_str();
+  AddDetectorOptions(c, a.det);
+}
+
 // The frames of a split; an error when there are none.
 std::vector<size_t> SplitFrames(const dataset::Dataset& data, const std::string& split_name) {
   const std::vector<size_t> frames = dataset::FramesOfSplit(data, ParseSplit(split_name));
@@ -293,10 +304,9 @@ void RunFrames(const FramesArgs& a) {
   std::cout << table;
 }
 
-struct DiagnoseArgs {
-  std::string data, split = "test", out, name, maps, labels;
-  size_t stride = 1, max_frames = 0, gallery = 12;
-  DetectorArgs det;
+struct DiagnoseArgs : FramesArgs {
+  std::string maps, labels;
+  size_t gallery = 12;
 };
 
 // The labels folder that locates a dataset's maps: --labels, else the generated validation
@@ -616,13 +626,7 @@ void RegisterCommands(CLI::App& app) {
       "class within 0.5 m, one-to-one, greedy by probability; labels are those in the "
       "8 x 8 m view (same-cell labels included). Writes OUT/frames.json, OUT/frames.md and "
       "OUT/pr_<class>.png (precision-recall over the threshold).");
-  f->add_option("--data", fa->data, "dataset folder")->required();
-  f->add_option("--split", fa->split, "train | val | test | all")->capture_default_str();
-  f->add_option("--out", fa->out, "output folder")->required();
-  f->add_option("--name", fa->name, "the detector's name in the tables");
-  f->add_option("--stride", fa->stride, "every N-th frame")->capture_default_str();
-  f->add_option("--max-frames", fa->max_frames, "at most N frames (0: all)")->capture_default_str();
-  AddDetectorOptions(f, fa->det);
+  AddFramesOptions(f, *fa);
   f->callback([fa] { RunFrames(*fa); });
 
   auto da = std::make_shared<DiagnoseArgs>();
@@ -636,13 +640,7 @@ void RegisterCommands(CLI::App& app) {
       "was observable in the model's input; a confusion table labels vs the most probable "
       "detection within 0.5 m. Writes OUT/diagnose.md, OUT/diagnose.json and OUT/gallery.png "
       "(the worst cases on the model's GMap and laser inputs).");
-  dg->add_option("--data", da->data, "dataset folder")->required();
-  dg->add_option("--split", da->split, "train | val | test | all")->capture_default_str();
-  dg->add_option("--out", da->out, "output folder")->required();
-  dg->add_option("--name", da->name, "the detector's name in the tables");
-  dg->add_option("--stride", da->stride, "every N-th frame")->capture_default_str();
-  dg->add_option("--max-frames", da->max_frames, "at most N frames (0: all)")
-      ->capture_default_str();
+  AddFramesOptions(dg, *da);
   dg->add_option("--maps", da->maps,
                  "folder of the dataset's map YAMLs (<map name>.yaml); default: the map each "
                  "labels file of --labels names");
@@ -653,7 +651,6 @@ void RegisterCommands(CLI::App& app) {
                  "cases per kind in gallery.png: the most probable false positives and the "
                  "false negatives with the lowest predicted probability")
       ->capture_default_str();
-  AddDetectorOptions(dg, da->det);
   dg->callback([da] { RunDiagnose(*da); });
 
   auto ta = std::make_shared<ThresholdsArgs>();

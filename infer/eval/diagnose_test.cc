@@ -4,8 +4,13 @@
 
 #include <cmath>
 
+#include "infer/eval/test_points.h"
+
 namespace navfeat::infer::eval {
 namespace {
+
+using test_points::D;
+using test_points::F;
 
 using sim::map::OccupancyGrid;
 constexpr FeatureClass kClosed = FeatureClass::kClosedRoom;
@@ -93,21 +98,6 @@ TEST(DistanceBinTest, TwoMetreBins) {
   EXPECT_EQ(DistanceBin(2.0), 1);
   EXPECT_EQ(DistanceBin(4.0), 2);
   EXPECT_EQ(DistanceBin(5.7), 2);
-}
-
-dataset::FrameFeature F(FeatureClass c, double x, double y) {
-  dataset::FrameFeature f;
-  f.cls = c;
-  f.position_m = {x, y};
-  return f;
-}
-
-Detection D(FeatureClass c, double x, double y, float p) {
-  Detection d;
-  d.cls = c;
-  d.probability = p;
-  d.position_robot_m = {x, y};
-  return d;
 }
 
 // The robot at world (2.5, 1.0) facing the wall (+y): robot (x, y) = world (2.5 - y, 1 + x).

@@ -7,17 +7,14 @@
 
 #include "dataset/shard.h"
 #include "infer/eval/classical.h"
+#include "infer/eval/test_points.h"
 #include "train/network.h"
 
 namespace navfeat::infer::eval {
 namespace {
 
-dataset::FrameFeature F(FeatureClass c, double x, double y) {
-  dataset::FrameFeature f;
-  f.cls = c;
-  f.position_m = {x, y};
-  return f;
-}
+using test_points::D;
+using test_points::F;
 
 TEST(LabelsInViewTest, ViewAndSameCellRule) {
   // 5 x 5 cells of 1.6 m over 8 x 8 m; cell (2, 2) is the centre cell, centred on the robot.
@@ -34,6 +31,7 @@ TEST(LabelsInViewTest, ViewAndSameCellRule) {
   EXPECT_EQ(l.labels[1].cls, FeatureClass::kOpenRoom);
   EXPECT_EQ(l.labels[2].position_m, Eigen::Vector2d(4.0, 0.0));
   EXPECT_EQ(l.collided, (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(l.feature_index, (std::vector<int>{0, 1, 3}));
   EXPECT_EQ(l.collided_per_class, (std::array<int64_t, 3>{0, 0, 1}));
 }
 
@@ -57,14 +55,6 @@ class FixedDetector : public FeatureDetector {
  private:
   std::vector<Detection> d_;
 };
-
-Detection D(FeatureClass c, double x, double y, float p) {
-  Detection d;
-  d.cls = c;
-  d.probability = p;
-  d.position_robot_m = {x, y};
-  return d;
-}
 
 TEST(EvaluateFramesTest, ExactCountsOverADataset) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /

@@ -102,5 +102,18 @@ TEST(ReportTest, PrCurvePng) {
   EXPECT_THROW(WritePrCurvePng("/proc/no/such/dir/x.png", {}, 0.5, "x"), std::exception);
 }
 
+TEST(AllVsObservableTableTest, BothScoresAndTheUnobservableCounts) {
+  const ClassCounts all = {Counts{2, 2, 2}, Counts{0, 1, 1}, Counts{0, 0, 0}};
+  const ClassCounts observable = {Counts{2, 1, 0}, Counts{0, 1, 0}, Counts{0, 0, 0}};
+  const std::string t = AllVsObservableTable(all, observable, {2, 1, 0}, {1, 0, 0});
+  EXPECT_NE(t.find("| closed_room | 4 | 0.50 | 0.50 | 0.50 | 2 | 0.67 | 1.00 | 0.80 | 2 | 1 |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| open_room | 1 | 0.00 | 0.00 | 0.00 | 0 | 0.00 | – | 0.00 | 1 | 0 |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| corridor | 0 | – | – | – | 0 | – | – | – | 0 | 0 |"), std::string::npos) << t;
+}
+
 }  // namespace
 }  // namespace navfeat::infer::eval
