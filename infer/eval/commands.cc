@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "dataset/loader.h"
+#include "dataset/show.h"
 #include "infer/eval/classical.h"
+#include "infer/eval/diagnose.h"
 #include "infer/eval/experiment.h"
 #include "infer/eval/frames.h"
 #include "infer/eval/report.h"
@@ -198,18 +200,35 @@ struct FramesArgs {
   DetectorArgs det;
 };
 
+// The options of a command over a dataset split's frames (eval frames, eval diagnose).
+void AddFramesOptions(CLI::App* c, FramesArgs& a) {
+  c->add_option("--data", a.data, "dataset folder")->required();
+  c->add_option("--split", a.split, "train | val | test | all")->capture_default_str();
+  c->add_option("--out", a.out, "output folder")->required();
+  c->add_option("--name", a.name, "the detector's name in the tables");
+  c->add_option("--stride", a.stride, "every N-th frame")->capture_default_str();
+  c->add_option("--max-frames", a.max_frames, "at most N frames (0: all)")->capture_default_str();
+  AddDetectorOptions(c, a.det);
+}
+
+// The frames of a split; an error when there are none.
+std::vector<size_t> SplitFrames(const dataset::Dataset& data, const std::string& split_name) {
+  const std::vector<size_t> frames = dataset::FramesOfSplit(data, ParseSplit(split_name));
+  if (frames.empty()) {
+    throw sim::common::FileError(data.dir(), "split " + split_name, "no frames in this split");
+  }
+  return frames;
+}
+
 // Every frame of the split through the detector at threshold 0 (all its detections).
 FrameEvaluation EvaluateSplit(const std::string& data_dir, const std::string& split_name,
                               const DetectorArgs& det, size_t stride, size_t max_frames,
                               FrameEvalOptions* options, std::string* name) {
   const dataset::Dataset data(data_dir);
-  const std::optional<sim::map::Split> split = ParseSplit(split_name);
-  const std::vector<size_t> frames = dataset::FramesOfSplit(data, split);
-  if (frames.empty()) {
-    throw sim::common::FileError(data_dir, "split " + split_name, "no frames in this split");
-  }
+  const std::vector<size_t> frames = SplitFrames(data, split_name);
   std::unique_ptr<FeatureDetector> d = MakeDetector(det, 0.0f);
   if (name->empty()) *name = d->Name();
+  options->observability = ObservabilityFor(*d);
   options->stride = stride;
   options->max_frames = max_frames;
   return EvaluateFrames(data, frames, *d, *options,
@@ -231,12 +250,20 @@ void RunFrames(const FramesArgs& a) {
   const FrameEvaluation e =
       EvaluateSplit(a.data, a.split, a.det, a.stride, a.max_frames, &o, &name);
   const train::ClassThresholds op = OperatingPoint(a.det);
-  ClassCounts at;
-  nlohmann::json classes, curves, thresholds;
+  ClassCounts at, at_observable;
+  std::array<int64_t, kNumClasses> ignored{};
+  nlohmann::json classes, curves, thresholds, observable_classes;
   for (int k = 0; k < kNumClasses; ++k) {
     const FeatureClass c = static_cast<FeatureClass>(k);
     const char* cname = sim::map::ToString(c);
     at[k] = e.matches.At(c, op[k]);
+    at_observable[k] = e.observable_matches.At(c, op[k]);
+    ignored[k] = e.observable_matches.IgnoredAt(c, op[k]);
+    nlohmann::json oj = CountsJson(at_observable[k]);
+    oj["labels"] = e.observable_matches.labels(c);
+    oj["unobservable_labels"] = e.unobservable[k];
+    oj["ignored_detections"] = ignored[k];
+    observable_classes[cname] = oj;
     nlohmann::json j = CountsJson(at[k]);
     j["labels"] = e.matches.labels(c);
     j["collided_labels"] = e.collided[k];
@@ -255,23 +282,86 @@ void RunFrames(const FramesArgs& a) {
     WritePrCurvePng(a.out + "/pr_" + cname + ".png", curve, op[k],
                     name + " " + a.split + ": " + cname);
   }
-  const nlohmann::json out = {{"experiment", "frames"},
-                              {"detector", name},
-                              {"data", a.data},
-                              {"split", a.split},
-                              {"frames", e.frames},
-                              {"threshold", thresholds},
-                              {"match_radius_m", o.match.radius_m},
-                              {"detect_s_per_frame", e.frames ? e.detect_seconds / e.frames : 0},
-                              {"classes", classes},
-                              {"pr_curve", curves}};
+  const nlohmann::json out = {
+      {"experiment", "frames"},
+      {"detector", name},
+      {"data", a.data},
+      {"split", a.split},
+      {"frames", e.frames},
+      {"threshold", thresholds},
+      {"match_radius_m", o.match.radius_m},
+      {"detect_s_per_frame", e.frames ? e.detect_seconds / e.frames : 0},
+      {"classes", classes},
+      {"pr_curve", curves},
+      {"observable",
+       {{"observed_in", dataset::ObservedInName(o.observability.observed_in)},
+        {"input_size_px", o.observability.input.size_px},
+        {"crop_m", o.observability.input.crop_m},
+        {"radius_m", o.observability.rule.radius_m},
+        {"min_known_fraction", o.observability.rule.min_known_fraction},
+        {"classes", observable_classes}}}};
   sim::common::WriteFileAtomically(a.out + "/frames.json", out.dump(1) + "\n");
-  const std::string table = MetricsTable(at);
+  const std::string table =
+      MetricsTable(at) + "\nAll labels in view vs observable labels (dataset/observability.h, " +
+      dataset::ObservedInName(o.observability.observed_in) + " input, " +
+      std::to_string(o.observability.input.size_px) +
+      " px; the observable score drops unobservable labels and the detections that match only "
+      "them):\n\n" +
+      AllVsObservableTable(at, at_observable, e.unobservable, ignored);
   sim::common::WriteFileAtomically(a.out + "/frames.md",
                                    "Experiment One, " + name + ", split " + a.split + ", " +
                                        std::to_string(e.frames) + " frames, thresholds " +
                                        ThresholdsText(op) + "\n\n" + table);
   std::cout << table;
+}
+
+struct DiagnoseArgs : FramesArgs {
+  std::string maps, labels;
+  size_t gallery = 12;
+};
+
+// The labels folder that locates a dataset's maps: --labels, else the generated validation
+// maps' (DATA/val-maps/labels), else the shipped labels/ (generation.json records map names,
+// not folders).
+std::string DefaultLabelsDir(const DiagnoseArgs& a) {
+  if (!a.labels.empty() || !a.maps.empty()) return a.labels;
+  const std::filesystem::path val = std::filesystem::path(a.data) / "val-maps" / "labels";
+  return std::filesystem::is_directory(val) ? val.string() : "labels";
+}
+
+void RunDiagnose(const DiagnoseArgs& a) {
+  const dataset::Dataset data(a.data);
+  const std::vector<size_t> frames = SplitFrames(data, a.split);
+  std::unique_ptr<FeatureDetector> detector = MakeDetector(a.det, 0.0f);
+  const std::string name = a.name.empty() ? detector->Name() : a.name;
+  DiagnoseOptions o;
+  o.thresholds = OperatingPoint(a.det);
+  o.observability = ObservabilityFor(*detector);
+  o.stride = a.stride;
+  o.max_frames = a.max_frames;
+  MapCatalog maps(DefaultLabelsDir(a), a.maps);
+  const Diagnosis d = Diagnose(
+      data, frames, *detector, [&](const std::string& m) -> const auto& { return maps.Get(m); }, o,
+      [](size_t done, size_t total) { Progress(done, total, "frames"); });
+  const std::vector<DiagnosedCase> worst = WorstCases(d, a.gallery);
+  std::filesystem::create_directories(a.out);
+  const std::string md = DiagnosisMarkdown(
+      d, "Diagnosis, " + name + ", " + a.data + " split " + a.split + ", " +
+             std::to_string(d.frames) + " frames, thresholds " + ThresholdsText(o.thresholds) +
+             ", observability: " + dataset::ObservedInName(o.observability.observed_in) +
+             " input at " + std::to_string(o.observability.input.size_px) + " px");
+  sim::common::WriteFileAtomically(a.out + "/diagnose.md", md);
+  nlohmann::json j = DiagnosisJson(d, worst);
+  j["detector"] = name;
+  j["data"] = a.data;
+  j["split"] = a.split;
+  for (int k = 0; k < kNumClasses; ++k) {
+    j["threshold"][sim::map::ToString(static_cast<FeatureClass>(k))] = o.thresholds[k];
+  }
+  j["observed_in"] = dataset::ObservedInName(o.observability.observed_in);
+  sim::common::WriteFileAtomically(a.out + "/diagnose.json", j.dump(1) + "\n");
+  dataset::WriteFramePng(a.out + "/gallery.png", RenderGallery(data, worst, *detector, o));
+  std::cout << md;
 }
 
 std::vector<std::string> ExpandLabels(const std::vector<std::string>& in) {
@@ -602,14 +692,32 @@ void RegisterCommands(CLI::App& app) {
       "class within 0.5 m, one-to-one, greedy by probability; labels are those in the "
       "8 x 8 m view (same-cell labels included). Writes OUT/frames.json, OUT/frames.md and "
       "OUT/pr_<class>.png (precision-recall over the threshold).");
-  f->add_option("--data", fa->data, "dataset folder")->required();
-  f->add_option("--split", fa->split, "train | val | test | all")->capture_default_str();
-  f->add_option("--out", fa->out, "output folder")->required();
-  f->add_option("--name", fa->name, "the detector's name in the tables");
-  f->add_option("--stride", fa->stride, "every N-th frame")->capture_default_str();
-  f->add_option("--max-frames", fa->max_frames, "at most N frames (0: all)")->capture_default_str();
-  AddDetectorOptions(f, fa->det);
+  AddFramesOptions(f, *fa);
   f->callback([fa] { RunFrames(*fa); });
+
+  auto da = std::make_shared<DiagnoseArgs>();
+  CLI::App* dg = group->add_subcommand(
+      "diagnose",
+      "Why a detector misses and fires falsely, per class: Experiment One's frames and "
+      "matching at the operating point; for every false positive and false negative what "
+      "stands there in the map (a label within 0.6 m, a confusion with another class, a "
+      "recess, a plain wall, other wall shapes, clutter, open space: rules in "
+      "infer/eval/diagnose.h), its distance from the robot and (misses) whether the label "
+      "was observable in the model's input; a confusion table labels vs the most probable "
+      "detection within 0.5 m. Writes OUT/diagnose.md, OUT/diagnose.json and OUT/gallery.png "
+      "(the worst cases on the model's GMap and laser inputs).");
+  AddFramesOptions(dg, *da);
+  dg->add_option("--maps", da->maps,
+                 "folder of the dataset's map YAMLs (<map name>.yaml); default: the map each "
+                 "labels file of --labels names");
+  dg->add_option("--labels", da->labels,
+                 "folder of the dataset's labels files (<map name>.yaml), used to find the maps; "
+                 "default: DATA/val-maps/labels if present, else labels/");
+  dg->add_option("--gallery", da->gallery,
+                 "cases per kind in gallery.png: the most probable false positives and the "
+                 "false negatives with the lowest predicted probability")
+      ->capture_default_str();
+  dg->callback([da] { RunDiagnose(*da); });
 
   auto ta = std::make_shared<ThresholdsArgs>();
   CLI::App* th = group->add_subcommand(

@@ -12,7 +12,8 @@ FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
   std::vector<int> winner(static_cast<size_t>(grid.cells) * grid.cells, -1);
   std::vector<double> best_d2(winner.size(), 0.0);
   std::vector<int> cell_of;
-  for (const dataset::FrameFeature& f : features) {
+  for (size_t index = 0; index < features.size(); ++index) {
+    const dataset::FrameFeature& f = features[index];
     int row, col;
     double x, y;
     if (!dataset::LocateInGrid(f.position_m, grid, row, col, x, y)) continue;
@@ -20,6 +21,7 @@ FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
     const double d2 = (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5);
     const int k = static_cast<int>(out.labels.size());
     out.labels.push_back({f.cls, 1.0f, f.position_m});
+    out.feature_index.push_back(static_cast<int>(index));
     cell_of.push_back(cell);
     const int w = winner[cell];
     if (w < 0 || d2 < best_d2[cell] ||
@@ -36,6 +38,36 @@ FrameLabels LabelsInView(const std::vector<dataset::FrameFeature>& features,
   return out;
 }
 
+ObservabilityCheck ObservabilityFor(const FeatureDetector& detector, double crop_m) {
+  ObservabilityCheck c;
+  c.observed_in = dataset::ObservedIn::kLaserOrGmap;
+  c.input = {crop_m, 160};
+  if (const auto* net = dynamic_cast<const NetworkDetector*>(&detector)) {
+    c.input.size_px = net->config().input_size;
+    if (net->kind() == ModelKind::kLaser) c.observed_in = dataset::ObservedIn::kLaser;
+    if (net->kind() == ModelKind::kMap) c.observed_in = dataset::ObservedIn::kGmap;
+  }
+  return c;
+}
+
+dataset::Sample UnaugmentedInputs(const dataset::Frame& frame, const dataset::InputOptions& input) {
+  return dataset::MakeSample(frame, dataset::Similarity{}, input);
+}
+
+void MarkObservable(const dataset::Sample& sample, const ObservabilityCheck& check,
+                    FrameLabels& labels) {
+  labels.observable.assign(labels.labels.size(), true);
+  labels.unobservable_per_class.fill(0);
+  if (check.observed_in == dataset::ObservedIn::kAll) return;
+  for (size_t k = 0; k < labels.labels.size(); ++k) {
+    labels.observable[k] = dataset::LabelObservable(
+        check.observed_in, sample.laser.data(), sample.gmap.data(), check.input.size_px,
+        check.input.resolution_m(), labels.labels[k].position_m, check.rule);
+    if (!labels.observable[k])
+      ++labels.unobservable_per_class[static_cast<int>(labels.labels[k].cls)];
+  }
+}
+
 std::vector<ScoredPoint> ToScoredPoints(const std::vector<Detection>& detections) {
   std::vector<ScoredPoint> out;
   out.reserve(detections.size());
@@ -46,19 +78,28 @@ std::vector<ScoredPoint> ToScoredPoints(const std::vector<Detection>& detections
 void FrameEvaluation::Add(const std::vector<ScoredPoint>& detections, const FrameLabels& labels,
                           const MatchOptions& options) {
   matches.Add(detections, labels.labels, options);
-  for (int k = 0; k < kNumClasses; ++k) collided[k] += labels.collided_per_class[k];
+  observable_matches.Add(detections, labels.labels, options, labels.observable);
+  for (int k = 0; k < kNumClasses; ++k) {
+    collided[k] += labels.collided_per_class[k];
+    unobservable[k] += labels.unobservable_per_class[k];
+  }
   ++frames;
+}
+
+std::vector<size_t> ChooseFrames(const std::vector<size_t>& frames, size_t stride,
+                                 size_t max_frames) {
+  std::vector<size_t> chosen;
+  for (size_t k = 0; k < frames.size(); k += std::max<size_t>(1, stride)) {
+    if (max_frames > 0 && chosen.size() >= max_frames) break;
+    chosen.push_back(frames[k]);
+  }
+  return chosen;
 }
 
 FrameEvaluation EvaluateFrames(const dataset::Dataset& dataset, const std::vector<size_t>& frames,
                                FeatureDetector& detector, const FrameEvalOptions& options,
                                const std::function<void(size_t, size_t)>& progress) {
-  std::vector<size_t> chosen;
-  const size_t stride = std::max<size_t>(1, options.stride);
-  for (size_t k = 0; k < frames.size(); k += stride) {
-    if (options.max_frames > 0 && chosen.size() >= options.max_frames) break;
-    chosen.push_back(frames[k]);
-  }
+  const std::vector<size_t> chosen = ChooseFrames(frames, options.stride, options.max_frames);
   FrameEvaluation eval;
   for (size_t k = 0; k < chosen.size(); ++k) {
     const dataset::Frame frame = dataset.Read(chosen[k]);
@@ -71,7 +112,12 @@ FrameEvaluation EvaluateFrames(const dataset::Dataset& dataset, const std::vecto
     for (const ScoredPoint& p : ToScoredPoints(detections)) {
       if (p.probability >= options.min_threshold) kept.push_back(p);
     }
-    eval.Add(kept, LabelsInView(frame.features, options.grid), options.match);
+    FrameLabels labels = LabelsInView(frame.features, options.grid);
+    if (options.observability.observed_in != dataset::ObservedIn::kAll) {
+      MarkObservable(UnaugmentedInputs(frame, options.observability.input), options.observability,
+                     labels);
+    }
+    eval.Add(kept, labels, options.match);
     if (progress) progress(k + 1, chosen.size());
   }
   return eval;
