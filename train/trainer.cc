@@ -82,15 +82,14 @@ void CheckChannels(const Source& s, ModelKind kind) {
 // "navfeat train: warning: DATA: no closed_room target in the training samples of epoch 1
 // (...)": a class the loss never sees.
 void WarnMissingClasses(const std::array<int64_t, 3>& positives, const std::string& data,
-                        const std::string& where, bool observable) {
+                        const std::string& where, const char* verb, bool observable) {
   for (int k = 0; k < 3; ++k) {
     if (positives[k] > 0) continue;
     std::fprintf(stderr,
                  "navfeat train: warning: %s: no %s%s label in the %s: the loss cannot %s that "
                  "class\n",
                  data.c_str(), observable ? "observable " : "",
-                 sim::map::ToString(static_cast<sim::map::FeatureClass>(k)), where.c_str(),
-                 where.rfind("validation", 0) == 0 ? "judge" : "learn");
+                 sim::map::ToString(static_cast<sim::map::FeatureClass>(k)), where.c_str(), verb);
   }
 }
 
@@ -460,7 +459,7 @@ TrainResult Train(const TrainOptions& o) {
     const bool first_of_call = result.epochs_run == 0;
     if (first_of_call)
       WarnMissingClasses(positives, o.data, "training samples of epoch " + std::to_string(epoch),
-                         o.observable_targets);
+                         "learn", o.observable_targets);
     std::array<int64_t, 3> val_positives{};
     // Validation: eval mode (running statistics), no augmentation, every loss term.
     for (Source& v : vals) {
@@ -485,7 +484,7 @@ TrainResult Train(const TrainOptions& o) {
     }
     if (first_of_call) {
       WarnMissingClasses(val_positives, o.val_data.empty() ? o.data : o.data + " / " + o.val_data,
-                         "validation frames", o.observable_targets);
+                         "validation frames", "judge", o.observable_targets);
     }
     rec.val = Divided(rec.val, static_cast<double>(val_frames));
     rec.epoch_s = Seconds(t0, Clock::now());
