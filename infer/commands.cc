@@ -24,6 +24,7 @@ struct RunArgs {
   uint64_t seed = 1;
   std::optional<float> threshold;
   std::string track_support = TrackSupportName(TrackSupport());
+  std::string track_link = TrackLinkName(TrackLink());
   double detect_interval_s = PipelineOptions().detect_interval_s;
   double max_time_s = 0.0;
   int threads = 1;
@@ -82,6 +83,7 @@ void Run(const RunArgs& a) {
   options.explored = a.explored;
   options.max_time_s = a.max_time_s;
   options.tracker.support = ParseTrackSupport(a.track_support);
+  options.tracker.link = ParseTrackLink(a.track_link);
   Speaker speaker(a.speak);
   const FrameCallback narrate = [&](const PipelineFrame& f) {
     for (const Sentence& s : f.sentences) {
@@ -181,10 +183,10 @@ void RegisterCommands(CLI::App& app) {
                   "file's per-class thresholds, else 0.5)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--track-support", a->track_support,
-                  "when a track becomes a feature (reported, narrated, written): paper (every "
-                  "track at once, the paper's rule), frames=N (detections in >= N frames), "
-                  "support=S (their P(class) sum to >= S) or frames=N+support=S")
+                  std::string("when a track becomes a feature (reported, narrated, written): ") +
+                      kTrackSupportHelp)
       ->capture_default_str();
+  cmd->add_option("--track-link", a->track_link, kTrackLinkHelp)->capture_default_str();
   cmd->add_option("--detect-interval", a->detect_interval_s,
                   "detect at every SLAM map update and at least this often, s (0: updates only)")
       ->capture_default_str();

@@ -114,7 +114,10 @@ std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* 
                 {"wall_s", s.wall_s},
                 {"real_time_factor", s.real_time_factor()}};
   const TrackerOptions& t = run.tracker;
-  j["tracker"] = {{"cluster_radius_m", t.cluster_radius_m},
+  j["tracker"] = {{"track_link", TrackLinkName(t.link)},
+                  {"same_class_link_m",
+                   {t.link.same_class_m[0], t.link.same_class_m[1], t.link.same_class_m[2]}},
+                  {"cross_class_link_m", t.link.cross_class_m},
                   {"lifetime_s", t.lifetime_s},
                   {"track_support", TrackSupportName(t.support)},
                   {"min_frames", t.support.min_frames},

@@ -23,9 +23,19 @@ bool InFieldOfView(const FieldOfView& view, const Pose2& robot, const Eigen::Vec
 }
 
 Tracker::Tracker(const TrackerOptions& options) : options_(options) {
-  if (!(options_.cluster_radius_m > 0.0) || !std::isfinite(options_.cluster_radius_m)) {
-    throw Error("tracker: cluster_radius_m must be positive and finite, got " +
-                std::to_string(options_.cluster_radius_m));
+  const TrackLink& link = options_.link;
+  for (double r : link.same_class_m) {
+    if (!(r > 0.0) || !std::isfinite(r)) {
+      throw Error("tracker: link lengths must be positive and finite, got " + std::to_string(r) +
+                  " m (" + TrackLinkName(link) + ")");
+    }
+  }
+  if (!(link.cross_class_m >= 0.0) ||
+      link.cross_class_m > *std::min_element(link.same_class_m.begin(), link.same_class_m.end())) {
+    throw Error(
+        "tracker: the cross-class link must be >= 0 and no longer than any same-class "
+        "link, got " +
+        TrackLinkName(link));
   }
   if (!(options_.lifetime_s > 0.0)) {
     throw Error("tracker: lifetime_s must be positive, got " + std::to_string(options_.lifetime_s));
@@ -89,6 +99,76 @@ std::string TrackSupportName(const TrackSupport& support) {
   return name;
 }
 
+TrackLink ParseTrackLink(const std::string& text) {
+  const std::string expected =
+      "track link \"" + text +
+      "\": expected paper, class, or '+'-joined same=R, closed=R, open=R, corridor=R, cross=R "
+      "(link lengths in m: R > 0, cross >= 0 and no longer than a same-class link)";
+  TrackLink link = TrackLink::Paper();
+  if (text == "paper") return link;
+  std::set<std::string> seen;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t plus = std::min(text.find('+', start), text.size());
+    const std::string part = text.substr(start, plus - start);
+    start = plus + 1;
+    if (part == "class" && seen.insert("cross").second) {
+      link.cross_class_m = 0.0;
+      continue;
+    }
+    const size_t eq = part.find('=');
+    if (eq == std::string::npos) throw Error(expected);
+    const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
+    double r = 0.0;
+    size_t used = 0;
+    try {
+      r = std::stod(value, &used);
+    } catch (const std::logic_error&) {  // not a number, out of range
+      throw Error(expected);
+    }
+    if (used != value.size() || !std::isfinite(r) || !seen.insert(key).second)
+      throw Error(expected);
+    if (key == "cross" && r >= 0.0) {
+      link.cross_class_m = r;
+    } else if (key == "same" && r > 0.0 && !seen.count("closed") && !seen.count("open") &&
+               !seen.count("corridor")) {
+      link.same_class_m.fill(r);
+    } else if (const int c = key == "closed"     ? 0
+                             : key == "open"     ? 1
+                             : key == "corridor" ? 2
+                                                 : -1;
+               c >= 0 && r > 0.0 && !seen.count("same")) {
+      link.same_class_m[c] = r;
+    } else {
+      throw Error(expected);
+    }
+  }
+  if (link.cross_class_m > *std::min_element(link.same_class_m.begin(), link.same_class_m.end())) {
+    throw Error(expected);
+  }
+  return link;
+}
+
+std::string TrackLinkName(const TrackLink& link) {
+  if (link == TrackLink::Paper()) return "paper";
+  const auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  const std::array<double, 3>& s = link.same_class_m;
+  std::string name;
+  if (s[0] == s[1] && s[1] == s[2]) {
+    if (s[0] != 1.0) name = "same=" + num(s[0]);
+  } else {
+    name = "closed=" + num(s[0]) + "+open=" + num(s[1]) + "+corridor=" + num(s[2]);
+  }
+  if (link.cross_class_m != 1.0) {
+    name += std::string(name.empty() ? "" : "+") + "cross=" + num(link.cross_class_m);
+  }
+  return name;
+}
+
 namespace {
 
 // Union-find whose root is always the smallest index, so components come out the same
@@ -117,48 +197,116 @@ struct CellHash {
 
 }  // namespace
 
-std::vector<std::vector<int>> Tracker::Cluster() const {
-  const int n = static_cast<int>(points_.size());
-  const double r = options_.cluster_radius_m;
-  const double r2 = r * r;
-  // Cells of side a hair under r / sqrt(2): any two points of one cell are closer than r, so
-  // a cell is joined without distance checks (a feature gathers hundreds of points in 30 s;
-  // pairwise checks would be quadratic). A partner within r lies at most 2 cells away.
+namespace {
+
+using Cell = std::pair<int64_t, int64_t>;
+using CellMap = std::unordered_map<Cell, std::vector<int>, CellHash>;
+
+// Points hashed into cells of side a hair under r / sqrt(2): any two points of one cell are
+// closer than r. A partner within r lies at most 2 cells away.
+CellMap HashCells(const std::vector<Eigen::Vector2d>& p, const std::vector<int>& members,
+                  double r) {
   const double side = r / std::sqrt(2.0) * (1.0 - 1e-12);
-  using Cell = std::pair<int64_t, int64_t>;
-  std::unordered_map<Cell, std::vector<int>, CellHash> cells;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d& p = points_[i].position_m;
-    cells[{static_cast<int64_t>(std::floor(p.x() / side)),
-           static_cast<int64_t>(std::floor(p.y() / side))}]
+  CellMap cells;
+  for (int i : members) {
+    cells[{static_cast<int64_t>(std::floor(p[i].x() / side)),
+           static_cast<int64_t>(std::floor(p[i].y() / side))}]
         .push_back(i);
   }
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& [cell, members] : cells) {
-    for (int j : members) Union(parent, members[0], j);
+  return cells;
+}
+
+// Joins groups a and b (each already one component) by the first pair within sqrt(r2);
+// none searched once they are in one component.
+void LinkGroups(const std::vector<Eigen::Vector2d>& p, const std::vector<int>& a,
+                const std::vector<int>& b, double r2, std::vector<int>& parent) {
+  if (Find(parent, a[0]) == Find(parent, b[0])) return;
+  for (int i : a) {
+    for (int j : b) {
+      if ((p[i] - p[j]).squaredNorm() <= r2) {
+        Union(parent, i, j);
+        return;
+      }
+    }
   }
+}
+
+// Calls visit(cell, neighbour) once for each pair of distinct cells up to 2 apart.
+template <typename Visit>
+void ForNeighbourCells(const CellMap& cells, Visit visit) {
   for (const auto& [cell, members] : cells) {
     for (int64_t dx = -2; dx <= 2; ++dx) {
       for (int64_t dy = -2; dy <= 2; ++dy) {
-        // Each pair of cells once: the neighbours after this one in (dx, dy) order.
-        if (dx < 0 || (dx == 0 && dy <= 0)) continue;
+        if (dx < 0 || (dx == 0 && dy <= 0)) continue;  // each pair of cells once
         const auto it = cells.find({cell.first + dx, cell.second + dy});
-        if (it == cells.end()) continue;
-        const std::vector<int>& others = it->second;
-        // One link suffices to join two cells; skip cells already in one component.
-        bool linked = Find(parent, members[0]) == Find(parent, others[0]);
-        for (size_t a = 0; a < members.size() && !linked; ++a) {
-          for (int j : others) {
-            if ((points_[members[a]].position_m - points_[j].position_m).squaredNorm() <= r2) {
-              Union(parent, members[a], j);
-              linked = true;
-              break;
-            }
-          }
+        if (it != cells.end()) visit(members, it->second);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+// Linear in the points: a feature gathers hundreds of points in 30 s, so pairwise checks
+// would be quadratic. Same-class links: per class (all points as one class under the
+// paper's rule), one cell grid of that class's length, a cell joined without checks and two
+// cells by their first pair in reach. Cross-class links: one grid of the cross length over
+// all points; within a cell the points of one class are already joined (cross <= same), so
+// the class groups of a cell and of its neighbours are joined by their first pair in reach.
+std::vector<std::vector<int>> Tracker::Cluster() const {
+  const int n = static_cast<int>(points_.size());
+  const TrackLink& link = options_.link;
+  std::vector<Eigen::Vector2d> pos(n);
+  for (int i = 0; i < n; ++i) pos[i] = points_[i].position_m;
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+
+  // One length for every pair of points (the paper's rule, or any single length): one pass.
+  const std::array<double, 3>& same = link.same_class_m;
+  const bool by_class =
+      !(same[0] == same[1] && same[1] == same[2] && link.cross_class_m == same[0]);
+  std::array<std::vector<int>, 3> of_class;
+  for (int i = 0; i < n; ++i)
+    of_class[by_class ? static_cast<int>(points_[i].cls) : 0].push_back(i);
+  for (int c = 0; c < 3; ++c) {
+    if (of_class[c].empty()) continue;
+    const double r = link.same_class_m[c];
+    const CellMap cells = HashCells(pos, of_class[c], r);
+    for (const auto& [cell, members] : cells) {
+      for (int j : members) Union(parent, members[0], j);
+    }
+    ForNeighbourCells(cells, [&](const std::vector<int>& a, const std::vector<int>& b) {
+      LinkGroups(pos, a, b, r * r, parent);
+    });
+  }
+
+  if (by_class && link.cross_class_m > 0.0) {
+    std::vector<int> all(n);
+    std::iota(all.begin(), all.end(), 0);
+    const double r2 = link.cross_class_m * link.cross_class_m;
+    // Each cell's points split by class, in arrival order.
+    const auto groups = [&](const std::vector<int>& members) {
+      std::array<std::vector<int>, 3> g;
+      for (int i : members) g[static_cast<int>(points_[i].cls)].push_back(i);
+      return g;
+    };
+    const CellMap cells = HashCells(pos, all, link.cross_class_m);
+    for (const auto& [cell, members] : cells) {
+      const auto g = groups(members);
+      for (int a = 0; a < 3; ++a) {
+        for (int b = a + 1; b < 3; ++b) {
+          if (!g[a].empty() && !g[b].empty()) Union(parent, g[a][0], g[b][0]);
         }
       }
     }
+    ForNeighbourCells(cells, [&](const std::vector<int>& ma, const std::vector<int>& mb) {
+      const auto ga = groups(ma), gb = groups(mb);
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+          if (a != b && !ga[a].empty() && !gb[b].empty()) LinkGroups(pos, ga[a], gb[b], r2, parent);
+        }
+      }
+    });
   }
   // Points are kept in arrival order, so a root's cluster index follows its earliest point.
   std::vector<int> cluster_of_root(n, -1);
@@ -263,11 +411,12 @@ std::vector<int> Tracker::AssignIds(const std::vector<std::vector<int>>& cluster
   for (int c = 0; c < n; ++c) {
     if (id[c] != 0) continue;
     // A revisit: the nearest archived final feature within the radius gives back its id.
-    const Eigen::Vector2d pos = Summarise(clusters[c]).position_m;
     const TrackedFeature* best = nullptr;
-    double best_d2 = options_.cluster_radius_m * options_.cluster_radius_m;
+    const TrackedFeature summary = Summarise(clusters[c]);
+    const double r = options_.link.same_class_m[static_cast<int>(summary.cls)];
+    double best_d2 = r * r;
     for (const auto& [old_id, f] : archive_) {
-      const double d2 = (f.position_m - pos).squaredNorm();
+      const double d2 = (f.position_m - summary.position_m).squaredNorm();
       if (d2 <= best_d2 && (best == nullptr || d2 < best_d2)) {
         best = &f;
         best_d2 = d2;
@@ -285,7 +434,7 @@ std::vector<int> Tracker::AssignIds(const std::vector<std::vector<int>>& cluster
       id[c] = next_id_++;
       State& s = states_[id[c]];
       s.created_s = time_s;
-      s.cls = Summarise(clusters[c]).cls;
+      s.cls = summary.cls;
       s.class_since_s = time_s;
     }
   }

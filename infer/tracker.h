@@ -1,8 +1,12 @@
 // Tracker: the paper's tracking module ("Tracking Module", Nikdel & Vaughan). Detections of
 // every frame are stored as points in the global (SLAM map) frame; all live points are
 // clustered by single linkage — two points belong to one cluster iff a chain of points joins
-// them with every link at most `cluster_radius_m` (1 m) long, i.e. the connected components of
-// the 1 m nearest-neighbour graph, which does not depend on the order points arrived in. In
+// them with every link short enough, i.e. the connected components of a radius graph, which
+// does not depend on the order points arrived in. The paper links any two points within 1 m
+// (TrackLink::Paper()). Class-aware linking (TrackLink, not in the paper) gives two points of
+// the same own (argmax) class a link length per class and two points of different classes
+// their own, shorter one (0: never): the three mouths of a T, 1.1-1.6 m apart, or a door
+// beside a corridor mouth then stay apart instead of chaining into one feature. In
 // each cluster P(class) = P(class | object) * P(object) is averaged over the points for each
 // of the three classes, the most probable class wins (ties: the lower FeatureClass), and the
 // cluster sits at the mean of the points whose own (argmax) class is the winner (none: the
@@ -14,8 +18,8 @@
 // points, then the cluster's earliest point) and an id goes to the first free cluster it
 // reaches. So on a merge the oldest id survives and the others end; on a split the id stays
 // with the part holding most of its points and the others get new ids. A cluster of new
-// points only takes the id of an archived final feature within cluster_radius_m (a revisit),
-// else a new id (1, 2, ...).
+// points only takes the id of an archived final feature of its class's link length (a revisit)
+// (within the link length of the cluster's class), else a new id (1, 2, ...).
 //
 // Field of view: a feature is in view iff, in the robot frame, it lies in the detector's
 // robot-centred square crop (|x|, |y| <= half_extent_m) and inside the laser fan
@@ -86,11 +90,42 @@ struct TrackSupport {
 TrackSupport ParseTrackSupport(const std::string& text);
 // The canonical text of a rule: "paper", "frames=3", "support=1.5", "frames=2+support=1".
 std::string TrackSupportName(const TrackSupport& support);
+// The commands' help text for a support rule.
+inline constexpr char kTrackSupportHelp[] =
+    "when a track is reported (infer/tracker.h): paper (every track at once, the paper's "
+    "rule), frames=N (its cluster holds detections of >= N frames), support=S (their "
+    "P(class) sum to >= S) or frames=N+support=S";
+
+// Single-linkage link lengths (a link of exactly this length joins). Two points whose own
+// (argmax) class is c link within same_class_m[c]; two points of different classes within
+// cross_class_m (0: never). cross_class_m may not exceed any same_class_m (points of one
+// class closer than the cross link are then always joined, which keeps clustering linear).
+struct TrackLink {
+  std::array<double, 3> same_class_m{1.0, 1.0, 1.0};  // by FeatureClass
+  double cross_class_m = 1.0;
+  // The paper: any two points within 1 m, whatever their classes.
+  static TrackLink Paper() { return {}; }
+  bool operator==(const TrackLink&) const = default;
+};
+
+// "paper", or '+'-joined keys: "same=R" (every class), "closed=R", "open=R", "corridor=R"
+// (one class), "cross=R" (different classes, 0: never), and "class" (= cross=0); keys not
+// named keep the paper's 1 m. Throws Error naming what was expected.
+TrackLink ParseTrackLink(const std::string& text);
+// The canonical text: "paper", "cross=0", "same=1+cross=0.5", "closed=1+open=1+corridor=0.6+
+// cross=0" (the class lengths listed one by one only when they differ).
+std::string TrackLinkName(const TrackLink& link);
+// The commands' help text for link lengths.
+inline constexpr char kTrackLinkHelp[] =
+    "which detections the tracker links into one feature (infer/tracker.h): paper (any two "
+    "within 1 m), or '+'-joined same=R (two of the same class within R m), closed=R, "
+    "open=R, corridor=R (that class only), cross=R (two of different classes; 0 or class: "
+    "never); unnamed lengths stay 1 m, e.g. class+corridor=0.6";
 
 struct TrackerOptions {
-  double cluster_radius_m = 1.0;  // single-linkage link length; a link of exactly this joins
-  double lifetime_s = 30.0;       // a point's life after its detection
-  TrackSupport support;           // when a track is reported
+  TrackLink link;            // single-linkage link lengths
+  double lifetime_s = 30.0;  // a point's life after its detection
+  TrackSupport support;      // when a track is reported
   FieldOfView view;
 };
 
@@ -152,8 +187,8 @@ class Tracker {
     TrackedFeature frozen;  // valid while final
   };
 
-  // Connected components of the radius graph; each cluster lists point indices, clusters in
-  // the order of their earliest point.
+  // Connected components of the link graph (TrackLink); each cluster lists point indices,
+  // clusters in the order of their earliest point.
   std::vector<std::vector<int>> Cluster() const;
   std::vector<int> AssignIds(const std::vector<std::vector<int>>& clusters, double time_s);
   TrackedFeature Summarise(const std::vector<int>& cluster) const;

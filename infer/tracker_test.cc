@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <map>
+#include <numeric>
 
 #include "sim/common/error.h"
 
@@ -288,11 +291,138 @@ TEST(TrackerTest, RejectsBadInput) {
   EXPECT_THROW(t.Update(4.9, kOrigin, {}), sim::common::Error);
   EXPECT_THROW(t.Update(6, kOrigin, {Det(NAN, 0)}), sim::common::Error);
   TrackerOptions o;
-  o.cluster_radius_m = 0;
+  o.link.same_class_m[1] = 0;
+  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  o = {};
+  o.link.cross_class_m = 1.5;  // longer than the same-class links
   EXPECT_THROW(Tracker{o}, sim::common::Error);
   o = {};
   o.lifetime_s = -1;
   EXPECT_THROW(Tracker{o}, sim::common::Error);
+}
+
+// --- Class-aware linking. ---
+
+constexpr FeatureClass kCorridor = FeatureClass::kCorridor;
+const std::array<float, 3> kOpenP = {0.05f, 0.9f, 0.05f};
+const std::array<float, 3> kCorridorP = {0.05f, 0.05f, 0.9f};
+
+TrackerOptions Linked(const std::string& link) {
+  TrackerOptions o = Paper();
+  o.link = ParseTrackLink(link);
+  return o;
+}
+
+TEST(TrackLinkTest, PaperLinksAnyClassesWithinOneMetre) {
+  Tracker t(Paper());
+  EXPECT_EQ(t.Update(0, kOrigin, {Det(1, 0), Det(1.9, 0, kOpenP)}).size(), 1u);
+}
+
+TEST(TrackLinkTest, CrossClassLinkKeepsADoorBesideACorridorMouthApart) {
+  // A closed door and a corridor mouth 0.9 m apart: one feature under the paper's rule, two
+  // when different classes link only within 0.5 m.
+  Tracker t(Linked("cross=0.5"));
+  const auto& f = t.Update(0, kOrigin, {Det(1, 0), Det(1.9, 0, kCorridorP)});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].cls, kClosed);
+  EXPECT_EQ(f[1].cls, kCorridor);
+  // A misclassified detection of the door within 0.5 m still joins it.
+  Tracker u(Linked("cross=0.5"));
+  const auto& g = u.Update(0, kOrigin, {Det(1, 0), Det(1.1, 0), Det(1.45, 0, kOpenP)});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].cls, kClosed);
+  EXPECT_EQ(g[0].num_points, 3);
+  // "class": points of different classes never link, however close.
+  Tracker v(Linked("class"));
+  EXPECT_EQ(v.Update(0, kOrigin, {Det(1, 0), Det(1.01, 0, kOpenP)}).size(), 2u);
+}
+
+TEST(TrackLinkTest, PerClassLengthSeparatesTheMouthsOfAT) {
+  // Two corridor mouths 0.8 m apart (mouths of a T are 1.1-1.6 m apart; detections scatter).
+  Tracker paper(Paper());
+  EXPECT_EQ(paper.Update(0, kOrigin, {Det(1, 0, kCorridorP), Det(1.8, 0, kCorridorP)}).size(), 1u);
+  Tracker t(Linked("corridor=0.6+cross=0.5"));
+  EXPECT_EQ(t.Update(0, kOrigin, {Det(1, 0, kCorridorP), Det(1.8, 0, kCorridorP)}).size(), 2u);
+  // The other classes keep 1 m; exactly the length joins.
+  Tracker u(Linked("corridor=0.6+cross=0.5"));
+  EXPECT_EQ(u.Update(0, kOrigin, {Det(1, 0, kOpenP), Det(1.8, 0, kOpenP)}).size(), 1u);
+  Tracker w(Linked("corridor=0.5+cross=0.5"));
+  EXPECT_EQ(w.Update(0, kOrigin, {Det(1, 0, kCorridorP), Det(1.5, 0, kCorridorP)}).size(), 1u);
+}
+
+// Brute force: union-find over every pair under the link rule, against the tracker's
+// linear-time clustering, on random clouds of mixed classes (cluster sizes compared).
+TEST(TrackLinkTest, MatchesBruteForceOnRandomClouds) {
+  const std::array<std::string, 4> links = {"paper", "cross=0.4", "class+corridor=0.7",
+                                            "same=0.8+cross=0.3"};
+  const std::array<std::array<float, 3>, 3> probs = {{{0.9f, 0.05f, 0.05f}, kOpenP, kCorridorP}};
+  uint64_t state = 12345;
+  const auto next = [&] {  // a fixed LCG: the same clouds everywhere
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (const std::string& text : links) {
+    const TrackLink link = ParseTrackLink(text);
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<dataset::Detection> dets;
+      for (int i = 0; i < 60; ++i) {
+        dets.push_back(Det(next() * 6 - 3, next() * 6 - 3, probs[static_cast<int>(next() * 3)]));
+      }
+      std::vector<int> parent(dets.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      const std::function<int(int)> find = [&](int i) {
+        return parent[i] == i ? i : parent[i] = find(parent[i]);
+      };
+      for (size_t i = 0; i < dets.size(); ++i) {
+        for (size_t j = i + 1; j < dets.size(); ++j) {
+          const double r = dets[i].cls == dets[j].cls
+                               ? link.same_class_m[static_cast<int>(dets[i].cls)]
+                               : link.cross_class_m;
+          if ((dets[i].position_m - dets[j].position_m).norm() <= r) {
+            parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
+          }
+        }
+      }
+      std::map<int, int> size_of_root;
+      for (size_t i = 0; i < dets.size(); ++i) ++size_of_root[find(static_cast<int>(i))];
+      std::vector<int> expected;
+      for (const auto& [root, n] : size_of_root) expected.push_back(n);
+      TrackerOptions o = Paper();
+      o.link = link;
+      o.view.half_extent_m = 10;
+      o.view.fan_half_angle_rad = M_PI;
+      Tracker t(o);
+      std::vector<int> got;
+      for (const TrackedFeature& f : t.Update(0, kOrigin, dets)) got.push_back(f.num_points);
+      std::sort(expected.begin(), expected.end());
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, expected) << text << ", trial " << trial;
+    }
+  }
+}
+
+TEST(TrackLinkTest, ParsesAndNamesLinks) {
+  EXPECT_EQ(ParseTrackLink("paper"), TrackLink::Paper());
+  EXPECT_EQ(TrackLinkName(TrackLink::Paper()), "paper");
+  EXPECT_EQ(TrackLinkName(ParseTrackLink("class")), "cross=0");
+  EXPECT_EQ(TrackLinkName(ParseTrackLink("same=1")), "paper");
+  EXPECT_EQ(TrackLinkName(ParseTrackLink("cross=0.5+same=0.8")), "same=0.8+cross=0.5");
+  const TrackLink t = ParseTrackLink("class+corridor=0.6");
+  EXPECT_EQ(t.same_class_m, (std::array<double, 3>{1.0, 1.0, 0.6}));
+  EXPECT_EQ(t.cross_class_m, 0.0);
+  EXPECT_EQ(TrackLinkName(t), "closed=1+open=1+corridor=0.6+cross=0");
+  EXPECT_EQ(ParseTrackLink(TrackLinkName(t)), t);
+  for (const char* bad : {"", "class+", "cross", "cross=-1", "cross=x", "same=0", "open=1.5x",
+                          "door=1", "cross=1+cross=0", "class+cross=0.2", "same=1+open=0.5",
+                          "corridor=0.5+cross=0.6", "same=inf"}) {
+    try {
+      ParseTrackLink(bad);
+      ADD_FAILURE() << "accepted \"" << bad << "\"";
+    } catch (const sim::common::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("track link \"" + std::string(bad) + "\""),
+                std::string::npos);
+    }
+  }
 }
 
 // --- Support: only confirmed tracks are reported. ---

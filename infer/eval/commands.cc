@@ -174,12 +174,6 @@ std::optional<float> AsFloat(const std::optional<double>& v) {
   return v ? std::optional<float>(static_cast<float>(*v)) : std::nullopt;
 }
 
-// --track-support (infer/tracker.h): when a tracked feature is reported.
-const char kTrackSupportHelp[] =
-    "when a track is reported (infer/tracker.h): paper (every track at once, the paper's "
-    "rule), frames=N (its cluster holds detections of >= N frames), support=S (their "
-    "P(class) sum to >= S) or frames=N+support=S";
-
 std::optional<sim::map::Split> ParseSplit(const std::string& s) {
   if (s == "all") return std::nullopt;
   const std::optional<sim::map::Split> v = sim::map::SplitFromString(s);
@@ -389,6 +383,7 @@ struct ThresholdsArgs {
   double max_time_s = 0.0;
   bool verify = true;
   std::string track_support = TrackSupportName(TrackSupport());
+  std::string track_link = TrackLinkName(TrackLink());
   DetectorArgs det;
 };
 
@@ -468,6 +463,7 @@ std::vector<MapExperimentResult> RunThresholdViews(const ThresholdsArgs& a,
   o.score.split = ParseSplit(a.split);
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = ParseTrackSupport(a.track_support);
+  o.pipeline.tracker.link = ParseTrackLink(a.track_link);
   return RunMapExperiments(ExpandLabels(a.labels), sets, o,
                            [](int done, int total, const MapRunRecord& rec) {
                              std::cerr << "\rrun " << done << " / " << total << " ("
@@ -509,8 +505,8 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   if (a.verify) table += TrackedRow("chosen", RunThresholdViews(a, {chosen})[0]);
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
             << " maps x " << a.runs << " seeds, split " << a.split << ", track support "
-            << TrackSupportName(ParseTrackSupport(a.track_support))
-            << ", counts summed over the runs"
+            << TrackSupportName(ParseTrackSupport(a.track_support)) << ", track link "
+            << TrackLinkName(ParseTrackLink(a.track_link)) << ", counts summed over the runs"
             << (a.verify ? "; last row: the chosen thresholds" : "") << ":\n\n"
             << table;
   return chosen;
@@ -544,6 +540,7 @@ struct MapArgs {
   std::vector<std::string> labels, detectors;
   std::string split = "test", out, name, trajectory = "coverage";
   std::vector<std::string> track_support = {TrackSupportName(TrackSupport())};
+  std::string track_link = TrackLinkName(TrackLink());
   int runs = 30, threads = 1;
   uint64_t seed = 1;
   double max_time_s = 0.0;
@@ -563,17 +560,17 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
     }
   }
   sim::common::WriteFileAtomically(dir + "/map.json", j.dump(1) + "\n");
-  std::string md =
-      "Map-level (tracked), " + name +
-      (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") + ", track support " +
-      TrackSupportName(o.pipeline.tracker.support) + ", split " + a.split + ", " +
-      std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
-      std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
-      (r.ended_early
-           ? "; " + std::to_string(r.ended_early) + " of " + std::to_string(r.runs.size()) +
-                 " runs ended early (robot stuck: scored until then)"
-           : std::string()) +
-      "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
+  std::string md = "Map-level (tracked), " + name +
+                   (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") +
+                   ", track support " + TrackSupportName(o.pipeline.tracker.support) +
+                   ", track link " + TrackLinkName(o.pipeline.tracker.link) + ", split " + a.split +
+                   ", " + std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
+                   std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
+                   (r.ended_early ? "; " + std::to_string(r.ended_early) + " of " +
+                                        std::to_string(r.runs.size()) +
+                                        " runs ended early (robot stuck: scored until then)"
+                                  : std::string()) +
+                   "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
   if (o.explored) md += "\nExplored:\n\n" + SummaryTable(r.explored_summary);
   sim::common::WriteFileAtomically(dir + "/map.md", md);
   std::cout << md;
@@ -620,6 +617,7 @@ void RunMap(const MapArgs& a) {
   o.score.only_final = a.only_final;
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = rules[0];
+  o.pipeline.tracker.link = ParseTrackLink(a.track_link);
   // One detector set per worker (a detector is not shared between threads). Several rules:
   // the detector runs once per frame (SharedDetections) and feeds one lane per rule at its
   // own operating point, each lane with its own tracker.
@@ -751,6 +749,10 @@ void RegisterCommands(CLI::App& app) {
         "--track-support", ta->track_support,
         std::string("tracked mode: the rule the thresholds are chosen under, ") + kTrackSupportHelp)
       ->capture_default_str();
+  th->add_option(
+        "--track-link", ta->track_link,
+        std::string("tracked mode: the links the thresholds are chosen under, ") + kTrackLinkHelp)
+      ->capture_default_str();
   th->callback([ta] { RunThresholds(*ta); });
 
   auto ma = std::make_shared<MapArgs>();
@@ -789,6 +791,7 @@ void RegisterCommands(CLI::App& app) {
                     "runs (one detector pass per frame), written to OUT[/<name>]/<rule>/")
       ->delimiter(',')
       ->capture_default_str();
+  m->add_option("--track-link", ma->track_link, kTrackLinkHelp)->capture_default_str();
   m->add_option("--threads", ma->threads,
                 "worker threads, each running whole (seed, map) runs; the results do not "
                 "depend on it")
