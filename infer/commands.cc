@@ -182,10 +182,7 @@ void RegisterCommands(CLI::App& app) {
                   "one detection threshold on P(class) for every class (default: the weights "
                   "file's per-class thresholds, else 0.5)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--track-support", a->track_support,
-                  std::string("when a track becomes a feature (reported, narrated, written): ") +
-                      kTrackSupportHelp)
-      ->capture_default_str();
+  cmd->add_option("--track-support", a->track_support, kTrackSupportHelp)->capture_default_str();
   cmd->add_option("--track-link", a->track_link, kTrackLinkHelp)->capture_default_str();
   cmd->add_option("--detect-interval", a->detect_interval_s,
                   "detect at every SLAM map update and at least this often, s (0: updates only)")
