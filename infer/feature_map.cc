@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "sim/slam/local_map.h"
 
@@ -24,15 +25,25 @@ ordered_json Point(const Eigen::Vector2d& p) {
 
 }  // namespace
 
-std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run) {
+LocalAlignment LocalAlignmentOf(const RunResult& run) {
+  std::vector<Pose2> slam, truth;
+  for (const sim::slam::TrajectoryPoint& t : run.trajectory) slam.push_back(t.pose);
+  for (const Eigen::Vector3d& t : run.true_trajectory) truth.emplace_back(t);
+  return LocalAlignment(std::move(slam), std::move(truth));
+}
+
+std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run, Alignment alignment) {
   std::vector<LabelPoint> out;
   if (!run.labels || !run.world_from_map) return out;
   const Pose2 map_from_world = run.world_from_map->Inverse();
+  std::optional<LocalAlignment> local;
+  if (alignment == Alignment::kLocal) local.emplace(LocalAlignmentOf(run));
   for (size_t i = 0; i < run.labels->features.size(); ++i) {
     const sim::map::Feature& f = run.labels->features[i];
     LabelPoint l;
     l.cls = f.cls;
-    l.position_m = map_from_world.Apply(f.position_m);
+    l.position_m =
+        (local ? local->MapFromWorldAt(f.position_m) : map_from_world).Apply(f.position_m);
     l.counted = i < run.label_in_view.size() && run.label_in_view[i];
     l.id = f.id;
     out.push_back(l);

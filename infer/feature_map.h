@@ -11,8 +11,10 @@
 // (RunResult::label_in_view, LabelInSight): parts of the building the robot never saw, behind
 // walls included, are not misses.
 //
-// Frames: labels are in the world frame; they are moved into the SLAM map frame with
-// world_from_map.Inverse() before matching. The PNG shows the SLAM map (north up, one
+// Frames: labels are in the world frame; they are moved into the SLAM map frame before
+// matching, by default per place with the local alignment of infer/alignment.h (a label
+// sits where the SLAM map drew its door, drift or not), with Alignment::kGlobal by
+// world_from_map.Inverse(). The PNG shows the SLAM map (north up, one
 // pixel per map cell, scaled), the SLAM trajectory, and the features: closed-room green,
 // open-room blue, corridor purple.
 #ifndef NAVFEAT_INFER_FEATURE_MAP_H_
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "infer/alignment.h"
 #include "infer/pipeline.h"
 #include "infer/tracker.h"
 
@@ -44,8 +47,13 @@ struct FeatureMatch {
   int total_fn() const { return fn[0] + fn[1] + fn[2]; }
 };
 
+// The local alignment of a simulated run: its final SLAM trajectory against its true one
+// (one pose each per scan). Throws Error if the run has no true trajectory of that length.
+LocalAlignment LocalAlignmentOf(const RunResult& run);
+
 // The labels of a simulated run in its SLAM map frame, `counted` from label_in_view.
-std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run);
+std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run,
+                                         Alignment alignment = Alignment::kLocal);
 
 FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
                            const std::vector<LabelPoint>& labels, double radius_m = 0.5);

@@ -174,6 +174,11 @@ std::optional<float> AsFloat(const std::optional<double>& v) {
   return v ? std::optional<float>(static_cast<float>(*v)) : std::nullopt;
 }
 
+const char kAlignHelp[] =
+    "how tracked features reach the labels' frame (infer/alignment.h): local (per place, by "
+    "the nearest scan's SLAM and true poses: SLAM drift is not scored as detection error) "
+    "or global (one world_from_map for the run, the SLAM origin's)";
+
 std::optional<sim::map::Split> ParseSplit(const std::string& s) {
   if (s == "all") return std::nullopt;
   const std::optional<sim::map::Split> v = sim::map::SplitFromString(s);
@@ -384,6 +389,7 @@ struct ThresholdsArgs {
   bool verify = true;
   std::string track_support = TrackSupportName(TrackSupport());
   std::string track_link = TrackLinkName(TrackLink());
+  std::string align = "local";
   DetectorArgs det;
 };
 
@@ -464,6 +470,7 @@ std::vector<MapExperimentResult> RunThresholdViews(const ThresholdsArgs& a,
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = ParseTrackSupport(a.track_support);
   o.pipeline.tracker.link = ParseTrackLink(a.track_link);
+  o.score.alignment = ParseAlignment(a.align);
   return RunMapExperiments(ExpandLabels(a.labels), sets, o,
                            [](int done, int total, const MapRunRecord& rec) {
                              std::cerr << "\rrun " << done << " / " << total << " ("
@@ -506,7 +513,8 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
             << " maps x " << a.runs << " seeds, split " << a.split << ", track support "
             << TrackSupportName(ParseTrackSupport(a.track_support)) << ", track link "
-            << TrackLinkName(ParseTrackLink(a.track_link)) << ", counts summed over the runs"
+            << TrackLinkName(ParseTrackLink(a.track_link)) << ", " << a.align
+            << " alignment, counts summed over the runs"
             << (a.verify ? "; last row: the chosen thresholds" : "") << ":\n\n"
             << table;
   return chosen;
@@ -541,6 +549,7 @@ struct MapArgs {
   std::string split = "test", out, name, trajectory = "coverage";
   std::vector<std::string> track_support = {TrackSupportName(TrackSupport())};
   std::string track_link = TrackLinkName(TrackLink());
+  std::string align = "local";
   int runs = 30, threads = 1;
   uint64_t seed = 1;
   double max_time_s = 0.0;
@@ -563,8 +572,9 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
   std::string md = "Map-level (tracked), " + name +
                    (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") +
                    ", track support " + TrackSupportName(o.pipeline.tracker.support) +
-                   ", track link " + TrackLinkName(o.pipeline.tracker.link) + ", split " + a.split +
-                   ", " + std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
+                   ", track link " + TrackLinkName(o.pipeline.tracker.link) + ", " +
+                   ToString(o.score.alignment) + " alignment, split " + a.split + ", " +
+                   std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
                    std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
                    (r.ended_early ? "; " + std::to_string(r.ended_early) + " of " +
                                         std::to_string(r.runs.size()) +
@@ -615,6 +625,7 @@ void RunMap(const MapArgs& a) {
   o.explored = !a.no_explored;
   o.score.split = ParseSplit(a.split);
   o.score.only_final = a.only_final;
+  o.score.alignment = ParseAlignment(a.align);
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = rules[0];
   o.pipeline.tracker.link = ParseTrackLink(a.track_link);
@@ -753,6 +764,8 @@ void RegisterCommands(CLI::App& app) {
         "--track-link", ta->track_link,
         std::string("tracked mode: the links the thresholds are chosen under, ") + kTrackLinkHelp)
       ->capture_default_str();
+  th->add_option("--align", ta->align, std::string("tracked mode: ") + kAlignHelp)
+      ->capture_default_str();
   th->callback([ta] { RunThresholds(*ta); });
 
   auto ma = std::make_shared<MapArgs>();
@@ -792,6 +805,7 @@ void RegisterCommands(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   m->add_option("--track-link", ma->track_link, kTrackLinkHelp)->capture_default_str();
+  m->add_option("--align", ma->align, kAlignHelp)->capture_default_str();
   m->add_option("--threads", ma->threads,
                 "worker threads, each running whole (seed, map) runs; the results do not "
                 "depend on it")

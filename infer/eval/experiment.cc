@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "infer/feature_map.h"
 #include "sim/common/error.h"
 
 namespace navfeat::infer::eval {
@@ -37,13 +38,20 @@ void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& 
   if (!run.labels || !run.world_from_map) {
     throw sim::common::Error(run.source + ": the run has no labels or no world frame to score");
   }
-  record.unexplored = ScoreMap(TrackedToWorld(run.features, *run.world_from_map, score.only_final),
+  std::function<Pose2(const Eigen::Vector2d&)> world_from_map_at =
+      [w = *run.world_from_map](const Eigen::Vector2d&) { return w; };
+  if (score.alignment == Alignment::kLocal) {
+    world_from_map_at = [local = LocalAlignmentOf(run)](const Eigen::Vector2d& p) {
+      return local.WorldFromMapAt(p);
+    };
+  }
+  record.unexplored = ScoreMap(TrackedToWorld(run.features, world_from_map_at, score.only_final),
                                *run.labels, run.label_in_view, score)
                           .counts;
   // An explored pass that found nothing still misses every label it saw.
   if (run.explored_pass) {
     record.explored =
-        ScoreMap(TrackedToWorld(run.explored_features, *run.world_from_map, score.only_final),
+        ScoreMap(TrackedToWorld(run.explored_features, world_from_map_at, score.only_final),
                  *run.labels, run.label_in_view, score)
             .counts;
   }
@@ -180,6 +188,7 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
           {"split", o.score.split ? sim::map::ToString(*o.score.split) : "all"},
           {"match_radius_m", o.score.match.radius_m},
           {"only_final", o.score.only_final},
+          {"alignment", ToString(o.score.alignment)},
           {"track_support", TrackSupportName(o.pipeline.tracker.support)},
           {"min_frames", o.pipeline.tracker.support.min_frames},
           {"min_support", o.pipeline.tracker.support.min_support},

@@ -45,6 +45,9 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
   run.labels = l;
   run.label_in_view = {true};
   run.world_from_map = Pose2(5, 0, 0);  // map (0, 5) is world (5, 5)
+  // One scan, whose SLAM and true poses agree with world_from_map (no drift).
+  run.trajectory = {{0.0, Pose2(), true}};
+  run.true_trajectory = {{5, 0, 0}};
   TrackedFeature t;
   t.cls = FeatureClass::kOpenRoom;
   t.class_probability = {0, 0.8, 0};
@@ -67,6 +70,35 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
   MapRunRecord none;
   ScoreRun(run, {}, none);
   EXPECT_EQ(none.explored[1], (Counts{0, 0, 0}));
+}
+
+// A SLAM map that drifted 1 m in +y where the door is: the feature sits on the door in the
+// map, 1 m from its label in the world. Local alignment scores it a hit, global a miss.
+TEST(ExperimentTest, ScoreRunLocalAlignmentForgivesSlamDrift) {
+  RunResult run;
+  run.source = "hand-made";
+  sim::map::MapLabels l;
+  sim::map::Feature f;
+  f.cls = FeatureClass::kClosedRoom;
+  f.position_m = {10, 1};
+  l.features = {f};
+  run.labels = l;
+  run.label_in_view = {true};
+  run.world_from_map = Pose2();
+  run.trajectory = {{0.0, Pose2(0, 0, 0), true}, {20.0, Pose2(10, 1, 0), true}};
+  run.true_trajectory = {{0, 0, 0}, {10, 0, 0}};
+  TrackedFeature t;
+  t.cls = FeatureClass::kClosedRoom;
+  t.class_probability = {0.9, 0, 0};
+  t.position_m = {10, 2};
+  run.features = {t};
+  MapRunRecord local, global;
+  ScoreRun(run, {}, local);
+  EXPECT_EQ(local.unexplored[0], (Counts{1, 0, 0}));
+  MapScoreOptions o;
+  o.alignment = Alignment::kGlobal;
+  ScoreRun(run, o, global);
+  EXPECT_EQ(global.unexplored[0], (Counts{0, 1, 1}));
 }
 
 // A detector that sees one feature of class `cls` at `ahead_m` ahead of the robot in every

@@ -6,11 +6,18 @@ namespace navfeat::infer::eval {
 
 std::vector<ScoredPoint> TrackedToWorld(const std::vector<TrackedFeature>& features,
                                         const Pose2& world_from_map, bool only_final) {
+  return TrackedToWorld(
+      features, [&](const Eigen::Vector2d&) { return world_from_map; }, only_final);
+}
+
+std::vector<ScoredPoint> TrackedToWorld(
+    const std::vector<TrackedFeature>& features,
+    const std::function<Pose2(const Eigen::Vector2d& p_map)>& world_from_map_at, bool only_final) {
   std::vector<ScoredPoint> out;
   for (const TrackedFeature& f : features) {
     if (only_final && !f.final) continue;
     out.push_back({f.cls, static_cast<float>(f.class_probability[static_cast<int>(f.cls)]),
-                   world_from_map.Apply(f.position_m)});
+                   world_from_map_at(f.position_m).Apply(f.position_m)});
   }
   return out;
 }

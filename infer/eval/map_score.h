@@ -11,15 +11,19 @@
 // position is in). Precision, recall and F1 are per run; over runs their mean ± std
 // (report.h).
 //
-// Frames: tracked features are in the SLAM map frame; world_from_map (the simulator's
-// alignment of the SLAM origin) takes them to the labels' frame, p_world =
+// Frames: tracked features are in the SLAM map frame and are taken to the labels' (world)
+// frame, by default with the local alignment of infer/alignment.h (the nearest scan's
+// world_from_map, so that SLAM drift is not scored as detection error), or with
+// Alignment::kGlobal by the one world_from_map of the SLAM origin, p_world =
 // world_from_map.Apply(p_map) (sim/slam/pose2.h).
 #ifndef NAVFEAT_INFER_EVAL_MAP_SCORE_H_
 #define NAVFEAT_INFER_EVAL_MAP_SCORE_H_
 
+#include <functional>
 #include <optional>
 #include <vector>
 
+#include "infer/alignment.h"
 #include "infer/eval/match.h"
 #include "infer/tracker.h"
 #include "sim/map/labels.h"
@@ -31,12 +35,18 @@ struct MapScoreOptions {
   MatchOptions match;
   std::optional<sim::map::Split> split;  // none: every label / feature
   bool only_final = false;  // true: only features that left the view (Experiment Two strict)
+  Alignment alignment = Alignment::kLocal;  // how features reach the world frame
 };
 
 // Tracked features as match.h points in the world frame, P = the mean P(class) of the
 // feature's class.
 std::vector<ScoredPoint> TrackedToWorld(const std::vector<TrackedFeature>& features,
                                         const Pose2& world_from_map, bool only_final = false);
+// The same with a world_from_map per place (LocalAlignment::WorldFromMapAt).
+std::vector<ScoredPoint> TrackedToWorld(
+    const std::vector<TrackedFeature>& features,
+    const std::function<Pose2(const Eigen::Vector2d& p_map)>& world_from_map_at,
+    bool only_final = false);
 
 struct MapScore {
   ClassCounts counts{};
