@@ -24,7 +24,7 @@ struct RunArgs {
   uint64_t seed = 1;
   std::optional<float> threshold;
   std::string track_support = TrackSupportName(TrackSupport());
-  std::string track_link = TrackLinkName(TrackLink());
+  std::string track_link = TrackLinkName(TrackerOptions().link);
   double detect_interval_s = PipelineOptions().detect_interval_s;
   double max_time_s = 0.0;
   int threads = 1;

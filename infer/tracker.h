@@ -105,6 +105,9 @@ struct TrackLink {
   double cross_class_m = 1.0;
   // The paper: any two points within 1 m, whatever their classes.
   static TrackLink Paper() { return {}; }
+  // The default (chosen on the validation buildings, docs/runtime.md "Track links"): corridor
+  // mouths link within 0.6 m, points of different classes within 0.5 m, the rest 1 m.
+  static TrackLink Default() { return {{1.0, 1.0, 0.6}, 0.5}; }
   bool operator==(const TrackLink&) const = default;
 };
 
@@ -123,9 +126,9 @@ inline constexpr char kTrackLinkHelp[] =
     "never); unnamed lengths stay 1 m, e.g. class+corridor=0.6";
 
 struct TrackerOptions {
-  TrackLink link;            // single-linkage link lengths
-  double lifetime_s = 30.0;  // a point's life after its detection
-  TrackSupport support;      // when a track is reported
+  TrackLink link = TrackLink::Default();  // single-linkage link lengths
+  double lifetime_s = 30.0;               // a point's life after its detection
+  TrackSupport support;                   // when a track is reported
   FieldOfView view;
 };
 

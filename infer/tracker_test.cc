@@ -33,6 +33,7 @@ const Pose2 kOrigin(0, 0, 0);
 TrackerOptions Paper() {
   TrackerOptions o;
   o.support = TrackSupport::Paper();
+  o.link = TrackLink::Paper();
   return o;
 }
 
@@ -399,6 +400,11 @@ TEST(TrackLinkTest, MatchesBruteForceOnRandomClouds) {
       EXPECT_EQ(got, expected) << text << ", trial " << trial;
     }
   }
+}
+
+TEST(TrackLinkTest, DefaultIsClassAware) {
+  EXPECT_EQ(TrackerOptions().link, TrackLink::Default());
+  EXPECT_EQ(TrackLinkName(TrackLink::Default()), "closed=1+open=1+corridor=0.6+cross=0.5");
 }
 
 TEST(TrackLinkTest, ParsesAndNamesLinks) {

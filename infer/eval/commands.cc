@@ -388,7 +388,7 @@ struct ThresholdsArgs {
   double max_time_s = 0.0;
   bool verify = true;
   std::string track_support = TrackSupportName(TrackSupport());
-  std::string track_link = TrackLinkName(TrackLink());
+  std::string track_link = TrackLinkName(TrackerOptions().link);
   std::string align = "local";
   DetectorArgs det;
 };
@@ -548,7 +548,7 @@ struct MapArgs {
   std::vector<std::string> labels, detectors;
   std::string split = "test", out, name, trajectory = "coverage";
   std::vector<std::string> track_support = {TrackSupportName(TrackSupport())};
-  std::string track_link = TrackLinkName(TrackLink());
+  std::string track_link = TrackLinkName(TrackerOptions().link);
   std::string align = "local";
   int runs = 30, threads = 1;
   uint64_t seed = 1;
