@@ -31,12 +31,13 @@ double ThreadCpuSeconds() {
 
 }  // namespace
 
-bool LabelInSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m) {
+bool InSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m,
+             double tolerance_m) {
   const Eigen::Vector2d d = p_m - sensor.translation();
   const double dist_m = d.norm();
-  if (dist_m <= kLabelSightToleranceM) return true;
+  if (dist_m <= tolerance_m) return true;
   const double hit_m = world.caster().Cast(sensor.translation(), std::atan2(d.y(), d.x()), dist_m);
-  return hit_m >= dist_m - kLabelSightToleranceM;
+  return hit_m >= dist_m - tolerance_m;
 }
 
 Pipeline::Pipeline(FeatureDetector& detector, const PipelineOptions& options)
@@ -233,6 +234,9 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
   Pipeline pipeline(detectors, options);
   pipeline.set_callback(callback);
   std::vector<bool> label_in_view(run_labels.features.size(), false);
+  auto t_walls = Clock::now();
+  SeenWalls seen_walls(simulator.world(), options.tracker.view);
+  double seen_wall_wall_s = SecondsSince(t_walls);
   std::vector<Eigen::Vector3d> true_trajectory;
   Eigen::Vector3d first_true(0, 0, 0);
   double sim_wall_s = 0.0;
@@ -264,14 +268,20 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
           label_in_view[i] = true;
         }
       }
+      t_walls = Clock::now();
+      seen_walls.Mark(true_pose, sensor);
+      seen_wall_wall_s += SecondsSince(t_walls);
     }
   } while (!simulator.done());
   std::vector<RunResult> results = pipeline.FinishAll();
+  const std::vector<WallSample> seen_wall = seen_walls.Seen();
   const Pose2 world_from_map = pipeline.slam().WorldFromMap(Pose2(first_true));
   const double wall_s = SecondsSince(start), cpu_s = ThreadCpuSeconds() - cpu_start_s;
   for (RunResult& result : results) {
     result.true_trajectory = true_trajectory;
     result.label_in_view = label_in_view;
+    result.seen_wall = seen_wall;
+    result.stats.seen_wall_wall_s = seen_wall_wall_s;
     result.world_from_map = world_from_map;
     if (!source.labels_path.empty()) result.labels = run_labels;
     result.source = source.map_yaml;

@@ -33,6 +33,7 @@
 
 #include "infer/describe.h"
 #include "infer/detector.h"
+#include "infer/seen_walls.h"
 #include "infer/tracker.h"
 #include "sim/map/grid.h"
 #include "sim/map/labels.h"
@@ -94,11 +95,12 @@ struct PipelineStats {
   int corrections = 0;      // loop-closure corrections handed to the tracker
   double duration_s = 0.0;  // scan time covered (first to last scan)
   // Shared by every detector of the run:
-  double wall_s = 0.0;        // the whole run (simulation included)
-  double cpu_s = 0.0;         // CPU time of the calling thread over the whole run
-  double sim_wall_s = 0.0;    // simulator steps
-  double slam_wall_s = 0.0;   // SLAM AddScan + map access
-  double input_wall_s = 0.0;  // local maps (both passes)
+  double wall_s = 0.0;            // the whole run (simulation included)
+  double cpu_s = 0.0;             // CPU time of the calling thread over the whole run
+  double sim_wall_s = 0.0;        // simulator steps
+  double slam_wall_s = 0.0;       // SLAM AddScan + map access
+  double input_wall_s = 0.0;      // local maps (both passes)
+  double seen_wall_wall_s = 0.0;  // the seen wall surface (simulation: SeenWalls)
   // This detector's own:
   double detect_wall_s = 0.0;  // detector (inputs built inside included), both passes
   double track_wall_s = 0.0;   // tracker + describer, both passes
@@ -119,6 +121,9 @@ struct RunResult {
   // Per label feature: at some detector frame it was in the field of view (true pose) and
   // in sight (LabelInSight): a label behind a wall was not seen and is no miss.
   std::vector<bool> label_in_view;
+  // Simulation: the true map's wall surface seen at some detector frame (infer/seen_walls.h,
+  // the field of view of `label_in_view`).
+  std::vector<WallSample> seen_wall;
   PipelineStats stats;
   std::string ended_early;  // the simulator's error if end_on_sim_error ended the run
   std::string source;       // the map or log path
@@ -177,11 +182,18 @@ class Pipeline {
   double last_time_s_ = 0.0;
 };
 
-// A label counts as seen (RunResult::label_in_view) only if the ray from the sensor to it
-// reaches it in the run's true world (walls and door panels) to within this distance:
-// labels sit in door frames, so the panel of a closed door must not hide its own label.
+// Whether the ray from the sensor to p_m reaches it in the run's true world (walls and door
+// panels) to within tolerance_m (a point closer than that is always in sight).
+bool InSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m,
+             double tolerance_m);
+// A label counts as seen (RunResult::label_in_view) only if it is in sight to within this
+// distance: labels sit in door frames, so the panel of a closed door must not hide its own
+// label.
 inline constexpr double kLabelSightToleranceM = 0.3;
-bool LabelInSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m);
+inline bool LabelInSight(const sim::world::World& world, const Pose2& sensor,
+                         const Eigen::Vector2d& p_m) {
+  return InSight(world, sensor, p_m, kLabelSightToleranceM);
+}
 
 // Simulates `source` with the pipeline in the loop (frames are timed as in sim/run).
 RunResult RunSimulation(const SimSource& source, FeatureDetector& detector,

@@ -304,6 +304,10 @@ TEST(Pipeline, SharedRunEqualsSeparateRuns) {
   EXPECT_GT(callbacks, 0);
   EXPECT_EQ(both[0].slam_map.cells(), ra.slam_map.cells());
   EXPECT_EQ(both[1].world_from_map->vector(), rb.world_from_map->vector());
+  // The seen wall surface is the run's, shared by its detectors.
+  EXPECT_FALSE(ra.seen_wall.empty());
+  EXPECT_EQ(both[0].seen_wall, ra.seen_wall);
+  EXPECT_EQ(both[1].seen_wall, ra.seen_wall);
   EXPECT_GT(both[0].stats.cpu_s, 0.0);
   EXPECT_THROW(Pipeline(std::vector<FeatureDetector*>{}, o), sim::common::Error);
   Pipeline two(std::vector<FeatureDetector*>{&shared_a, &shared_b}, o);

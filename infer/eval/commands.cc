@@ -554,6 +554,7 @@ struct MapArgs {
   uint64_t seed = 1;
   double max_time_s = 0.0;
   bool no_explored = false, only_final = false;
+  double plain_wall_margin_m = MapScoreOptions().plain_wall_margin_m;
   DetectorArgs det;
 };
 
@@ -580,8 +581,12 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
                                         std::to_string(r.runs.size()) +
                                         " runs ended early (robot stuck: scored until then)"
                                   : std::string()) +
-                   "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary);
-  if (o.explored) md += "\nExplored:\n\n" + SummaryTable(r.explored_summary);
+                   "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary) + "\n" +
+                   PlainWallLine(r.unexplored_walls) + "\n";
+  if (o.explored) {
+    md += "\nExplored:\n\n" + SummaryTable(r.explored_summary) + "\n" +
+          PlainWallLine(r.explored_walls) + "\n";
+  }
   sim::common::WriteFileAtomically(dir + "/map.md", md);
   std::cout << md;
 }
@@ -603,6 +608,7 @@ std::vector<TrackSupport> ParseTrackSupportList(const std::vector<std::string>& 
 
 void RunMap(const MapArgs& a) {
   if (a.threads < 1) throw Error("--threads must be >= 1");
+  if (!(a.plain_wall_margin_m >= 0)) throw Error("--plain-wall-margin-m must be >= 0");
   // The detectors under test and their output folders: one (--weights / --detector, OUT)
   // or a list (--detectors, OUT/<name>); with several --track-support rules, each detector
   // under each rule (OUT[/<name>]/<rule>).
@@ -626,6 +632,7 @@ void RunMap(const MapArgs& a) {
   o.score.split = ParseSplit(a.split);
   o.score.only_final = a.only_final;
   o.score.alignment = ParseAlignment(a.align);
+  o.score.plain_wall_margin_m = a.plain_wall_margin_m;
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = rules[0];
   o.pipeline.tracker.link = ParseTrackLink(a.track_link);
@@ -806,6 +813,10 @@ void RegisterCommands(CLI::App& app) {
       ->capture_default_str();
   m->add_option("--track-link", ma->track_link, kTrackLinkHelp)->capture_default_str();
   m->add_option("--align", ma->align, kAlignHelp)->capture_default_str();
+  m->add_option("--plain-wall-margin-m", ma->plain_wall_margin_m,
+                "closed rooms on plain walls (map.md): wall seen and closed-room features "
+                "count only farther than this from every label")
+      ->capture_default_str();
   m->add_option("--threads", ma->threads,
                 "worker threads, each running whole (seed, map) runs; the results do not "
                 "depend on it")

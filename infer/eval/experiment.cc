@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 
@@ -45,15 +46,17 @@ void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& 
       return local.WorldFromMapAt(p);
     };
   }
-  record.unexplored = ScoreMap(TrackedToWorld(run.features, world_from_map_at, score.only_final),
-                               *run.labels, run.label_in_view, score)
-                          .counts;
+  const MapScore u = ScoreMap(TrackedToWorld(run.features, world_from_map_at, score.only_final),
+                              *run.labels, run.label_in_view, score);
+  record.unexplored = u.counts;
+  record.unexplored_walls = ScorePlainWalls(run.seen_wall, u, *run.labels, score);
   // An explored pass that found nothing still misses every label it saw.
   if (run.explored_pass) {
-    record.explored =
+    const MapScore e =
         ScoreMap(TrackedToWorld(run.explored_features, world_from_map_at, score.only_final),
-                 *run.labels, run.label_in_view, score)
-            .counts;
+                 *run.labels, run.label_in_view, score);
+    record.explored = e.counts;
+    record.explored_walls = ScorePlainWalls(run.seen_wall, e, *run.labels, score);
   }
 }
 
@@ -141,6 +144,8 @@ std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string
           sum_u[c] += rec.unexplored[c];
           sum_e[c] += rec.explored[c];
         }
+        r.unexplored_walls += rec.unexplored_walls;
+        r.explored_walls += rec.explored_walls;
         r.runs.push_back(rec);
         r.cpu_s += rec.stats.cpu_s;
         r.ended_early += !rec.ended_early.empty();
@@ -157,6 +162,17 @@ std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string
   return out;
 }
 
+namespace {
+
+nlohmann::json PlainWallJson(const PlainWallCount& c) {
+  const double rate = c.per_20m();
+  return {{"closed_rooms", c.closed_rooms},
+          {"plain_wall_m", c.plain_wall_m},
+          {"per_20m", std::isnan(rate) ? nlohmann::json() : nlohmann::json(rate)}};
+}
+
+}  // namespace
+
 nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentOptions& o,
                               const std::string& detector) {
   nlohmann::json runs = nlohmann::json::array();
@@ -167,18 +183,23 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
       u[name] = CountsJson(x.unexplored[c]);
       e[name] = CountsJson(x.explored[c]);
     }
-    runs.push_back({{"labels", x.labels_path},
-                    {"seed", x.seed},
-                    {"sim_seed", x.sim_seed},
-                    {"unexplored", u},
-                    {"explored", e},
-                    {"detector_frames", x.stats.detector_frames},
-                    {"duration_s", x.stats.duration_s},
-                    {"wall_s", x.stats.wall_s},
-                    {"cpu_s", x.stats.cpu_s},
-                    {"detect_wall_s", x.stats.detect_wall_s},
-                    {"ended_early",
-                     x.ended_early.empty() ? nlohmann::json() : nlohmann::json(x.ended_early)}});
+    const nlohmann::json explored_walls =
+        o.explored ? PlainWallJson(x.explored_walls) : nlohmann::json();
+    runs.push_back(
+        {{"labels", x.labels_path},
+         {"seed", x.seed},
+         {"sim_seed", x.sim_seed},
+         {"unexplored", u},
+         {"explored", e},
+         {"detector_frames", x.stats.detector_frames},
+         {"duration_s", x.stats.duration_s},
+         {"wall_s", x.stats.wall_s},
+         {"cpu_s", x.stats.cpu_s},
+         {"detect_wall_s", x.stats.detect_wall_s},
+         {"ended_early", x.ended_early.empty() ? nlohmann::json() : nlohmann::json(x.ended_early)},
+         {"unexplored_plain_walls", PlainWallJson(x.unexplored_walls)},
+         {"explored_plain_walls", explored_walls},
+         {"seen_wall_wall_s", x.stats.seen_wall_wall_s}});
   }
   return {{"experiment", "map"},
           {"detector", detector},
@@ -195,6 +216,9 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
           {"maps", r.maps},
           {"unexplored", SummaryJson(r.unexplored_summary)},
           {"explored", o.explored ? SummaryJson(r.explored_summary) : nlohmann::json()},
+          {"plain_wall_margin_m", o.score.plain_wall_margin_m},
+          {"unexplored_plain_walls", PlainWallJson(r.unexplored_walls)},
+          {"explored_plain_walls", o.explored ? PlainWallJson(r.explored_walls) : nlohmann::json()},
           {"per_run", runs},
           {"ended_early", r.ended_early},
           {"shared_with", r.shared_with},

@@ -22,6 +22,7 @@
 #include "infer/detector.h"
 #include "infer/eval/map_score.h"
 #include "infer/eval/report.h"
+#include "infer/eval/wall_score.h"
 #include "infer/pipeline.h"
 
 namespace navfeat::infer::eval {
@@ -46,6 +47,7 @@ struct MapRunRecord {
   uint64_t seed = 0;      // the experiment's seed
   uint64_t sim_seed = 0;  // the simulator's
   ClassCounts unexplored{}, explored{};
+  PlainWallCount unexplored_walls, explored_walls;  // closed rooms on plain walls
   PipelineStats stats;      // wall_s / cpu_s: the whole shared run (all detectors of it)
   std::string ended_early;  // the simulator's error if the robot got stuck (scored until then)
 };
@@ -54,9 +56,10 @@ struct MapExperimentResult {
   std::vector<MapRunRecord> runs;                 // per seed and map
   std::vector<ClassCounts> unexplored, explored;  // per seed, summed over the maps
   std::array<ClassSummary, kNumClasses> unexplored_summary, explored_summary;
-  std::vector<std::string> maps;         // the labels files that took part
-  std::vector<std::string> shared_with;  // every detector of the shared runs, in order
-  int ended_early = 0;                   // runs the simulator ended early (robot stuck)
+  PlainWallCount unexplored_walls, explored_walls;  // summed over every run
+  std::vector<std::string> maps;                    // the labels files that took part
+  std::vector<std::string> shared_with;             // every detector of the shared runs, in order
+  int ended_early = 0;                              // runs the simulator ended early (robot stuck)
   int workers = 1;
   double wall_s = 0.0;  // the whole experiment (all detectors)
   double cpu_s = 0.0;   // summed CPU time of the runs (all detectors)
@@ -84,7 +87,8 @@ std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string
                                                    const MapExperimentOptions& options,
                                                    const ExperimentProgress& progress = {});
 
-// Scores one finished run (both passes when the explored pass ran).
+// Scores one finished run (both passes when the explored pass ran): the counts and the
+// closed rooms on plain walls.
 void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& record);
 
 // JSON of the whole result: options, maps, per-run counts, summaries.

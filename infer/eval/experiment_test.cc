@@ -55,11 +55,21 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
   run.features = {t};
   t.position_m = {3, 3};
   run.explored_features = {t};
+  // A closed room on a plain wall of 0.3 m (the cell at 0.5 m from the label is near it).
+  t.cls = FeatureClass::kClosedRoom;
+  t.class_probability = {0.7, 0, 0};
+  t.position_m = {0, 8};  // world (5, 8)
+  run.explored_features.push_back(t);
+  run.seen_wall = {{{5, 8}, 0.1}, {{5.1, 8}, 0.2}, {{5, 5.5}, 0.4}};
   run.explored_pass = true;
   MapRunRecord r;
   ScoreRun(run, {}, r);
   EXPECT_EQ(r.unexplored[1], (Counts{1, 0, 0}));
   EXPECT_EQ(r.explored[1], (Counts{0, 1, 1}));
+  EXPECT_EQ(r.unexplored_walls.closed_rooms, 0);
+  EXPECT_NEAR(r.unexplored_walls.plain_wall_m, 0.3, 1e-12);
+  EXPECT_EQ(r.explored_walls.closed_rooms, 1);
+  EXPECT_NEAR(r.explored_walls.plain_wall_m, 0.3, 1e-12);
   // An explored pass without a single feature misses the label (recall 0, not undefined).
   run.explored_features.clear();
   MapRunRecord empty;
@@ -128,7 +138,7 @@ class AheadDetector : public FeatureDetector {
 nlohmann::json WithoutTimings(nlohmann::json j) {
   for (const char* k : {"wall_s", "cpu_s", "workers", "shared_with"}) j.erase(k);
   for (nlohmann::json& r : j["per_run"]) {
-    for (const char* k : {"wall_s", "cpu_s", "detect_wall_s"}) r.erase(k);
+    for (const char* k : {"wall_s", "cpu_s", "detect_wall_s", "seen_wall_wall_s"}) r.erase(k);
   }
   return j;
 }
@@ -156,9 +166,20 @@ TEST(ExperimentTest, ShortSimulatedRunsAreScoredPerSeed) {
   for (const MapRunRecord& x : r.runs) fp += x.unexplored[2].tp + x.unexplored[2].fp;
   EXPECT_GT(fp, 0);
   EXPECT_EQ(r.unexplored_summary[2].total.tp + r.unexplored_summary[2].total.fp, fp);
+  // Every run saw some wall; the sums are the runs'.
+  double wall_m = 0;
+  for (const MapRunRecord& x : r.runs) {
+    EXPECT_GT(x.unexplored_walls.plain_wall_m, 0.0);
+    wall_m += x.unexplored_walls.plain_wall_m;
+  }
+  EXPECT_DOUBLE_EQ(r.unexplored_walls.plain_wall_m, wall_m);
   const nlohmann::json j = ExperimentJson(r, o, det.Name());
   EXPECT_EQ(j["per_run"].size(), 2u);
   EXPECT_EQ(j["split"], "all");
+  EXPECT_EQ(j["plain_wall_margin_m"], 1.0);
+  EXPECT_DOUBLE_EQ(j["unexplored_plain_walls"]["plain_wall_m"].get<double>(), wall_m);
+  EXPECT_EQ(j["per_run"][0]["unexplored_plain_walls"]["closed_rooms"], 0);  // corridors only
+  EXPECT_TRUE(j["per_run"][0]["explored_plain_walls"].is_object());
 }
 
 // Two detectors sharing each run, on two workers, give each the result of its own

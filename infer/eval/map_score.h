@@ -36,6 +36,8 @@ struct MapScoreOptions {
   std::optional<sim::map::Split> split;  // none: every label / feature
   bool only_final = false;  // true: only features that left the view (Experiment Two strict)
   Alignment alignment = Alignment::kLocal;  // how features reach the world frame
+  // Closed rooms on plain walls (wall_score.h): wall and features this far from every label.
+  double plain_wall_margin_m = 1.0;
 };
 
 // Tracked features as match.h points in the world frame, P = the mean P(class) of the
