@@ -235,7 +235,7 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
   pipeline.set_callback(callback);
   std::vector<bool> label_in_view(run_labels.features.size(), false);
   auto t_walls = Clock::now();
-  SeenWalls seen_walls(simulator.world(), options.tracker.view);
+  SeenWalls seen_walls(simulator.world(), source.world.unknown, options.tracker.view);
   double seen_wall_wall_s = SecondsSince(t_walls);
   std::vector<Eigen::Vector3d> true_trajectory;
   Eigen::Vector3d first_true(0, 0, 0);

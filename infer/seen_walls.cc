@@ -10,6 +10,7 @@ namespace navfeat::infer {
 namespace {
 
 using sim::map::OccupancyGrid;
+using sim::world::UnknownPolicy;
 
 constexpr int kAxisRadiusCells = 2;  // the 5 x 5 window of a cell's wall direction
 
@@ -17,9 +18,12 @@ bool FreeAt(const OccupancyGrid& g, int ix, int iy) {
   return g.Contains(ix, iy) && g.IsFree(ix, iy);
 }
 
-// The exposed faces of cell (ix, iy) (WallSample's bits), 0 if it is no surface cell.
-uint8_t ExposedFaces(const OccupancyGrid& g, int ix, int iy) {
-  if (!g.IsOccupied(ix, iy)) return 0;
+// The exposed faces of cell (ix, iy) (SeenWalls::faces_' bits), 0 if it is no surface cell.
+// An obstacle is what stops the laser (sim/world/raycast.h).
+uint8_t ExposedFaces(const OccupancyGrid& g, int ix, int iy, UnknownPolicy unknown) {
+  const bool obstacle = g.IsOccupied(ix, iy) ||
+                        (unknown == UnknownPolicy::kHit && g.at(ix, iy) == sim::map::kUnknown);
+  if (!obstacle) return 0;
   return (FreeAt(g, ix + 1, iy) ? 1 : 0) | (FreeAt(g, ix - 1, iy) ? 2 : 0) |
          (FreeAt(g, ix, iy + 1) ? 4 : 0) | (FreeAt(g, ix, iy - 1) ? 8 : 0);
 }
@@ -31,13 +35,13 @@ struct Surface {
   std::vector<WallSample> samples;
 };
 
-Surface SurfaceOf(const OccupancyGrid& g) {
+Surface SurfaceOf(const OccupancyGrid& g, UnknownPolicy unknown) {
   const int w = g.width(), h = g.height();
   std::vector<uint8_t> faces(static_cast<size_t>(w) * h, 0);
   Surface s;
   for (int iy = 0; iy < h; ++iy) {
     for (int ix = 0; ix < w; ++ix) {
-      const uint8_t f = ExposedFaces(g, ix, iy);
+      const uint8_t f = ExposedFaces(g, ix, iy, unknown);
       faces[static_cast<size_t>(iy) * w + ix] = f;
       if (f) {
         s.cells.emplace_back(ix, iy);
@@ -72,16 +76,18 @@ Surface SurfaceOf(const OccupancyGrid& g) {
 
 }  // namespace
 
-std::vector<WallSample> WallSurface(const OccupancyGrid& grid) { return SurfaceOf(grid).samples; }
+std::vector<WallSample> WallSurface(const OccupancyGrid& grid, UnknownPolicy unknown) {
+  return SurfaceOf(grid, unknown).samples;
+}
 
-SeenWalls::SeenWalls(const sim::world::World& world, const FieldOfView& view,
+SeenWalls::SeenWalls(const sim::world::World& world, UnknownPolicy unknown, const FieldOfView& view,
                      double sight_tolerance_m)
     : world_(world), view_(view), sight_tolerance_m_(sight_tolerance_m) {
   if (!(sight_tolerance_m >= 0.0)) {
     throw sim::common::Error("seen walls: sight_tolerance_m must be >= 0, got " +
                              std::to_string(sight_tolerance_m));
   }
-  Surface s = SurfaceOf(world.grid());
+  Surface s = SurfaceOf(world.grid(), unknown);
   samples_ = std::move(s.samples);
   cells_ = std::move(s.cells);
   faces_ = std::move(s.faces);

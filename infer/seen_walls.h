@@ -2,14 +2,20 @@
 // detector's field of view and in sight at some detector frame. It is the denominator of
 // "closed rooms on plain walls" (infer/eval/wall_score.h, docs/benchmarks.md).
 //
-// Wall surface: the occupied cells of the run's world grid (sim/world: drawn door panels
-// erased) with a free 4-neighbour. Each stands for length_m of wall = resolution /
-// max(|cos φ|, |sin φ|), φ the wall's direction at the cell: the principal axis of the
-// surface cells within 2 cells (5 x 5). Why: a straight digital wall at an angle φ from the
-// nearest grid axis has one surface cell per column (row), i.e. one per resolution / cos φ
-// of wall, so this is exact for straight walls at any angle, where count x resolution would
-// be 29 % short at 45° (the G4S map is drawn at about 40°). Corners and clutter get at most
-// √2 x resolution per cell. A 1-cell-thick wall's two faces are one cell: counted once.
+// Wall surface: the obstacle cells of the run's world grid (sim/world: drawn door panels
+// erased) with a free 4-neighbour. An obstacle is what stops the simulated laser
+// (sim/world/raycast.h): an occupied cell, and an unknown one under UnknownPolicy::kHit (the
+// default). In the real maps most walls are unknown space bounding the free space: Willow
+// Garage has 270 m of surface from occupied cells alone, 2,596 m with unknown ones. Furniture
+// and clutter in the map are surface too.
+//
+// Length: each surface cell stands for resolution / max(|cos φ|, |sin φ|) of wall, φ the
+// wall's direction at the cell, the principal axis of the surface cells in its 5 x 5 window.
+// Why: a straight digital wall at angle φ from the nearest grid axis has one surface cell
+// per column (row), one per resolution / cos φ of wall; so this is exact for straight walls
+// at any angle, where count x resolution is 29 % short at 45° (the G4S map is drawn at about
+// 40°). A corner or a lone cell gets between 1 and √2 x resolution. A 1-cell-thick wall's
+// two faces are one cell: counted once.
 //
 // Seen at a frame (true robot pose): the cell's centre is in InFieldOfView (infer/tracker.h:
 // the robot-centred 8 x 8 m square and the laser fan), the sensor lies beyond the line of one
@@ -49,14 +55,17 @@ struct WallSample {
 inline constexpr double kWallSightToleranceM = 0.1;
 
 // The wall surface of `grid` with each cell's length, in storage order (rows from the
-// bottom, sim/map/grid.h).
-std::vector<WallSample> WallSurface(const sim::map::OccupancyGrid& grid);
+// bottom, sim/map/grid.h); `unknown` as the world's laser treats unknown cells.
+std::vector<WallSample> WallSurface(
+    const sim::map::OccupancyGrid& grid,
+    sim::world::UnknownPolicy unknown = sim::world::UnknownPolicy::kHit);
 
-// Marks the surface of world.grid() seen over a run's frames. Keeps a reference to `world`.
+// Marks the surface of world.grid() seen over a run's frames; `unknown`: the world's
+// WorldConfig::unknown. Keeps a reference to `world`.
 class SeenWalls {
  public:
-  SeenWalls(const sim::world::World& world, const FieldOfView& view,
-            double sight_tolerance_m = kWallSightToleranceM);
+  SeenWalls(const sim::world::World& world, sim::world::UnknownPolicy unknown,
+            const FieldOfView& view, double sight_tolerance_m = kWallSightToleranceM);
   // One detector frame: the true robot pose and the sensor's (both world frame).
   void Mark(const Pose2& robot, const Pose2& sensor);
   // The surface cells seen at some frame so far, in WallSurface's order.

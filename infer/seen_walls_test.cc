@@ -12,6 +12,7 @@ namespace {
 using sim::map::kFree;
 using sim::map::kOccupied;
 using sim::map::OccupancyGrid;
+constexpr auto kHit = sim::world::UnknownPolicy::kHit;
 
 OccupancyGrid FreeGrid(int w, int h) {
   sim::map::MapInfo info;
@@ -67,6 +68,20 @@ TEST(WallSurface, LoneCellAndThinWall) {
   EXPECT_NEAR(TotalM(s), 1.1, 1e-12);
 }
 
+// The laser stops at unknown cells by default: unknown space bounding the free space is wall
+// (most walls of the real maps are).
+TEST(WallSurface, UnknownIsWallWhereTheLaserStopsAtIt) {
+  OccupancyGrid g = FreeGrid(10, 10);
+  for (int x = 0; x < 10; ++x) {
+    for (int y = 5; y < 10; ++y) g.at(x, y) = sim::map::kUnknown;
+  }
+  const std::vector<WallSample> hit = WallSurface(g);
+  ASSERT_EQ(hit.size(), 10u);
+  EXPECT_DOUBLE_EQ(hit[0].position_m.y(), 0.55);
+  EXPECT_NEAR(TotalM(hit), 1.0, 1e-12);
+  EXPECT_TRUE(WallSurface(g, sim::world::UnknownPolicy::kFree).empty());
+}
+
 // A wall 2 cells thick across a 6 x 4 m room of 0.1 m cells, at y = 2.0 .. 2.2 m: its
 // south face (row 20, centres y = 2.05) and north face (row 21, y = 2.15).
 sim::world::World WallWorld() {
@@ -80,7 +95,7 @@ sim::world::World WallWorld() {
 // |x - 3.02| <= 1.819: x = 1.25 .. 4.75, 36 cells. The north face is the wall's back.
 TEST(SeenWalls, FrontFaceSeenToWithinTheToleranceBackFaceNever) {
   const sim::world::World world = WallWorld();
-  SeenWalls seen(world, FieldOfView{});
+  SeenWalls seen(world, kHit, FieldOfView{});
   EXPECT_EQ(seen.surface_cells(), 120u);
   const Pose2 facing(3.02, 1.0, M_PI / 2);
   seen.Mark(facing, facing);
@@ -104,7 +119,7 @@ TEST(SeenWalls, OnlyInTheFieldOfView) {
   const sim::world::World world = WallWorld();
   // Facing +x: the 270° fan leaves out the wedge behind, x - 3.02 < -1.05: x >= 2.05 of the
   // 36 cells in sight, 28 cells.
-  SeenWalls fan(world, FieldOfView{});
+  SeenWalls fan(world, kHit, FieldOfView{});
   const Pose2 east(3.02, 1.0, 0.0);
   fan.Mark(east, east);
   const std::vector<WallSample> s = fan.Seen();
@@ -113,11 +128,11 @@ TEST(SeenWalls, OnlyInTheFieldOfView) {
   // A 2 x 2 m square does not reach the wall 1.05 m away.
   FieldOfView small;
   small.half_extent_m = 1.0;
-  SeenWalls near(world, small);
+  SeenWalls near(world, kHit, small);
   const Pose2 facing(3.02, 1.0, M_PI / 2);
   near.Mark(facing, facing);
   EXPECT_TRUE(near.Seen().empty());
-  EXPECT_THROW(SeenWalls(world, FieldOfView{}, -1.0), sim::common::Error);
+  EXPECT_THROW(SeenWalls(world, kHit, FieldOfView{}, -1.0), sim::common::Error);
 }
 
 }  // namespace

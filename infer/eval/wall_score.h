@@ -3,10 +3,11 @@
 // Experiment Three(a) reads "fewer than one closed-room feature per 20 m of plain wall".
 //
 // Definition, for one run:
-//   - plain wall seen: the length of the true map's wall surface seen at some detector frame
+//   - plain wall seen: the length of the true map's wall surface (obstacle cells, unknown
+//     ones included, with a free 4-neighbour) seen at some detector frame
 //     (RunResult::seen_wall, infer/seen_walls.h: in the field of view and in sight from the
-//     true pose; each surface cell stands for its length, exact for straight walls at any
-//     angle) whose cells lie farther than plain_wall_margin_m from every label of the map (doors
+//     true pose; each cell stands for its length, exact for straight walls at any angle)
+//     whose cells lie farther than plain_wall_margin_m from every label of the map (doors
 //     in any state, corridor mouths; counted or not) and, with a split, in its region;
 //   - closed rooms on plain walls: the tracked closed-room features of the scored map
 //     (map_score.h: in the labels' frame by the score's alignment, in the split's region)

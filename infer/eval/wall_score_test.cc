@@ -9,6 +9,7 @@ namespace {
 
 using sim::map::kFree;
 using sim::map::kOccupied;
+constexpr auto kHit = sim::world::UnknownPolicy::kHit;
 
 // A corridor 10 m long and 2 m wide (0.1 m cells; y = 0.1 .. 2.1 m) between a south wall
 // (row 0) and a north wall 2 cells thick (y = 2.1 .. 2.3 m) with a closed door 1 m wide at
@@ -46,7 +47,7 @@ Corridor MakeCorridor() {
 
 // The robot drives the corridor's middle (y = 1 m) facing east, a frame every 0.5 m.
 std::vector<WallSample> SeenFromTheCorridor(const sim::world::World& world) {
-  SeenWalls seen(world, FieldOfView{});
+  SeenWalls seen(world, kHit, FieldOfView{});
   for (int k = 1; k <= 19; ++k) {
     const Pose2 pose(0.5 * k, 1.0, 0.0);
     seen.Mark(pose, pose);
