@@ -170,6 +170,17 @@ train::ClassThresholds OperatingPoint(const DetectorArgs& a) {
   return t;
 }
 
+// The tracked operating point per class (what the runtime's detector uses): --threshold,
+// else the file's tracked thresholds, else 0.5.
+train::ClassThresholds TrackedOperatingPoint(const DetectorArgs& a) {
+  train::ClassThresholds t;
+  t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
+  if (!a.threshold && a.detector == "network") {
+    if (const auto file = train::ReadWeightsThresholds(a.weights)) t = *file;
+  }
+  return t;
+}
+
 std::optional<float> AsFloat(const std::optional<double>& v) {
   return v ? std::optional<float>(static_cast<float>(*v)) : std::nullopt;
 }
@@ -651,7 +662,7 @@ void RunMap(const MapArgs& a) {
         if (w == 0) base_names.push_back(sets[0].back()->Name());
         continue;
       }
-      const train::ClassThresholds op = OperatingPoint(d.args);
+      const train::ClassThresholds op = TrackedOperatingPoint(d.args);
       auto shared = std::make_shared<SharedDetections>(
           MakeDetector(d.args, *std::min_element(op.begin(), op.end())));
       if (w == 0) base_names.push_back(shared->Name());
@@ -680,7 +691,7 @@ void RunMap(const MapArgs& a) {
     const std::string name = list[d].name.empty() ? base_names[d] : list[d].name;
     const std::string dir = a.detectors.empty() ? a.out : a.out + "/" + list[d].name;
     std::optional<train::ClassThresholds> thresholds;
-    if (list[d].args.detector == "network") thresholds = OperatingPoint(list[d].args);
+    if (list[d].args.detector == "network") thresholds = TrackedOperatingPoint(list[d].args);
     for (size_t k = 0; k < num_rules; ++k) {
       MapExperimentOptions ok = o;
       ok.pipeline.tracker.support = rules[k];

@@ -186,6 +186,35 @@ TEST_F(EvalCommandsTest, MapRunsEveryTrackSupportRuleOnTheSameRuns) {
   }
 }
 
+// eval map runs at the file's tracked thresholds (the runtime's), not its frame thresholds:
+// alone and as lanes of several support rules, and says so in map.json.
+TEST_F(EvalCommandsTest, MapUsesTheTrackedThresholdsNotTheFrameOnes) {
+  train::Network net(train::NetworkConfig::Tiny(1));
+  train::LoadWeights(path("map.nvw"), net);
+  const train::ClassThresholds tracked = {0.0625f, 0.0625f, 0.0625f};
+  const train::ClassThresholds frame = {0.9375f, 0.9375f, 0.9375f};
+  train::SaveWeights(path("two.nvw"), net, train::ModelKind::kMap, tracked, "", frame);
+  const std::string labels = std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_office_c.yaml";
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        "map", "--labels",  labels,          "--runs",        "1",       "--max-time-s",
+        "8",   "--weights", path("two.nvw"), "--no-explored", "--split", "all"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Eval(args);
+  };
+  auto read = [&](const std::string& file) {
+    return nlohmann::json::parse(std::ifstream(path(file)));
+  };
+  run({"--out", path("alone")});
+  run({"--track-support", "paper,frames=3", "--out", path("lanes")});
+  run({"--threshold", "0.0625", "--out", path("explicit")});
+  for (const char* f : {"alone/map.json", "lanes/frames=3/map.json"}) {
+    EXPECT_EQ(read(f)["thresholds"]["corridor"].get<float>(), tracked[2]) << f;
+  }
+  EXPECT_EQ(read("lanes/frames=3/map.json")["unexplored"], read("alone/map.json")["unexplored"]);
+  EXPECT_EQ(read("explicit/map.json")["unexplored"], read("alone/map.json")["unexplored"]);
+}
+
 TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
   try {
     Eval({"thresholds", "--data", path("data"), "--weights", path("missing.nvw"), "--out",
