@@ -104,6 +104,11 @@ cv::Scalar ClassColor(FeatureClass cls) {
 
 std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* labels,
                            const FeatureMatch* match) {
+  return FeatureMapDocument(run, labels, match).dump(1) + "\n";
+}
+
+ordered_json FeatureMapDocument(const RunResult& run, const std::vector<LabelPoint>* labels,
+                                const FeatureMatch* match) {
   ordered_json j;
   j["version"] = 1;
   j["source"] = run.source;
@@ -184,11 +189,11 @@ std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* 
     score["missed_labels"] = missed;
     j["score"] = score;
   }
-  return j.dump(1) + "\n";
+  return j;
 }
 
 cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
-                  const FeatureMatch* match, int scale) {
+                  const FeatureMatch* match, int scale, double max_step_m) {
   const sim::map::OccupancyGrid& map = run.slam_map;
   cv::Mat grey = map.width() > 0 ? sim::slam::RenderMap(map) : cv::Mat(100, 100, CV_8UC1, 205);
   cv::Mat img;
@@ -202,8 +207,10 @@ cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
   };
   const double cell_px = scale / map.info().resolution_m;  // pixels per metre
   for (size_t i = 1; i < run.trajectory.size(); ++i) {
-    cv::line(img, px(run.trajectory[i - 1].pose.translation()),
-             px(run.trajectory[i].pose.translation()), cv::Scalar(60, 140, 255), 1, cv::LINE_AA);
+    const Eigen::Vector2d a = run.trajectory[i - 1].pose.translation(),
+                          b = run.trajectory[i].pose.translation();
+    if ((b - a).norm() > max_step_m) continue;
+    cv::line(img, px(a), px(b), cv::Scalar(60, 140, 255), 1, cv::LINE_AA);
   }
   const int r = std::max(3, static_cast<int>(std::lround(0.25 * cell_px)));
   if (labels && match) {

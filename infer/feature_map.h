@@ -21,6 +21,8 @@
 #define NAVFEAT_INFER_FEATURE_MAP_H_
 
 #include <Eigen/Core>
+#include <cmath>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -64,10 +66,16 @@ cv::Scalar ClassColor(FeatureClass cls);
 // The JSON document of a run (docs/runtime.md); `match` and `labels` may be null.
 std::string FeatureMapJson(const RunResult& run, const std::vector<LabelPoint>* labels,
                            const FeatureMatch* match);
+// The same document before it is written, for a command to add its own keys (navfeat
+// detect).
+nlohmann::ordered_json FeatureMapDocument(const RunResult& run,
+                                          const std::vector<LabelPoint>* labels,
+                                          const FeatureMatch* match);
 
-// The PNG image (BGR) of a run; `labels` / `match` may be null (no ×, ○).
+// The PNG image (BGR) of a run; `labels` / `match` may be null (no ×, ○). Trajectory steps
+// longer than `max_step_m` are not drawn (navfeat detect's walk jumps between graph parts).
 cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
-                  const FeatureMatch* match, int scale = 2);
+                  const FeatureMatch* match, int scale = 2, double max_step_m = INFINITY);
 
 }  // namespace navfeat::infer
 

@@ -92,6 +92,8 @@ TEST(FeatureMap, JsonHoldsFeaturesSentencesAndScore) {
   EXPECT_EQ(j["score"]["corridor"]["fp"], 1);
   // Without labels: no score.
   EXPECT_FALSE(nlohmann::json::parse(FeatureMapJson(run, nullptr, nullptr)).contains("score"));
+  // The document is the file before it is written.
+  EXPECT_EQ(FeatureMapDocument(run, &labels, &m).dump(1) + "\n", FeatureMapJson(run, &labels, &m));
 }
 
 // Feature 1 at (2.25, 1.25) m = grid (4.5, 2.5) -> pixel (9, 15) at scale 2 on a 20 px
@@ -110,6 +112,18 @@ TEST(FeatureMap, PngDrawsFeaturesInClassColours) {
   const cv::Vec3b cross = img.at<cv::Vec3b>(5 - 4, 29 - 4);  // on the × of feature 2 (29, 5)
   EXPECT_EQ(cross, cv::Vec3b(0, 0, 230));
   EXPECT_EQ(ClassColor(FeatureClass::kOpenRoom), cv::Scalar(220, 90, 20));
+}
+
+// A trajectory step longer than max_step_m is not drawn: (1, 1) -> (4, 1) m crosses pixel
+// (10, 16) (x 2.5 m, y 1 m at scale 2 on the 20 px high map) only when drawn.
+TEST(FeatureMap, PngLeavesOutLongTrajectorySteps) {
+  RunResult run = SmallRun();
+  run.features.clear();
+  run.trajectory = {{0.0, Pose2(1, 1, 0), false}, {1.0, Pose2(4, 1, 0), false}};
+  const cv::Vec3b white(254, 254, 254);  // a free cell; the orange line is anti-aliased
+  EXPECT_NE(RenderRun(run, nullptr, nullptr, 2).at<cv::Vec3b>(16, 10), white);
+  EXPECT_NE(RenderRun(run, nullptr, nullptr, 2, 3.0).at<cv::Vec3b>(16, 10), white);
+  EXPECT_EQ(RenderRun(run, nullptr, nullptr, 2, 2.9).at<cv::Vec3b>(16, 10), white);
 }
 
 }  // namespace

@@ -33,10 +33,15 @@ double ThreadCpuSeconds() {
 
 bool InSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m,
              double tolerance_m) {
+  return InSight(world.caster(), sensor, p_m, tolerance_m);
+}
+
+bool InSight(const sim::world::RayCaster& caster, const Pose2& sensor, const Eigen::Vector2d& p_m,
+             double tolerance_m) {
   const Eigen::Vector2d d = p_m - sensor.translation();
   const double dist_m = d.norm();
   if (dist_m <= tolerance_m) return true;
-  const double hit_m = world.caster().Cast(sensor.translation(), std::atan2(d.y(), d.x()), dist_m);
+  const double hit_m = caster.Cast(sensor.translation(), std::atan2(d.y(), d.x()), dist_m);
   return hit_m >= dist_m - tolerance_m;
 }
 

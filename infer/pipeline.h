@@ -186,6 +186,8 @@ class Pipeline {
 // panels) to within tolerance_m (a point closer than that is always in sight).
 bool InSight(const sim::world::World& world, const Pose2& sensor, const Eigen::Vector2d& p_m,
              double tolerance_m);
+bool InSight(const sim::world::RayCaster& caster, const Pose2& sensor, const Eigen::Vector2d& p_m,
+             double tolerance_m);
 // A label counts as seen (RunResult::label_in_view) only if it is in sight to within this
 // distance: labels sit in door frames, so the panel of a closed door must not hide its own
 // label.
@@ -193,6 +195,11 @@ inline constexpr double kLabelSightToleranceM = 0.3;
 inline bool LabelInSight(const sim::world::World& world, const Pose2& sensor,
                          const Eigen::Vector2d& p_m) {
   return InSight(world, sensor, p_m, kLabelSightToleranceM);
+}
+// The same over any caster (a static map without door panels: navfeat detect).
+inline bool LabelInSight(const sim::world::RayCaster& caster, const Pose2& sensor,
+                         const Eigen::Vector2d& p_m) {
+  return InSight(caster, sensor, p_m, kLabelSightToleranceM);
 }
 
 // Simulates `source` with the pipeline in the loop (frames are timed as in sim/run).

@@ -38,13 +38,39 @@ MapScore ScoreMap(const std::vector<ScoredPoint>& features_world, const sim::map
     if (!label_in_view.empty() && !label_in_view[i]) continue;
     if (!in_split(f.position_m)) continue;
     s.labels.push_back({f.cls, 1.0f, f.position_m});
+    s.label_index.push_back(static_cast<int>(i));
   }
-  for (const ScoredPoint& p : features_world) {
-    if (in_split(p.position_m)) s.features.push_back(p);
+  for (size_t i = 0; i < features_world.size(); ++i) {
+    if (!in_split(features_world[i].position_m)) continue;
+    s.features.push_back(features_world[i]);
+    s.feature_index.push_back(static_cast<int>(i));
   }
   s.matching = MatchGreedy(s.features, s.labels, options.match);
   s.counts = CountMatches(s.features, s.labels, s.matching);
   return s;
+}
+
+FeatureMatch ToFeatureMatch(const MapScore& score, size_t num_features, size_t num_labels) {
+  FeatureMatch m;
+  m.label_of_feature.assign(num_features, -1);
+  m.feature_of_label.assign(num_labels, -1);
+  for (size_t d = 0; d < score.matching.label_of_detection.size(); ++d) {
+    const int l = score.matching.label_of_detection[d];
+    if (l < 0) continue;
+    const int f = score.feature_index.at(d), label = score.label_index.at(l);
+    if (f >= static_cast<int>(num_features) || label >= static_cast<int>(num_labels)) {
+      throw sim::common::Error(
+          "ToFeatureMatch: the score holds more features or labels than given");
+    }
+    m.label_of_feature[f] = label;
+    m.feature_of_label[label] = f;
+  }
+  for (int c = 0; c < kNumClasses; ++c) {
+    m.tp[c] = static_cast<int>(score.counts[c].tp);
+    m.fp[c] = static_cast<int>(score.counts[c].fp);
+    m.fn[c] = static_cast<int>(score.counts[c].fn);
+  }
+  return m;
 }
 
 }  // namespace navfeat::infer::eval

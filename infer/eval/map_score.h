@@ -25,6 +25,7 @@
 
 #include "infer/alignment.h"
 #include "infer/eval/match.h"
+#include "infer/feature_map.h"
 #include "infer/tracker.h"
 #include "sim/map/labels.h"
 #include "sim/slam/pose2.h"
@@ -55,11 +56,19 @@ struct MapScore {
   std::vector<ScoredPoint> features;  // the counted ones (world frame)
   std::vector<ScoredPoint> labels;    // the counted ones (world frame)
   Matching matching;                  // between those two
+  std::vector<int> feature_index;     // per counted feature, its index in features_world
+  std::vector<int> label_index;       // per counted label, its index in labels.features
 };
 
 // `label_in_view[i]` for labels.features[i] (empty: every label counts).
 MapScore ScoreMap(const std::vector<ScoredPoint>& features_world, const sim::map::MapLabels& labels,
                   const std::vector<bool>& label_in_view, const MapScoreOptions& options = {});
+
+// The score in the form infer/feature_map.h's writers draw and list (features.json's
+// `score`, × and ○ in the PNG): per feature of features_world its matched label's index in
+// labels.features (-1: none; also for features outside the split), per label its feature,
+// and the counts. `num_features` / `num_labels`: the sizes of those two lists.
+FeatureMatch ToFeatureMatch(const MapScore& score, size_t num_features, size_t num_labels);
 
 }  // namespace navfeat::infer::eval
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "infer/eval/report.h"
+#include "sim/common/error.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -70,6 +71,26 @@ TEST(ScoreMapTest, SplitAndViewFilters) {
   EXPECT_EQ(all.counts[0], (Counts{2, 0, 0}));
   EXPECT_EQ(all.counts[2], (Counts{1, 1, 0}));
   EXPECT_THROW(ScoreMap(feats, Labels(), {true}), std::exception);
+}
+
+TEST(ScoreMapTest, FeatureMatchIndexesTheInputLists) {
+  const std::vector<ScoredPoint> feats = {
+      {FeatureClass::kClosedRoom, 0.9f, {15.0, 1.0}},  // 0: train region, not counted
+      {FeatureClass::kCorridor, 0.6f, {5.2, 1.0}},     // 1: FP, its label was never in view
+      {FeatureClass::kClosedRoom, 0.9f, {1.3, 1.0}},   // 2: TP, label 0
+  };
+  MapScoreOptions o;
+  o.split = sim::map::Split::kTest;
+  const MapScore s = ScoreMap(feats, Labels(), {true, true, false, true}, o);
+  EXPECT_EQ(s.feature_index, (std::vector<int>{1, 2}));
+  EXPECT_EQ(s.label_index, (std::vector<int>{0, 1}));
+  const FeatureMatch m = ToFeatureMatch(s, feats.size(), 4);
+  EXPECT_EQ(m.label_of_feature, (std::vector<int>{-1, -1, 0}));
+  EXPECT_EQ(m.feature_of_label, (std::vector<int>{2, -1, -1, -1}));
+  EXPECT_EQ(m.tp, (std::array<int, 3>{1, 0, 0}));
+  EXPECT_EQ(m.fp, (std::array<int, 3>{0, 0, 1}));
+  EXPECT_EQ(m.fn, (std::array<int, 3>{0, 1, 0}));
+  EXPECT_THROW(ToFeatureMatch(s, 2, 4), sim::common::Error);  // feature 2 is not in a list of 2
 }
 
 TEST(ScoreMapTest, RunsAggregateToMeanAndStd) {

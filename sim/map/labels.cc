@@ -313,6 +313,10 @@ MapLabels LoadLabels(const std::string& path) {
 }
 
 void SaveLabels(const MapLabels& labels, const std::string& path) {
+  common::WriteFileAtomically(path, LabelsText(labels, path));
+}
+
+std::string LabelsText(const MapLabels& labels, const std::string& path) {
   std::ostringstream o;
   o << "# navfeat labels (format: docs/labels.md). Positions in metres, map frame.\n"
     << "version: " << kVersion << "\n"
@@ -354,7 +358,7 @@ void SaveLabels(const MapLabels& labels, const std::string& path) {
       o << "]\n";
     }
   }
-  common::WriteFileAtomically(path, o.str());
+  return o.str();
 }
 
 }  // namespace navfeat::sim::map

@@ -79,6 +79,9 @@ bool PointInPolygon(const std::vector<Eigen::Vector2d>& polygon_m, const Eigen::
 MapLabels LoadLabels(const std::string& path);
 // Writes the format LoadLabels reads (atomically); LoadLabels(SaveLabels(l)) == l.
 void SaveLabels(const MapLabels& labels, const std::string& path);
+// The text SaveLabels writes (`path` only names the file in errors), for a writer that
+// adds its own comments before it.
+std::string LabelsText(const MapLabels& labels, const std::string& path);
 
 }  // namespace navfeat::sim::map
 

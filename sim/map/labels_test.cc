@@ -83,6 +83,17 @@ TEST_F(LabelsTest, RoundTripIsExact) {
   EXPECT_TRUE(LoadLabels(path) == empty);
 }
 
+TEST_F(LabelsTest, TextIsWhatSaveWritesAndTakesCommentsBefore) {
+  const MapLabels l = Sample();
+  const std::string path = (dir_ / "t.yaml").string();
+  SaveLabels(l, path);
+  std::ifstream in(path);
+  const std::string saved((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(LabelsText(l, path), saved);
+  const std::string with_header = "# a draft\n# second line\n" + LabelsText(l, path);
+  EXPECT_TRUE(LoadLabels(Write(with_header)) == l);
+}
+
 TEST_F(LabelsTest, HandWrittenFileWithDefaults) {
   const MapLabels l = LoadLabels(Write(R"(version: 1
 map: ../maps/a.yaml
