@@ -10,6 +10,7 @@
 #include "dataset/loader.h"
 #include "dataset/show.h"
 #include "infer/eval/classical.h"
+#include "infer/eval/detect_command.h"
 #include "infer/eval/diagnose.h"
 #include "infer/eval/experiment.h"
 #include "infer/eval/frames.h"
@@ -708,6 +709,7 @@ void RunMap(const MapArgs& a) {
 }  // namespace
 
 void RegisterCommands(CLI::App& app) {
+  RegisterDetectCommand(app);  // first: `navfeat --help` lists it right after `run`
   CLI::App* group = sim::common::GetOrAddGroup(
       app, "eval", "Evaluate detectors: the paper's experiments (docs/benchmarks.md)");
 
