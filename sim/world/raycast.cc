@@ -259,8 +259,11 @@ double RayCaster::CastGridImpl(double gx, double gy, double dx, double dy, doubl
       if (t >= max_range) return t_offset + max_range;
       continue;
     }
-    double tmx = dx != 0.0 ? (ix + off_x - gx) * inv_dx : kInf;
-    double tmy = dy != 0.0 ? (iy + off_y - gy) * inv_dy : kInf;
+    // A boundary the rounded ray point still sits on may lie behind t (a ray a few ulps
+    // off a grid line it starts on): it is crossed now, never earlier, or t would go back
+    // and the walk repeat itself for ever.
+    double tmx = dx != 0.0 ? std::max(t, (ix + off_x - gx) * inv_dx) : kInf;
+    double tmy = dy != 0.0 ? std::max(t, (iy + off_y - gy) * inv_dy) : kInf;
     // The DDA: branch-free steps (selects, not jumps) and one exit test per cell, so
     // the loop costs a few cycles per cell whatever the ray's direction.
     for (;;) {

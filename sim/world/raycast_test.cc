@@ -100,6 +100,24 @@ TEST(RayCaster, RayAlongAGridLineTouchesBothSides) {
   EXPECT_DOUBLE_EQ(horiz.CastGrid(7.5, 2.0, -1, 0, 100), 1.5);
 }
 
+// cos(3 pi / 2) is -1.8e-16, not 0: from an origin on the grid line x = 20 such a ray
+// leaves its column at distance 0 and, after a jump over free space, the restart found that
+// boundary behind it and stepped back: it never ended. Now it runs along the line.
+TEST(RayCaster, RayAlmostAlongAGridLineAfterAJumpEnds) {
+  // Walls in columns 9 and 25: column 20's code is below a jump, column 19's allows one, and
+  // the old restart came back to the same state.
+  OccupancyGrid g = Grid(41, 41, {});
+  for (int y = 0; y < 41; ++y) g.at(9, y) = g.at(25, y) = map::kOccupied;
+  RayCaster rc(g);
+  const double dx = std::cos(1.5 * M_PI);
+  ASSERT_NE(dx, 0.0);
+  EXPECT_DOUBLE_EQ(rc.CastGrid(20.0, 30.5, dx, -1, 100), 30.5);  // to the grid's edge
+  EXPECT_DOUBLE_EQ(rc.CastGrid(20.0, 30.5, dx, -1, 100), rc.CastGridPlain(20.0, 30.5, dx, -1, 100));
+  EXPECT_DOUBLE_EQ(rc.CastGrid(20.5, 20.0, -1, std::sin(M_PI), 100), 10.5);  // enters x = 10
+  EXPECT_DOUBLE_EQ(rc.Cast({20.0, 30.5}, 1.5 * M_PI, 100), 30.5);
+  EXPECT_DOUBLE_EQ(rc.Cast({20.0, 30.5}, 1.5 * M_PI, 7), 7);
+}
+
 TEST(RayCaster, ClearanceIsSquareToSquareDistance) {
   RayCaster rc(Grid(15, 15, {{7, 7}}), UnknownPolicy::kFree);
   EXPECT_FLOAT_EQ(rc.Clearance(7, 7), 0.0f);
