@@ -13,6 +13,7 @@
 
 #include "dataset/frame_input.h"
 #include "sim/common/error.h"
+#include "sim/map/label_check.h"
 #include "sim/plan/bridges.h"
 #include "sim/plan/planner.h"
 #include "sim/plan/route.h"
@@ -295,27 +296,37 @@ std::optional<sim::map::Doorway> EstimateDoorway(const OccupancyGrid& map,
                                                  const Eigen::Vector2d& p_m,
                                                  const DoorwaySearch& s) {
   const double half_cell_m = 0.5 * map.resolution_m();
-  auto occupied = [&](const Eigen::Vector2d& q) {
+  // A wall cell for a jamb: occupied, or unknown inside the map (real scan maps draw most
+  // walls as unknown between sparse occupied cells).
+  auto wall = [&](const Eigen::Vector2d& q) {
     const Eigen::Vector2i c = map.WorldToCell(q);
-    return map.Contains(c.x(), c.y()) && map.IsOccupied(c.x(), c.y());
+    return map.Contains(c.x(), c.y()) && !map.IsFree(c.x(), c.y());
   };
   // The chord through c along yaw: forward / backward ranges to the first hit.
   auto chord = [&](const Eigen::Vector2d& c, double yaw, double max_m, double* fwd, double* back) {
     *fwd = caster.Cast(c, yaw, max_m);
     *back = caster.Cast(c, yaw + M_PI, max_m);
   };
-  // A doorway chord at c: both ends on wall cells within the door widths.
+  // A doorway chord at c: within the door widths, both ends wall ends with a wall cell
+  // (occupied) as near as labels check asks.
   auto door_chord = [&](const Eigen::Vector2d& c, double yaw, double* fwd, double* back) {
     chord(c, yaw, s.max_width_m, fwd, back);
     const double w = *fwd + *back;
     if (*fwd >= s.max_width_m || *back >= s.max_width_m) return false;
     if (w < s.min_width_m || w > s.max_width_m) return false;
-    // Jambs are wall ends: the wall goes on beyond both (a door panel's tip does not).
+    // The wall goes on beyond both ends (a door panel's tip does not): most samples along
+    // the chord's line beyond each end are wall.
     const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw));
+    int samples = 0, fwd_wall = 0, back_wall = 0;
     for (double t = half_cell_m; t <= s.wall_beyond_m + 1e-9; t += half_cell_m) {
-      if (!occupied(c + (*fwd + t) * u) || !occupied(c - (*back + t) * u)) return false;
+      ++samples;
+      fwd_wall += wall(c + (*fwd + t) * u);
+      back_wall += wall(c - (*back + t) * u);
     }
-    return true;
+    if (!wall(c + (*fwd + half_cell_m) * u) || !wall(c - (*back + half_cell_m) * u)) return false;
+    if (3 * fwd_wall < 2 * samples || 3 * back_wall < 2 * samples) return false;
+    return std::isfinite(sim::map::NearestOccupiedM(map, c + *fwd * u, s.jamb_wall_radius_m)) &&
+           std::isfinite(sim::map::NearestOccupiedM(map, c - *back * u, s.jamb_wall_radius_m));
   };
   struct Best {
     double width_m = INFINITY, offset_m = INFINITY, yaw = 0.0;

@@ -31,8 +31,10 @@
 // The labels draft (DetectedLabels): each tracked feature becomes a label in
 // docs/labels.md's format. Doors get their jambs where the map shows the doorway
 // (EstimateDoorway: the narrowest free chord across a wall gap near the feature whose ends
-// are wall ends — occupied cells go on beyond both along the chord —, whose middle is
-// clear all round, and which flares on both sides, i.e. is a gap in a wall, not a corridor) and
+// are wall ends — wall cells, occupied or unknown as real scan maps draw walls, go on beyond
+// both along the chord, and each has an occupied cell within labels check's 0.2 m —,
+// whose middle is clear all round, and which flares on both sides, i.e. is a gap in a
+// wall, not a corridor) and
 // then sit at the jambs' midpoint, as the format defines; a door without a visible gap (a closed
 // door drawn in the map) keeps the tracked position and no door geometry. Corridor labels take the
 // nearest junction of the corridor graph within 3 m as their intersection.
@@ -52,6 +54,7 @@
 #include "infer/pipeline.h"
 #include "infer/tracker.h"
 #include "sim/map/grid.h"
+#include "sim/map/label_check.h"
 #include "sim/map/labels.h"
 #include "sim/plan/corridor_graph.h"
 #include "sim/world/lidar.h"
@@ -135,11 +138,14 @@ struct DoorwaySearch {
   double radius_m = 0.5;        // chord centres within this of the feature
   double step_m = 0.1;          // their spacing
   double angle_step_deg = 5.0;  // chord directions in [0, 180)
-  double min_width_m = 0.6;     // docs/labels.md's door widths (labels check)
-  double max_width_m = 2.0;
+  // What labels check accepts (sim/map/label_check.h): door widths, a wall cell this near
+  // each jamb.
+  double min_width_m = sim::map::CheckOptions().min_door_width_m;
+  double max_width_m = sim::map::CheckOptions().max_door_width_m;
+  double jamb_wall_radius_m = sim::map::CheckOptions().jamb_wall_radius_m;
   double flare_offset_m = 0.3;  // the chord moved this far to either side...
   double flare_gain_m = 0.25;   // ...must be this much wider (it is a gap, not a corridor)
-  double wall_beyond_m = 0.15;  // the wall goes on this far beyond each jamb
+  double wall_beyond_m = 0.15;  // the wall (2/3 of it) goes on this far beyond each jamb
   double mid_clearance = 0.8;   // the chord's midpoint is clear to this share of w / 2
 };
 

@@ -289,6 +289,27 @@ TEST(EstimateDoorway, JambsAtTheWallEndsOnItsCentreline) {
   EXPECT_FALSE(EstimateDoorway(g, caster, {8.0, 3.5}).has_value());
 }
 
+// Real scan maps draw walls as unknown cells between sparse occupied ones: the same gap
+// with the wall unknown except one occupied cell beside each jamb is still a doorway; with
+// no occupied cell within 0.2 m of a jamb (labels check's rule) it is not.
+TEST(EstimateDoorway, WallsOfUnknownCellsWithAnOccupiedOneNearEachJamb) {
+  OccupancyGrid g = WallWithGap();
+  for (int ix = 1; ix < 219; ++ix) {
+    for (int iy = 40; iy < 43; ++iy) {
+      if (g.at(ix, iy) == kOccupied) g.at(ix, iy) = kUnknown;
+    }
+  }
+  g.at(98, 41) = g.at(122, 41) = kOccupied;  // 0.1 m from the jambs
+  const std::optional<sim::map::Doorway> d =
+      EstimateDoorway(g, sim::world::RayCaster(g), {5.6, 2.3});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(std::min(d->jamb_a_m.x(), d->jamb_b_m.x()), 5.0, 1e-9);
+  EXPECT_NEAR(std::max(d->jamb_a_m.x(), d->jamb_b_m.x()), 6.0, 1e-9);
+  g.at(98, 41) = g.at(122, 41) = kUnknown;
+  g.at(94, 41) = g.at(126, 41) = kOccupied;  // 0.25 m away
+  EXPECT_FALSE(EstimateDoorway(g, sim::world::RayCaster(g), {5.6, 2.3}).has_value());
+}
+
 TEST(EstimateDoorway, NoneWhereAPanelClosesTheGapOrAPanelTipMakesANarrowerOne) {
   OccupancyGrid closed = WallWithGap();
   for (int ix = 100; ix < 120; ++ix) closed.at(ix, 41) = kOccupied;  // a closed panel drawn

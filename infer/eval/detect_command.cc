@@ -30,6 +30,7 @@ struct DetectArgs {
   std::string track_support = TrackSupportName(TrackSupport());
   std::string track_link = TrackLinkName(TrackLink());
   double step_m = WalkOptions().step_m;
+  double min_part_m = WalkOptions().min_part_m;
   int threads = 1;
   bool quiet = false;
 };
@@ -105,6 +106,7 @@ void RunDetect(const DetectArgs& a) {
   }
   DetectOptions options;
   options.walk.step_m = a.step_m;
+  options.walk.min_part_m = a.min_part_m;
   options.tracker.support = ParseTrackSupport(a.track_support);
   options.tracker.link = ParseTrackLink(a.track_link);
   std::vector<std::unique_ptr<NetworkDetector>> owned;
@@ -259,6 +261,10 @@ void RegisterDetectCommand(CLI::App& app) {
   cmd->add_option("--track-support", a->track_support, kTrackSupportHelp)->capture_default_str();
   cmd->add_option("--track-link", a->track_link, kTrackLinkHelp)->capture_default_str();
   cmd->add_option("--step", a->step_m, "metres between poses along the walk")
+      ->capture_default_str();
+  cmd->add_option("--min-part", a->min_part_m,
+                  "parts of the corridor graph shorter than this (metres of skeleton: clutter, "
+                  "small rooms) are not walked")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads,
                   "worker threads, each with its own detector on one network thread (the "

@@ -23,7 +23,13 @@ bool OnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::
          std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
 }
 
-// Distance from `p` to the nearest occupied cell centre within `radius_m`; +inf if none.
+bool InsideExtent(const OccupancyGrid& g, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d q = g.WorldToGrid(p);
+  return q.x() >= 0 && q.y() >= 0 && q.x() <= g.width() && q.y() <= g.height();
+}
+
+}  // namespace
+
 double NearestOccupiedM(const OccupancyGrid& g, const Eigen::Vector2d& p, double radius_m) {
   const Eigen::Vector2i c = g.WorldToCell(p);
   const int r = static_cast<int>(std::ceil(radius_m / g.resolution_m())) + 1;
@@ -41,13 +47,6 @@ double NearestOccupiedM(const OccupancyGrid& g, const Eigen::Vector2d& p, double
   }
   return best <= radius_m ? best : INFINITY;
 }
-
-bool InsideExtent(const OccupancyGrid& g, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d q = g.WorldToGrid(p);
-  return q.x() >= 0 && q.y() >= 0 && q.x() <= g.width() && q.y() <= g.height();
-}
-
-}  // namespace
 
 bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                        const Eigen::Vector2d& d) {

@@ -26,6 +26,10 @@ struct CheckOptions {
 std::vector<std::string> CheckLabels(const OccupancyGrid& grid, const MapLabels& labels,
                                      const CheckOptions& options = {});
 
+// Distance from `p` to the nearest occupied cell (to its square: a jamb lies on a wall's
+// face) within `radius_m`; +inf if none. The jamb rule above.
+double NearestOccupiedM(const OccupancyGrid& g, const Eigen::Vector2d& p, double radius_m);
+
 // True when the closed segments ab and cd share a point.
 bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                        const Eigen::Vector2d& d);
