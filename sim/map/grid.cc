@@ -21,9 +21,7 @@ bool OccupancyGrid::IsFree(int ix, int iy) const {
 }
 
 Eigen::Vector2d OccupancyGrid::WorldToGrid(const Eigen::Vector2d& world_m) const {
-  const double c = std::cos(info_.origin.z()), s = std::sin(info_.origin.z());
-  const Eigen::Vector2d d = world_m - info_.origin.head<2>();
-  return Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y()) / info_.resolution_m;
+  return GridLocator(*this).Grid(world_m);
 }
 
 Eigen::Vector2d OccupancyGrid::GridToWorld(const Eigen::Vector2d& grid) const {
@@ -33,8 +31,7 @@ Eigen::Vector2d OccupancyGrid::GridToWorld(const Eigen::Vector2d& grid) const {
 }
 
 Eigen::Vector2i OccupancyGrid::WorldToCell(const Eigen::Vector2d& world_m) const {
-  const Eigen::Vector2d g = WorldToGrid(world_m);
-  return Eigen::Vector2i(static_cast<int>(std::floor(g.x())), static_cast<int>(std::floor(g.y())));
+  return GridLocator(*this).Cell(world_m);
 }
 
 Eigen::Vector2d OccupancyGrid::CellCenterWorld(int ix, int iy) const {

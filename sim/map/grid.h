@@ -16,6 +16,7 @@
 #define NAVFEAT_SIM_MAP_GRID_H_
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -85,6 +86,30 @@ class OccupancyGrid {
   int height_ = 0;
   MapInfo info_;
   std::vector<int8_t> cells_;
+};
+
+// WorldToGrid / WorldToCell of one grid for many points: the origin yaw's cosine and sine
+// computed once (the grid's own functions go through it, so the results are the same bits).
+class GridLocator {
+ public:
+  explicit GridLocator(const OccupancyGrid& grid)
+      : c_(std::cos(grid.info().origin.z())),
+        s_(std::sin(grid.info().origin.z())),
+        resolution_m_(grid.info().resolution_m),
+        origin_m_(grid.info().origin.head<2>()) {}
+  Eigen::Vector2d Grid(const Eigen::Vector2d& world_m) const {
+    const Eigen::Vector2d d = world_m - origin_m_;
+    return Eigen::Vector2d(c_ * d.x() + s_ * d.y(), -s_ * d.x() + c_ * d.y()) / resolution_m_;
+  }
+  Eigen::Vector2i Cell(const Eigen::Vector2d& world_m) const {
+    const Eigen::Vector2d g = Grid(world_m);
+    return Eigen::Vector2i(static_cast<int>(std::floor(g.x())),
+                           static_cast<int>(std::floor(g.y())));
+  }
+
+ private:
+  double c_, s_, resolution_m_;
+  Eigen::Vector2d origin_m_;
 };
 
 }  // namespace navfeat::sim::map

@@ -63,6 +63,24 @@ TEST(GridTest, RotatedOrigin) {
   EXPECT_EQ(g.WorldToCell({9.5, 0.5}), Eigen::Vector2i(0, 0));
 }
 
+// The locator is the grid's own conversion with the trigonometry done once.
+TEST(GridTest, LocatorGivesTheGridsResults) {
+  MapInfo info;
+  info.resolution_m = 0.05;
+  info.origin = {-3.0, 2.0, 0.7};
+  const OccupancyGrid g(10, 10, info);
+  const GridLocator locate(g);
+  // Grid (1.02, 0.5) = 0.051 m along the rotated x axis, 0.025 m along its y axis: cell (1, 0).
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  EXPECT_EQ(locate.Cell({-3.0 + 0.051 * c - 0.025 * s, 2.0 + 0.051 * s + 0.025 * c}),
+            Eigen::Vector2i(1, 0));
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(-3.0, 2.0), Eigen::Vector2d(-2.71, 2.33),
+                                   Eigen::Vector2d(1.0, -4.0), Eigen::Vector2d(-2.95, 2.0001)}) {
+    EXPECT_EQ(locate.Grid(p), g.WorldToGrid(p));
+    EXPECT_EQ(locate.Cell(p), g.WorldToCell(p));
+  }
+}
+
 TEST(GridTest, EqualityComparesCellsAndMetadata) {
   OccupancyGrid a(2, 2, Info(0.05, 0, 0, 0)), b = a;
   EXPECT_TRUE(a == b);

@@ -23,11 +23,14 @@ cv::Mat LocalMap(const map::OccupancyGrid& map, const Pose2& robot,
   const int n = static_cast<int>(std::lround(options.size_m / options.resolution_m));
   cv::Mat out(n, n, CV_8SC1, cv::Scalar(map::kUnknown));
   const double half = 0.5 * n, res = options.resolution_m;
+  // Trigonometry once, not per pixel (it was most of a frame's cost); the same cells.
+  const PoseApplier to_map = robot.Applier();
+  const map::GridLocator locate(map);
   for (int j = 0; j < n; ++j) {
     auto* row = out.ptr<int8_t>(j);
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d local((half - j - 0.5) * res, (half - i - 0.5) * res);
-      const Eigen::Vector2i c = map.WorldToCell(robot.Apply(local));
+      const Eigen::Vector2i c = locate.Cell(to_map(local));
       row[i] = map.ValueOr(c.x(), c.y());
     }
   }

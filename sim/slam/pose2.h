@@ -17,6 +17,15 @@ inline double NormalizeAngle(double a_rad) {
   return a_rad;
 }
 
+// Pose2::Apply of one pose to many points: the yaw's cosine and sine computed once (Apply
+// itself goes through it, so the results are the same bits).
+struct PoseApplier {
+  double x_m = 0.0, y_m = 0.0, c = 1.0, s = 0.0;
+  Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
+    return {x_m + c * p.x() - s * p.y(), y_m + s * p.x() + c * p.y()};
+  }
+};
+
 struct Pose2 {
   double x_m = 0.0;
   double y_m = 0.0;
@@ -41,10 +50,8 @@ struct Pose2 {
   // The pose of `o` in this pose's frame: Inverse() * o.
   Pose2 Between(const Pose2& o) const { return Inverse() * o; }
 
-  Eigen::Vector2d Apply(const Eigen::Vector2d& p) const {
-    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
-    return {x_m + c * p.x() - s * p.y(), y_m + s * p.x() + c * p.y()};
-  }
+  Eigen::Vector2d Apply(const Eigen::Vector2d& p) const { return Applier()(p); }
+  PoseApplier Applier() const { return {x_m, y_m, std::cos(yaw_rad), std::sin(yaw_rad)}; }
 };
 
 }  // namespace navfeat::sim::slam

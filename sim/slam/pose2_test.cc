@@ -21,6 +21,14 @@ TEST(Pose2Test, ComposeInverseBetween) {
   EXPECT_NEAR(p.y(), 3.0, 1e-12);
 }
 
+TEST(Pose2Test, ApplierIsApply) {
+  const Pose2 a(1.0, 2.0, 0.3);
+  const PoseApplier f = a.Applier();
+  EXPECT_EQ(f(Eigen::Vector2d(0.7, -1.1)), a.Apply(Eigen::Vector2d(0.7, -1.1)));
+  EXPECT_NEAR(f(Eigen::Vector2d(1.0, 0.0)).x(), 1.0 + std::cos(0.3), 1e-15);
+  EXPECT_NEAR(f(Eigen::Vector2d(1.0, 0.0)).y(), 2.0 + std::sin(0.3), 1e-15);
+}
+
 TEST(Pose2Test, NormalizeAngle) {
   EXPECT_NEAR(NormalizeAngle(3 * M_PI), M_PI, 1e-12);
   EXPECT_NEAR(NormalizeAngle(-M_PI), M_PI, 1e-12);
