@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "infer/test_detectors.h"
 #include "sim/common/error.h"
 #include "sim/run/test_building.h"
 
@@ -171,43 +172,19 @@ TEST(WalkSkeleton, ErrorsNameTheMap) {
             "footprint has no skeleton part of at least 4 m");
 }
 
-// Reports the labels inside the 8 x 8 m crop as certain detections (the plumbing without a
-// network) and checks the frame it is given.
-class OracleDetector : public FeatureDetector {
- public:
-  explicit OracleDetector(sim::map::MapLabels labels) : labels_(std::move(labels)) {}
-  std::vector<Detection> Detect(const DetectorInput& in) override {
-    std::vector<dataset::Detection> found;
-    for (const sim::map::Feature& f : labels_.features) {
-      const Eigen::Vector2d p = in.robot_pose.Inverse().Apply(f.position_m);
-      if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
-      dataset::Detection d;
-      d.cls = f.cls;
-      d.probability = 1.0f;
-      d.class_probability[static_cast<int>(f.cls)] = 1.0f;
-      d.position_m = p;
-      found.push_back(d);
-    }
-    // The frame: the 16 m GMap at 0.05 m, the simulator's 541-beam scan.
-    EXPECT_EQ(in.gmap.width_px, 320);
-    EXPECT_EQ(in.gmap.resolution_m, 0.05);
-    EXPECT_EQ(in.scan.ranges_m.size(), 541u);
-    ++calls;
-    return PlaceDetections(found, in.robot_pose);
-  }
-  std::string Name() const override { return "oracle"; }
-  int calls = 0;
-
- private:
-  sim::map::MapLabels labels_;
-};
-
 // sim/run's test building (0.1 m cells): corridor x 1..21, y 1..3; a room above it behind
 // a 1 m doorway at x 9.5..10.5 (the wall y 3..3.2); its door label at (10, 3.1).
 TEST(DetectOnMap, OracleFindsTheDoorWhateverTheWorkers) {
   const OccupancyGrid grid = sim::run::TestBuildingGrid();
   const sim::map::MapLabels labels = sim::run::TestBuildingLabels("building.yaml");
   OracleDetector a(labels), b(labels), c(labels);
+  // The frame: the 16 m GMap at 0.05 m, the simulator's 541-beam scan.
+  const auto check = [](const DetectorInput& in) {
+    EXPECT_EQ(in.gmap.width_px, 320);
+    EXPECT_EQ(in.gmap.resolution_m, 0.05);
+    EXPECT_EQ(in.scan.ranges_m.size(), 541u);
+  };
+  a.on_input = b.on_input = c.on_input = check;
   const MapDetection one = DetectOnMap(grid, "building.yaml", {&a}, {});
   const MapDetection two = DetectOnMap(grid, "building.yaml", {&b, &c}, {});
   const RunResult& run = one.run;

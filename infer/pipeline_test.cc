@@ -8,6 +8,7 @@
 
 #include "dataset/generate.h"
 #include "infer/feature_map.h"
+#include "infer/test_detectors.h"
 #include "sim/common/error.h"
 #include "sim/common/random.h"
 #include "sim/log/carmen.h"
@@ -19,37 +20,6 @@
 
 namespace navfeat::infer {
 namespace {
-
-// Reports the labelled features inside the 8 x 8 m crop around the pose it is given (the
-// SLAM's), as certain detections: the pipeline's plumbing without a network. The SLAM map
-// frame starts at the first odometry pose = the true start pose, so the labels' world
-// positions are used as map-frame positions.
-class OracleDetector : public FeatureDetector {
- public:
-  explicit OracleDetector(sim::map::MapLabels labels) : labels_(std::move(labels)) {}
-  std::vector<Detection> Detect(const DetectorInput& in) override {
-    ++calls;
-    std::vector<dataset::Detection> found;
-    for (const sim::map::Feature& f : labels_.features) {
-      const Eigen::Vector2d p = in.robot_pose.Inverse().Apply(f.position_m);
-      if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
-      dataset::Detection d;
-      d.cls = f.cls;
-      d.probability = 1.0f;
-      d.class_probability[static_cast<int>(f.cls)] = 1.0f;
-      d.position_m = p;
-      found.push_back(d);
-    }
-    EXPECT_GT(in.gmap.height_px, 0);
-    EXPECT_FALSE(in.scan.ranges_m.empty());
-    return PlaceDetections(found, in.robot_pose);
-  }
-  std::string Name() const override { return "oracle"; }
-  int calls = 0;
-
- private:
-  sim::map::MapLabels labels_;
-};
 
 // A corridor 1 m ahead in every frame: a detector that differs from the oracle; with
 // `only_call` k, at its k-th frame only (a one-frame false detection).

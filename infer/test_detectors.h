@@ -1,0 +1,52 @@
+// Test detectors shared by the infer tests (header only; no library code).
+#ifndef NAVFEAT_INFER_TEST_DETECTORS_H_
+#define NAVFEAT_INFER_TEST_DETECTORS_H_
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "infer/detector.h"
+#include "sim/map/labels.h"
+
+namespace navfeat::infer {
+
+// Reports the labelled features inside the 8 x 8 m crop around the pose it is given, as
+// certain detections: the plumbing without a network. The labels' world positions are used
+// as positions in the pose's frame (a simulated run's SLAM map starts at the true start
+// pose; a static map is the world).
+class OracleDetector : public FeatureDetector {
+ public:
+  explicit OracleDetector(sim::map::MapLabels labels) : labels_(std::move(labels)) {}
+  std::vector<Detection> Detect(const DetectorInput& in) override {
+    ++calls;
+    std::vector<dataset::Detection> found;
+    for (const sim::map::Feature& f : labels_.features) {
+      const Eigen::Vector2d p = in.robot_pose.Inverse().Apply(f.position_m);
+      if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
+      dataset::Detection d;
+      d.cls = f.cls;
+      d.probability = 1.0f;
+      d.class_probability[static_cast<int>(f.cls)] = 1.0f;
+      d.position_m = p;
+      found.push_back(d);
+    }
+    EXPECT_GT(in.gmap.height_px, 0);
+    EXPECT_FALSE(in.scan.ranges_m.empty());
+    if (on_input) on_input(in);
+    return PlaceDetections(found, in.robot_pose);
+  }
+  std::string Name() const override { return "oracle"; }
+  int calls = 0;
+  std::function<void(const DetectorInput&)> on_input;  // sees every frame (a test's checks)
+
+ private:
+  sim::map::MapLabels labels_;
+};
+
+}  // namespace navfeat::infer
+
+#endif  // NAVFEAT_INFER_TEST_DETECTORS_H_
