@@ -27,8 +27,8 @@ using sim::common::FileError;
 struct DetectArgs {
   std::string map_path, weights_path, model, labels_path, out_dir;
   std::optional<float> threshold;
-  std::string track_support = TrackSupportName(TrackSupport());
-  std::string track_link = TrackLinkName(TrackLink());
+  std::string track_support = TrackSupportName(TrackerOptions().support);
+  std::string track_link = TrackLinkName(TrackerOptions().link);
   double step_m = WalkOptions().step_m;
   double min_part_m = WalkOptions().min_part_m;
   int threads = 1;

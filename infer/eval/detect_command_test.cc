@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "infer/tracker.h"
 #include "sim/common/atomic_file.h"
 #include "sim/common/error.h"
 #include "sim/map/labels.h"
@@ -78,7 +79,9 @@ TEST_F(DetectCommandTest, WritesTheFeatureMapALabelsDraftAndThePicture) {
   }
   EXPECT_EQ(j["detect"]["map_resolution_m"], 0.1);
   EXPECT_EQ(j["detect"]["gmap_resolution_m"], 0.05);
-  EXPECT_EQ(j["tracker"]["track_support"], "frames=3");
+  // navfeat run's tracker defaults.
+  EXPECT_EQ(j["tracker"]["track_support"], TrackSupportName(TrackerOptions().support));
+  EXPECT_EQ(j["tracker"]["track_link"], TrackLinkName(TrackerOptions().link));
   EXPECT_EQ(j["thresholds"]["corridor"], 0.0);
   // The score: one closed-room label, seen from the corridor.
   const auto& closed = j["score"]["closed_room"];
