@@ -143,9 +143,10 @@ TrackLink ParseTrackLink(const std::string& text) {
       throw Error(expected);
     }
   }
-  if (link.cross_class_m > *std::min_element(link.same_class_m.begin(), link.same_class_m.end())) {
-    throw Error(expected);
-  }
+  const double shortest = *std::min_element(link.same_class_m.begin(), link.same_class_m.end());
+  // An unnamed cross link follows the shortest same-class one down (same=0.8 alone is valid).
+  if (!seen.count("cross")) link.cross_class_m = std::min(link.cross_class_m, shortest);
+  if (link.cross_class_m > shortest) throw Error(expected);
   return link;
 }
 

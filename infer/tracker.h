@@ -113,7 +113,8 @@ struct TrackLink {
 
 // "paper", or '+'-joined keys: "same=R" (every class), "closed=R", "open=R", "corridor=R"
 // (one class), "cross=R" (different classes, 0: never), and "class" (= cross=0); keys not
-// named keep the paper's 1 m. Throws Error naming what was expected.
+// named keep the paper's 1 m, except that an unnamed cross link is at most the shortest
+// same-class one. Throws Error naming what was expected.
 TrackLink ParseTrackLink(const std::string& text);
 // The canonical text: "paper", "cross=0", "same=1+cross=0.5", "closed=1+open=1+corridor=0.6+
 // cross=0" (the class lengths listed one by one only when they differ).
@@ -123,7 +124,8 @@ inline constexpr char kTrackLinkHelp[] =
     "which detections the tracker links into one feature (infer/tracker.h): paper (any two "
     "within 1 m), or '+'-joined same=R (two of the same class within R m), closed=R, "
     "open=R, corridor=R (that class only), cross=R (two of different classes; 0 or class: "
-    "never); unnamed lengths stay 1 m, e.g. class+corridor=0.6";
+    "never); unnamed lengths stay 1 m (an unnamed cross link at most the shortest other), e.g. "
+    "class+corridor=0.6";
 
 struct TrackerOptions {
   TrackLink link = TrackLink::Default();  // single-linkage link lengths

@@ -418,6 +418,10 @@ TEST(TrackLinkTest, ParsesAndNamesLinks) {
   EXPECT_EQ(t.cross_class_m, 0.0);
   EXPECT_EQ(TrackLinkName(t), "closed=1+open=1+corridor=0.6+cross=0");
   EXPECT_EQ(ParseTrackLink(TrackLinkName(t)), t);
+  // An unnamed cross link follows the shortest same-class length down.
+  EXPECT_EQ(ParseTrackLink("same=0.8").cross_class_m, 0.8);
+  EXPECT_EQ(ParseTrackLink("corridor=0.6").cross_class_m, 0.6);
+  EXPECT_EQ(ParseTrackLink("corridor=0.6+cross=0.5").cross_class_m, 0.5);
   for (const char* bad : {"", "class+", "cross", "cross=-1", "cross=x", "same=0", "open=1.5x",
                           "door=1", "cross=1+cross=0", "class+cross=0.2", "same=1+open=0.5",
                           "corridor=0.5+cross=0.6", "same=inf"}) {
