@@ -25,6 +25,7 @@ struct RunArgs {
   std::optional<float> threshold;
   std::string track_support = TrackSupportName(TrackSupport());
   std::string track_link = TrackLinkName(TrackerOptions().link);
+  std::string anchor = AnchorName(PipelineOptions().anchor);
   double detect_interval_s = PipelineOptions().detect_interval_s;
   double max_time_s = 0.0;
   int threads = 1;
@@ -84,6 +85,7 @@ void Run(const RunArgs& a) {
   options.max_time_s = a.max_time_s;
   options.tracker.support = ParseTrackSupport(a.track_support);
   options.tracker.link = ParseTrackLink(a.track_link);
+  options.anchor = ParseAnchor(a.anchor);
   Speaker speaker(a.speak);
   const FrameCallback narrate = [&](const PipelineFrame& f) {
     for (const Sentence& s : f.sentences) {
@@ -184,6 +186,7 @@ void RegisterCommands(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--track-support", a->track_support, kTrackSupportHelp)->capture_default_str();
   cmd->add_option("--track-link", a->track_link, kTrackLinkHelp)->capture_default_str();
+  cmd->add_option("--anchor", a->anchor, kAnchorHelp)->capture_default_str();
   cmd->add_option("--detect-interval", a->detect_interval_s,
                   "detect at every SLAM map update and at least this often, s (0: updates only)")
       ->capture_default_str();

@@ -137,7 +137,8 @@ ordered_json FeatureMapDocument(const RunResult& run, const std::vector<LabelPoi
                   {"lifetime_s", t.lifetime_s},
                   {"track_support", TrackSupportName(t.support)},
                   {"min_frames", t.support.min_frames},
-                  {"min_support", t.support.min_support}};
+                  {"min_support", t.support.min_support},
+                  {"anchor", AnchorName(run.anchor)}};
   auto features_json = [&](const std::vector<TrackedFeature>& fs, const FeatureMatch* m) {
     ordered_json arr = ordered_json::array();
     for (size_t i = 0; i < fs.size(); ++i) {

@@ -176,6 +176,19 @@ void Pipeline::RunExploredPass() {
   }
 }
 
+// The lane's frames again, through a fresh tracker at their final SLAM poses (the detections
+// are in the robot frame, so only the poses change).
+std::vector<TrackedFeature> Pipeline::Retrack(
+    Lane& lane, const std::vector<sim::slam::TrajectoryPoint>& trajectory) {
+  const auto t0 = Clock::now();
+  Tracker tracker(lane.tracker.options());
+  for (const PipelineFrame& f : lane.result.frames) {
+    tracker.Update(f.time_s, trajectory.at(f.scan_index).pose, ToDatasetDetections(f.detections));
+  }
+  lane.result.stats.track_wall_s += SecondsSince(t0);
+  return tracker.Map();
+}
+
 std::vector<RunResult> Pipeline::FinishAll() {
   const auto t0 = Clock::now();
   slam_.Flush();
@@ -187,7 +200,9 @@ std::vector<RunResult> Pipeline::FinishAll() {
   out.reserve(lanes_.size());
   for (Lane& lane : lanes_) {
     RunResult& r = lane.result;
-    r.features = lane.tracker.Map();
+    r.anchor = options_.anchor;
+    r.online_features = lane.tracker.Map();
+    r.features = options_.anchor == Anchor::kFinal ? Retrack(lane, trajectory) : r.online_features;
     r.trajectory = trajectory;
     r.slam_map = slam_.Map();
     // The shared counts and times, with this detector's own.
@@ -324,5 +339,13 @@ RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
   result.stats.cpu_s = ThreadCpuSeconds() - cpu_start_s;
   return result;
 }
+
+Anchor ParseAnchor(const std::string& text) {
+  if (text == "final") return Anchor::kFinal;
+  if (text == "online") return Anchor::kOnline;
+  throw sim::common::Error("anchor \"" + text + "\": expected final or online");
+}
+
+const char* AnchorName(Anchor anchor) { return anchor == Anchor::kFinal ? "final" : "online"; }
 
 }  // namespace navfeat::infer

@@ -8,7 +8,13 @@
 // SLAM map frame, and the describer (infer/describe.h) turns them into sentences.
 //
 // Loop closures: when the SLAM optimises its graph, the pose of the latest detection frame
-// moves; the tracker gets that one rigid correction (Tracker::ApplyCorrection).
+// moves; the online tracker gets that one rigid correction (Tracker::ApplyCorrection), which
+// is right near the robot (what the describer speaks of) but not for features seen long
+// before, whose own frames moved by other amounts. So the feature map of the run
+// (RunResult::features) is re-anchored at the end (Anchor::kFinal): every frame's detections,
+// kept in the robot frame, go through a fresh tracker again at that frame's final
+// (optimised) SLAM pose, and the features sit where the final SLAM map shows their doors.
+// Anchor::kOnline keeps the online tracker's map (the behaviour before session 10).
 //
 // Explored mode (the paper's Experiment Two, "explored"): after the run, a second pass over
 // the same detection frames, with the final (optimised) SLAM poses and local maps cut from
@@ -43,6 +49,16 @@
 
 namespace navfeat::infer {
 
+// Which feature map a run reports (see the header comment).
+enum class Anchor { kFinal, kOnline };
+// "final" | "online"; throws Error naming what was expected.
+Anchor ParseAnchor(const std::string& text);
+const char* AnchorName(Anchor anchor);
+inline constexpr char kAnchorHelp[] =
+    "where the run's feature map is anchored (infer/pipeline.h): final (every frame's "
+    "detections re-tracked at the final, optimised SLAM poses) or online (the online "
+    "tracker's map, moved by the latest frame's loop-closure corrections)";
+
 struct PipelineOptions {
   // Detection at every SLAM map update and whenever this long has passed since the last
   // detection frame (0: at map updates only).
@@ -55,6 +71,7 @@ struct PipelineOptions {
   // the run is scored on what the robot saw until then.
   bool end_on_sim_error = false;
   TrackerOptions tracker;
+  Anchor anchor = Anchor::kFinal;  // which feature map RunResult::features holds
   // Per detector (the constructor's order), its own tracker options instead of `tracker`,
   // e.g. one detector under several support rules on the same run; empty: `tracker` for
   // every detector. The labels' field of view (RunResult::label_in_view) is `tracker.view`.
@@ -108,7 +125,8 @@ struct PipelineStats {
 };
 
 struct RunResult {
-  std::vector<TrackedFeature> features;                // Tracker::Map() at the end
+  std::vector<TrackedFeature> features;                // the run's map (PipelineOptions::anchor)
+  std::vector<TrackedFeature> online_features;         // the online tracker's Map() at the end
   std::vector<TrackedFeature> explored_features;       // the explored pass (if asked)
   bool explored_pass = false;                          // it ran (it may have found nothing)
   std::vector<Sentence> sentences;                     // in order
@@ -125,10 +143,11 @@ struct RunResult {
   // the field of view of `label_in_view`).
   std::vector<WallSample> seen_wall;
   PipelineStats stats;
-  std::string ended_early;  // the simulator's error if end_on_sim_error ended the run
-  std::string source;       // the map or log path
-  std::string detector;     // FeatureDetector::Name()
-  TrackerOptions tracker;   // the options this detector's trackers ran with
+  std::string ended_early;         // the simulator's error if end_on_sim_error ended the run
+  std::string source;              // the map or log path
+  std::string detector;            // FeatureDetector::Name()
+  TrackerOptions tracker;          // the options this detector's trackers ran with
+  Anchor anchor = Anchor::kFinal;  // which map `features` is (PipelineOptions::anchor)
 };
 
 // Called for each detector frame as it happens (sentences are in frame.sentences).
@@ -168,6 +187,8 @@ class Pipeline {
     RunResult result;
   };
   void RunExploredPass();
+  std::vector<TrackedFeature> Retrack(Lane& lane,
+                                      const std::vector<sim::slam::TrajectoryPoint>& trajectory);
 
   PipelineOptions options_;
   sim::slam::Slam slam_;

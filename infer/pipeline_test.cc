@@ -124,6 +124,110 @@ TEST(Pipeline, OracleOnAShippedOffice) {
   EXPECT_EQ(run.true_trajectory.size(), static_cast<size_t>(run.stats.scans));
 }
 
+// Sees the labels from the robot's TRUE pose (looked up by scan time from an earlier run of
+// the same seed): the robot-frame detections a perfect detector makes, whatever the SLAM
+// pose of the frame is.
+class TrueOracleForTest : public FeatureDetector {
+ public:
+  TrueOracleForTest(sim::map::MapLabels labels, std::map<double, Pose2> true_pose)
+      : labels_(std::move(labels)), true_pose_(std::move(true_pose)) {}
+  std::vector<Detection> Detect(const DetectorInput& in) override {
+    const Pose2 robot = true_pose_.at(in.time_s);
+    std::vector<dataset::Detection> found;
+    for (const sim::map::Feature& f : labels_.features) {
+      const Eigen::Vector2d p = robot.Inverse().Apply(f.position_m);
+      if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
+      dataset::Detection d;
+      d.cls = f.cls;
+      d.probability = 1.0f;
+      d.class_probability[static_cast<int>(f.cls)] = 1.0f;
+      d.position_m = p;
+      found.push_back(d);
+    }
+    return PlaceDetections(found, in.robot_pose);
+  }
+  std::string Name() const override { return "true-oracle"; }
+
+ private:
+  sim::map::MapLabels labels_;
+  std::map<double, Pose2> true_pose_;
+};
+
+// Mean distance from each feature to the nearest label of its class, labels in the SLAM map
+// frame by the local (per place) alignment.
+double MeanLabelDistance(const RunResult& run, const std::vector<TrackedFeature>& features) {
+  const std::vector<LabelPoint> labels = LabelsInMapFrame(run, Alignment::kLocal);
+  double sum = 0;
+  for (const TrackedFeature& f : features) {
+    double best = INFINITY;
+    for (const LabelPoint& l : labels) {
+      if (l.cls == f.cls) best = std::min(best, (l.position_m - f.position_m).norm());
+    }
+    sum += best;
+  }
+  return sum / std::max<size_t>(1, features.size());
+}
+
+// Loop closures move earlier poses by other amounts than the latest frame's: the run's
+// feature map is every frame's detections re-tracked at the final SLAM poses (exactly a
+// fresh tracker fed them), and with perfect robot-frame detections it lies closer to the
+// labels than the online tracker's rigidly corrected map. Anchor::kOnline reports the
+// online map.
+TEST(Pipeline, FeatureMapIsReanchoredAtTheFinalPoses) {
+  const SimSource src = Office();
+  PipelineOptions o;
+  o.max_time_s = 240.0;
+  OracleDetector first(RunLabels(src));
+  const RunResult truth = RunSimulation(src, first, o);
+  std::map<double, Pose2> true_pose;
+  for (const PipelineFrame& f : truth.frames) true_pose.emplace(f.time_s, *f.true_pose);
+  TrueOracleForTest perfect(*truth.labels, true_pose);
+  const RunResult run = RunSimulation(src, perfect, o);
+  ASSERT_GT(run.stats.corrections, 0) << "no loop closure in this run: the test shows nothing";
+  EXPECT_EQ(run.anchor, Anchor::kFinal);
+
+  Tracker fresh(run.tracker);
+  for (const PipelineFrame& f : run.frames) {
+    fresh.Update(f.time_s, run.trajectory[f.scan_index].pose, ToDatasetDetections(f.detections));
+  }
+  const std::vector<TrackedFeature> expected = fresh.Map();
+  ASSERT_EQ(run.features.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(run.features[i].id, expected[i].id);
+    EXPECT_EQ(run.features[i].cls, expected[i].cls);
+    EXPECT_EQ(run.features[i].position_m, expected[i].position_m);
+  }
+  const double final_m = MeanLabelDistance(run, run.features);
+  const double online_m = MeanLabelDistance(run, run.online_features);
+  EXPECT_LT(final_m, 0.25) << "online " << online_m;
+  EXPECT_LT(final_m, online_m);
+
+  PipelineOptions online = o;
+  online.anchor = Anchor::kOnline;
+  TrueOracleForTest again(*truth.labels, true_pose);
+  const RunResult old = RunSimulation(src, again, online);
+  EXPECT_EQ(old.anchor, Anchor::kOnline);
+  ASSERT_EQ(old.features.size(), run.online_features.size());
+  for (size_t i = 0; i < old.features.size(); ++i) {
+    EXPECT_EQ(old.features[i].position_m, run.online_features[i].position_m);
+  }
+  std::printf(
+      "re-anchored: %zu features, %.3f m from the labels; online %zu, %.3f m; %d corrections\n",
+      run.features.size(), final_m, run.online_features.size(), online_m, run.stats.corrections);
+}
+
+TEST(Pipeline, AnchorNames) {
+  EXPECT_EQ(ParseAnchor("final"), Anchor::kFinal);
+  EXPECT_EQ(ParseAnchor("online"), Anchor::kOnline);
+  EXPECT_STREQ(AnchorName(Anchor::kOnline), "online");
+  try {
+    ParseAnchor("late");
+    FAIL() << "no error";
+  } catch (const sim::common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected final or online"), std::string::npos);
+  }
+}
+
 // A 4 x 2 m room of 0.1 m cells with a wall at x = 2 m: what the sensor at (1, 1) sees.
 TEST(Pipeline, LabelsBehindAWallAreNotSeen) {
   sim::map::MapInfo info;

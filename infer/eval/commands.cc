@@ -401,6 +401,7 @@ struct ThresholdsArgs {
   bool verify = true;
   std::string track_support = TrackSupportName(TrackSupport());
   std::string track_link = TrackLinkName(TrackerOptions().link);
+  std::string anchor = AnchorName(PipelineOptions().anchor);
   std::string align = "local";
   DetectorArgs det;
 };
@@ -482,6 +483,7 @@ std::vector<MapExperimentResult> RunThresholdViews(const ThresholdsArgs& a,
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = ParseTrackSupport(a.track_support);
   o.pipeline.tracker.link = ParseTrackLink(a.track_link);
+  o.pipeline.anchor = ParseAnchor(a.anchor);
   o.score.alignment = ParseAlignment(a.align);
   return RunMapExperiments(ExpandLabels(a.labels), sets, o,
                            [](int done, int total, const MapRunRecord& rec) {
@@ -525,7 +527,8 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
             << " maps x " << a.runs << " seeds, split " << a.split << ", track support "
             << TrackSupportName(ParseTrackSupport(a.track_support)) << ", track link "
-            << TrackLinkName(ParseTrackLink(a.track_link)) << ", " << a.align
+            << TrackLinkName(ParseTrackLink(a.track_link)) << ", anchor "
+            << AnchorName(ParseAnchor(a.anchor)) << ", " << a.align
             << " alignment, counts summed over the runs"
             << (a.verify ? "; last row: the chosen thresholds" : "") << ":\n\n"
             << table;
@@ -561,6 +564,7 @@ struct MapArgs {
   std::string split = "test", out, name, trajectory = "coverage";
   std::vector<std::string> track_support = {TrackSupportName(TrackSupport())};
   std::string track_link = TrackLinkName(TrackerOptions().link);
+  std::string anchor = AnchorName(PipelineOptions().anchor);
   std::string align = "local";
   int runs = 30, threads = 1;
   uint64_t seed = 1;
@@ -582,19 +586,20 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
     }
   }
   sim::common::WriteFileAtomically(dir + "/map.json", j.dump(1) + "\n");
-  std::string md = "Map-level (tracked), " + name +
-                   (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") +
-                   ", track support " + TrackSupportName(o.pipeline.tracker.support) +
-                   ", track link " + TrackLinkName(o.pipeline.tracker.link) + ", " +
-                   ToString(o.score.alignment) + " alignment, split " + a.split + ", " +
-                   std::to_string(a.runs) + " seeds from " + std::to_string(a.seed) + ", " +
-                   std::to_string(r.maps.size()) + " maps, mean ± std over seeds" +
-                   (r.ended_early ? "; " + std::to_string(r.ended_early) + " of " +
-                                        std::to_string(r.runs.size()) +
-                                        " runs ended early (robot stuck: scored until then)"
-                                  : std::string()) +
-                   "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary) + "\n" +
-                   PlainWallLine(r.unexplored_walls) + "\n";
+  std::string md =
+      "Map-level (tracked), " + name +
+      (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") + ", track support " +
+      TrackSupportName(o.pipeline.tracker.support) + ", track link " +
+      TrackLinkName(o.pipeline.tracker.link) + ", anchor " + AnchorName(o.pipeline.anchor) + ", " +
+      ToString(o.score.alignment) + " alignment, split " + a.split + ", " + std::to_string(a.runs) +
+      " seeds from " + std::to_string(a.seed) + ", " + std::to_string(r.maps.size()) +
+      " maps, mean ± std over seeds" +
+      (r.ended_early
+           ? "; " + std::to_string(r.ended_early) + " of " + std::to_string(r.runs.size()) +
+                 " runs ended early (robot stuck: scored until then)"
+           : std::string()) +
+      "\n\n" + "Unexplored:\n\n" + SummaryTable(r.unexplored_summary) + "\n" +
+      PlainWallLine(r.unexplored_walls) + "\n";
   if (o.explored) {
     md += "\nExplored:\n\n" + SummaryTable(r.explored_summary) + "\n" +
           PlainWallLine(r.explored_walls) + "\n";
@@ -648,6 +653,7 @@ void RunMap(const MapArgs& a) {
   o.pipeline.max_time_s = a.max_time_s;
   o.pipeline.tracker.support = rules[0];
   o.pipeline.tracker.link = ParseTrackLink(a.track_link);
+  o.pipeline.anchor = ParseAnchor(a.anchor);
   // One detector set per worker (a detector is not shared between threads). Several rules:
   // the detector runs once per frame (SharedDetections) and feeds one lane per rule at its
   // own operating point, each lane with its own tracker.
@@ -784,6 +790,8 @@ void RegisterCommands(CLI::App& app) {
         "--track-link", ta->track_link,
         std::string("tracked mode: the links the thresholds are chosen under, ") + kTrackLinkHelp)
       ->capture_default_str();
+  th->add_option("--anchor", ta->anchor, std::string("tracked mode: ") + kAnchorHelp)
+      ->capture_default_str();
   th->add_option("--align", ta->align, std::string("tracked mode: ") + kAlignHelp)
       ->capture_default_str();
   th->callback([ta] { RunThresholds(*ta); });
@@ -825,6 +833,7 @@ void RegisterCommands(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   m->add_option("--track-link", ma->track_link, kTrackLinkHelp)->capture_default_str();
+  m->add_option("--anchor", ma->anchor, kAnchorHelp)->capture_default_str();
   m->add_option("--align", ma->align, kAlignHelp)->capture_default_str();
   m->add_option("--plain-wall-margin-m", ma->plain_wall_margin_m,
                 "closed rooms on plain walls (map.md): wall seen and closed-room features "

@@ -211,6 +211,7 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
           {"only_final", o.score.only_final},
           {"alignment", ToString(o.score.alignment)},
           {"track_support", TrackSupportName(o.pipeline.tracker.support)},
+          {"anchor", AnchorName(o.pipeline.anchor)},
           {"min_frames", o.pipeline.tracker.support.min_frames},
           {"min_support", o.pipeline.tracker.support.min_support},
           {"maps", r.maps},
