@@ -134,6 +134,7 @@ ordered_json FeatureMapDocument(const RunResult& run, const std::vector<LabelPoi
                   {"same_class_link_m",
                    {t.link.same_class_m[0], t.link.same_class_m[1], t.link.same_class_m[2]}},
                   {"cross_class_link_m", t.link.cross_class_m},
+                  {"mode_split_m", {t.link.mode_m[0], t.link.mode_m[1], t.link.mode_m[2]}},
                   {"lifetime_s", t.lifetime_s},
                   {"track_support", TrackSupportName(t.support)},
                   {"min_frames", t.support.min_frames},

@@ -37,6 +37,12 @@ Tracker::Tracker(const TrackerOptions& options) : options_(options) {
         "link, got " +
         TrackLinkName(link));
   }
+  for (double r : link.mode_m) {
+    if (!(r >= 0.0) || !std::isfinite(r)) {
+      throw Error("tracker: mode split radii must be finite and >= 0 (0: off), got " +
+                  TrackLinkName(link));
+    }
+  }
   if (!(options_.lifetime_s > 0.0)) {
     throw Error("tracker: lifetime_s must be positive, got " + std::to_string(options_.lifetime_s));
   }
@@ -102,8 +108,9 @@ std::string TrackSupportName(const TrackSupport& support) {
 TrackLink ParseTrackLink(const std::string& text) {
   const std::string expected =
       "track link \"" + text +
-      "\": expected paper, class, or '+'-joined same=R, closed=R, open=R, corridor=R, cross=R "
-      "(link lengths in m: R > 0, cross >= 0 and no longer than a same-class link)";
+      "\": expected paper, class, or '+'-joined same=R, closed=R, open=R, corridor=R, cross=R, "
+      "closed-modes=R, open-modes=R, corridor-modes=R (lengths in m: R > 0, cross >= 0 and no "
+      "longer than a same-class link)";
   TrackLink link = TrackLink::Paper();
   if (text == "paper") return link;
   std::set<std::string> seen;
@@ -128,7 +135,13 @@ TrackLink ParseTrackLink(const std::string& text) {
     }
     if (used != value.size() || !std::isfinite(r) || !seen.insert(key).second)
       throw Error(expected);
-    if (key == "cross" && r >= 0.0) {
+    if (const int c = key == "closed-modes"     ? 0
+                      : key == "open-modes"     ? 1
+                      : key == "corridor-modes" ? 2
+                                                : -1;
+        c >= 0 && r > 0.0) {
+      link.mode_m[c] = r;
+    } else if (key == "cross" && r >= 0.0) {
       link.cross_class_m = r;
     } else if (key == "same" && r > 0.0 && !seen.count("closed") && !seen.count("open") &&
                !seen.count("corridor")) {
@@ -166,6 +179,11 @@ std::string TrackLinkName(const TrackLink& link) {
   }
   if (link.cross_class_m != 1.0) {
     name += std::string(name.empty() ? "" : "+") + "cross=" + num(link.cross_class_m);
+  }
+  const char* const modes[3] = {"closed-modes=", "open-modes=", "corridor-modes="};
+  for (int c = 0; c < 3; ++c) {
+    if (link.mode_m[c] > 0.0)
+      name += std::string(name.empty() ? "" : "+") + modes[c] + num(link.mode_m[c]);
   }
   return name;
 }
@@ -323,6 +341,90 @@ std::vector<std::vector<int>> Tracker::Cluster() const {
   return clusters;
 }
 
+double Tracker::PointWeight(const Point& p) {
+  return std::max(1e-6, static_cast<double>(p.probability[static_cast<int>(p.cls)]));
+}
+
+std::vector<std::vector<int>> Tracker::SplitAtModes(std::vector<std::vector<int>> clusters) const {
+  const std::array<double, 3>& radius = options_.link.mode_m;
+  if (radius[0] <= 0.0 && radius[1] <= 0.0 && radius[2] <= 0.0) return clusters;
+  std::vector<std::vector<int>> out;
+  for (std::vector<int>& cluster : clusters) {
+    std::array<double, 3> sum{0.0, 0.0, 0.0};
+    Eigen::Vector2d mean(0, 0);
+    for (int i : cluster) {
+      for (int c = 0; c < 3; ++c) sum[c] += points_[i].probability[c];
+      mean += points_[i].position_m;
+    }
+    mean /= static_cast<double>(cluster.size());
+    const int cls = static_cast<int>(std::max_element(sum.begin(), sum.end()) - sum.begin());
+    const double h = radius[cls];
+    double spread2 = 0.0;
+    for (int i : cluster) spread2 = std::max(spread2, (points_[i].position_m - mean).squaredNorm());
+    if (h <= 0.0 || spread2 <= h * h) {
+      out.push_back(std::move(cluster));
+      continue;
+    }
+    // Mean shift from every point (flat kernel, weights P(own class)), in arrival order;
+    // a mode within h / 2 of an earlier one is that one.
+    const double h2 = h * h;
+    std::vector<Eigen::Vector2d> modes;
+    std::vector<std::vector<int>> parts;
+    std::vector<double> weight;
+    for (int start : cluster) {
+      Eigen::Vector2d m = points_[start].position_m;
+      for (int iter = 0; iter < 50; ++iter) {
+        Eigen::Vector2d acc(0, 0);
+        double w = 0.0;
+        for (int i : cluster) {
+          if ((points_[i].position_m - m).squaredNorm() > h2) continue;
+          const double wi = PointWeight(points_[i]);
+          acc += wi * points_[i].position_m;
+          w += wi;
+        }
+        const Eigen::Vector2d next = acc / w;  // the start point itself is always within h
+        const bool done = (next - m).squaredNorm() < 1e-8;
+        m = next;
+        if (done) break;
+      }
+      size_t k = 0;
+      while (k < modes.size() && (modes[k] - m).squaredNorm() > h2 / 4) ++k;
+      if (k == modes.size()) {
+        modes.push_back(m);
+        parts.emplace_back();
+      }
+      parts[k].push_back(start);
+      weight.resize(parts.size(), 0.0);
+      weight[k] += PointWeight(points_[start]);
+    }
+    // A flat kernel stalls on sparse points (a point halfway between two mouths is a mode
+    // of its own): a mode weighing less than a quarter of the heaviest joins the nearest
+    // mode that does not.
+    const double major = 0.25 * *std::max_element(weight.begin(), weight.end());
+    std::vector<std::vector<int>> kept(parts.size());
+    for (size_t k = 0; k < parts.size(); ++k) {
+      size_t to = k;
+      if (weight[k] < major) {
+        double best = INFINITY;
+        for (size_t j = 0; j < parts.size(); ++j) {
+          const double d2 = (modes[j] - modes[k]).squaredNorm();
+          if (weight[j] >= major && d2 < best) best = d2, to = j;
+        }
+      }
+      kept[to].insert(kept[to].end(), parts[k].begin(), parts[k].end());
+    }
+    for (std::vector<int>& part : kept) {
+      if (part.empty()) continue;
+      std::sort(part.begin(), part.end());
+      out.push_back(std::move(part));
+    }
+  }
+  // In the order of their earliest point (every part lists its points in arrival order).
+  std::sort(out.begin(), out.end(),
+            [](const std::vector<int>& a, const std::vector<int>& b) { return a[0] < b[0]; });
+  return out;
+}
+
 TrackedFeature Tracker::Summarise(const std::vector<int>& cluster) const {
   TrackedFeature f;
   f.num_points = static_cast<int>(cluster.size());
@@ -466,7 +568,7 @@ const std::vector<TrackedFeature>& Tracker::Update(
   for (const auto& [id, s] : states_) {
     if (s.confirmed) confirmed_ids.insert(id);
   }
-  const std::vector<std::vector<int>> clusters = Cluster();
+  const std::vector<std::vector<int>> clusters = SplitAtModes(Cluster());
   const std::vector<int> ids = AssignIds(clusters, time_s);
   features_.clear();
   tentative_.clear();

@@ -103,6 +103,14 @@ inline constexpr char kTrackSupportHelp[] =
 struct TrackLink {
   std::array<double, 3> same_class_m{1.0, 1.0, 1.0};  // by FeatureClass
   double cross_class_m = 1.0;
+  // Mode split (not in the paper), by FeatureClass, 0: off. A cluster whose class is c and
+  // whose points spread beyond mode_m[c] from their mean is split at the density modes of
+  // its points (mean shift with a flat kernel of radius mode_m[c], each point weighted by
+  // its P(own class)); each point goes to the mode it climbs to, modes closer than
+  // mode_m[c] / 2 are one. Single linkage chains the detections of neighbouring features
+  // (the mouths of one junction, 1.1-1.6 m apart) through the scatter between them; the
+  // modes stay apart.
+  std::array<double, 3> mode_m{0.0, 0.0, 0.0};
   // The paper: any two points within 1 m, whatever their classes.
   static TrackLink Paper() { return {}; }
   // The default (chosen on the validation buildings, docs/runtime.md "Track links"): corridor
@@ -114,7 +122,8 @@ struct TrackLink {
 // "paper", or '+'-joined keys: "same=R" (every class), "closed=R", "open=R", "corridor=R"
 // (one class), "cross=R" (different classes, 0: never), and "class" (= cross=0); keys not
 // named keep the paper's 1 m, except that an unnamed cross link is at most the shortest
-// same-class one. Throws Error naming what was expected.
+// same-class one. Mode split radii: "closed-modes=R", "open-modes=R", "corridor-modes=R"
+// (R > 0; unnamed: off). Throws Error naming what was expected.
 TrackLink ParseTrackLink(const std::string& text);
 // The canonical text: "paper", "cross=0", "same=1+cross=0.5", "closed=1+open=1+corridor=0.6+
 // cross=0" (the class lengths listed one by one only when they differ).
@@ -124,8 +133,9 @@ inline constexpr char kTrackLinkHelp[] =
     "which detections the tracker links into one feature (infer/tracker.h): paper (any two "
     "within 1 m), or '+'-joined same=R (two of the same class within R m), closed=R, "
     "open=R, corridor=R (that class only), cross=R (two of different classes; 0 or class: "
-    "never); unnamed lengths stay 1 m (an unnamed cross link at most the shortest other), e.g. "
-    "class+corridor=0.6";
+    "never); unnamed lengths stay 1 m (an unnamed cross link at most the shortest other); "
+    "closed-modes=R, open-modes=R, corridor-modes=R split that class's clusters at their "
+    "density modes (mean shift, radius R), e.g. class+corridor=0.6+corridor-modes=0.4";
 
 struct TrackerOptions {
   TrackLink link = TrackLink::Default();  // single-linkage link lengths
@@ -195,8 +205,12 @@ class Tracker {
   // Connected components of the link graph (TrackLink); each cluster lists point indices,
   // clusters in the order of their earliest point.
   std::vector<std::vector<int>> Cluster() const;
+  // Cluster() with every cluster of a class with a mode radius split at its modes; clusters
+  // in the order of their earliest point.
+  std::vector<std::vector<int>> SplitAtModes(std::vector<std::vector<int>> clusters) const;
   std::vector<int> AssignIds(const std::vector<std::vector<int>>& clusters, double time_s);
   TrackedFeature Summarise(const std::vector<int>& cluster) const;
+  static double PointWeight(const Point& p);  // P(own class), at least 1e-6
 
   TrackerOptions options_;
   std::vector<Point> points_;

@@ -98,6 +98,58 @@ TEST(TrackerTest, SingleLinkageChainsAndIgnoresOrder) {
   EXPECT_EQ(fb[0].num_points, 1);
 }
 
+// Two corridor mouths 1.2 m apart, each seen as 6 points within 0.1 m, joined by single
+// linkage (0.6 m) through two scattered points between them: one feature without the mode
+// split. With corridor-modes=0.4 the mean shift climbs to the two mouths; each scattered
+// point stalls on a mode of its own, too light to stand (under a quarter of the heaviest),
+// and joins the nearest mouth: two features.
+TEST(TrackLinkTest, ModeSplitSeparatesChainedCorridorMouths) {
+  const std::array<float, 3> corr = {0.05f, 0.05f, 0.9f};
+  std::vector<dataset::Detection> dets;
+  for (double x0 : {2.0, 3.2}) {
+    for (const auto& [dx, dy] : std::vector<std::pair<double, double>>{
+             {0, 0}, {0.1, 0}, {-0.1, 0}, {0, 0.1}, {0, -0.1}, {0.05, 0.05}}) {
+      dets.push_back(Det(x0 + dx, dy, corr));
+    }
+  }
+  dets.push_back(Det(2.45, 0.0, corr));
+  dets.push_back(Det(2.8, 0.05, corr));
+  TrackerOptions o = Paper();
+  o.link = ParseTrackLink("corridor=0.6+cross=0.5");
+  Tracker chained(o);
+  EXPECT_EQ(chained.Update(0, kOrigin, dets).size(), 1u);
+
+  o.link = ParseTrackLink("corridor=0.6+cross=0.5+corridor-modes=0.4");
+  Tracker split(o);
+  const std::vector<TrackedFeature> f = split.Update(0, kOrigin, dets);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].num_points, 7);  // the mouth at 2.0 and the point at 2.45
+  EXPECT_EQ(f[1].num_points, 7);  // the mouth at 3.2 and the point at 2.8
+  EXPECT_NEAR(f[0].position_m.x(), (6 * 2.0 + 0.05 + 2.45) / 7, 1e-12);
+  EXPECT_NEAR(f[0].position_m.y(), 0.05 / 7, 1e-12);
+  EXPECT_NEAR(f[1].position_m.x(), (6 * 3.2 + 0.05 + 2.8) / 7, 1e-12);
+  EXPECT_EQ(f[0].cls, FeatureClass::kCorridor);
+
+  // A compact cluster (every point within the radius of the mean) is never split, and the
+  // other classes are left alone.
+  Tracker compact(o);
+  EXPECT_EQ(compact.Update(0, kOrigin, {Det(2.0, 0.0, corr), Det(2.3, 0.0, corr)}).size(), 1u);
+  Tracker doors(o);
+  EXPECT_EQ(doors.Update(0, kOrigin, {Det(2.0, 0.0), Det(2.6, 0.0), Det(3.2, 0.0)}).size(), 1u);
+}
+
+TEST(TrackLinkTest, ModeSplitTextForms) {
+  const TrackLink l = ParseTrackLink("corridor=0.6+cross=0.5+corridor-modes=0.4");
+  EXPECT_EQ(l.mode_m, (std::array<double, 3>{0.0, 0.0, 0.4}));
+  EXPECT_EQ(TrackLinkName(l), "closed=1+open=1+corridor=0.6+cross=0.5+corridor-modes=0.4");
+  EXPECT_EQ(ParseTrackLink(TrackLinkName(l)), l);
+  EXPECT_EQ(TrackLinkName(ParseTrackLink("closed-modes=0.3")), "closed-modes=0.3");
+  for (const char* bad : {"corridor-modes=0", "corridor-modes=-1", "modes=0.4",
+                          "corridor-modes=0.4+corridor-modes=0.5"}) {
+    EXPECT_THROW(ParseTrackLink(bad), sim::common::Error) << bad;
+  }
+}
+
 TEST(TrackerTest, StoresDetectionsInTheGlobalFrame) {
   Tracker t(Paper());
   // Robot at (10, 5) facing +y: 2 m ahead is world (10, 7), 1 m left is world (9, 5).
