@@ -365,26 +365,61 @@ std::vector<std::vector<int>> Tracker::SplitAtModes(std::vector<std::vector<int>
       out.push_back(std::move(cluster));
       continue;
     }
-    // Mean shift from every point (flat kernel, weights P(own class)), in arrival order;
-    // a mode within h / 2 of an earlier one is that one.
+    // Mean shift from every point (flat kernel, weights P(own class)), in arrival order; a
+    // path that comes within h / 8 of a mode found before stops there, and a mode within
+    // h / 2 of an earlier one is that one. Neighbours come from a grid of
+    // side h (the 3 x 3 cells around the window's centre), summed in arrival order.
     const double h2 = h * h;
+    const int n = static_cast<int>(cluster.size());
+    std::vector<Eigen::Vector2d> pos(n);
+    std::vector<double> w(n);
+    std::unordered_map<Cell, std::vector<int>, CellHash> grid;
+    const auto cell_of = [h](const Eigen::Vector2d& p) {
+      return Cell{static_cast<int64_t>(std::floor(p.x() / h)),
+                  static_cast<int64_t>(std::floor(p.y() / h))};
+    };
+    for (int k = 0; k < n; ++k) {
+      pos[k] = points_[cluster[k]].position_m;
+      w[k] = PointWeight(points_[cluster[k]]);
+      grid[cell_of(pos[k])].push_back(k);
+    }
     std::vector<Eigen::Vector2d> modes;
     std::vector<std::vector<int>> parts;
     std::vector<double> weight;
-    for (int start : cluster) {
-      Eigen::Vector2d m = points_[start].position_m;
+    std::vector<int> near;
+    for (int k0 = 0; k0 < n; ++k0) {
+      const int start = cluster[k0];
+      Eigen::Vector2d m = pos[k0];
       for (int iter = 0; iter < 50; ++iter) {
-        Eigen::Vector2d acc(0, 0);
-        double w = 0.0;
-        for (int i : cluster) {
-          if ((points_[i].position_m - m).squaredNorm() > h2) continue;
-          const double wi = PointWeight(points_[i]);
-          acc += wi * points_[i].position_m;
-          w += wi;
+        near.clear();
+        const Cell c = cell_of(m);
+        for (int64_t dx = -1; dx <= 1; ++dx) {
+          for (int64_t dy = -1; dy <= 1; ++dy) {
+            const auto it = grid.find({c.first + dx, c.second + dy});
+            if (it == grid.end()) continue;
+            for (int k : it->second) {
+              if ((pos[k] - m).squaredNorm() <= h2) near.push_back(k);
+            }
+          }
         }
-        const Eigen::Vector2d next = acc / w;  // the start point itself is always within h
-        const bool done = (next - m).squaredNorm() < 1e-8;
+        std::sort(near.begin(), near.end());
+        Eigen::Vector2d acc(0, 0);
+        double sum_w = 0.0;
+        for (int k : near) {
+          acc += w[k] * pos[k];
+          sum_w += w[k];
+        }
+        const Eigen::Vector2d next = acc / sum_w;  // the start point itself is always within h
+        bool done = (next - m).squaredNorm() < 1e-8;
         m = next;
+        // A path that reaches a mode found before ends there (it would climb the same hill).
+        for (const Eigen::Vector2d& q : modes) {
+          if ((q - m).squaredNorm() <= h2 / 64) {
+            m = q;
+            done = true;
+            break;
+          }
+        }
         if (done) break;
       }
       size_t k = 0;
@@ -395,7 +430,7 @@ std::vector<std::vector<int>> Tracker::SplitAtModes(std::vector<std::vector<int>
       }
       parts[k].push_back(start);
       weight.resize(parts.size(), 0.0);
-      weight[k] += PointWeight(points_[start]);
+      weight[k] += w[k0];
     }
     // A flat kernel stalls on sparse points (a point halfway between two mouths is a mode
     // of its own): a mode weighing less than a quarter of the heaviest joins the nearest

@@ -114,8 +114,9 @@ struct TrackLink {
   // The paper: any two points within 1 m, whatever their classes.
   static TrackLink Paper() { return {}; }
   // The default (chosen on the validation buildings, docs/runtime.md "Track links"): corridor
-  // mouths link within 0.6 m, points of different classes within 0.5 m, the rest 1 m.
-  static TrackLink Default() { return {{1.0, 1.0, 0.6}, 0.5}; }
+  // mouths link within 0.6 m, points of different classes within 0.5 m, the rest 1 m, and
+  // corridor clusters split at their modes within 0.5 m (session 10).
+  static TrackLink Default() { return {{1.0, 1.0, 0.6}, 0.5, {0.0, 0.0, 0.5}}; }
   bool operator==(const TrackLink&) const = default;
 };
 

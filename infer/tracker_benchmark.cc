@@ -1,6 +1,8 @@
 // Cost of one Tracker::Update with the live points of a busy run: 30 s of detections at
 // 10 Hz, 5 a frame (1,500 points) scattered ±0.3 m around 25 features of mixed classes
-// 1.2 m apart along a corridor, under the paper's links and the default class-aware ones.
+// 1.2 m apart along a corridor, under the paper's links and the default class-aware ones;
+// and, for the mode split, every feature a corridor mouth scattered ±0.5 m, so that single
+// linkage chains them all into one cluster that the mean shift has to split.
 // Run: build/infer/tracker_benchmark (docs/runtime.md, "Tracker").
 #include <benchmark/benchmark.h>
 
@@ -17,7 +19,8 @@ double Uniform(uint64_t& state) {
   return static_cast<double>(state >> 11) / 9007199254740992.0;
 }
 
-void BM_Update(benchmark::State& state, const TrackLink& link) {
+void BM_Update(benchmark::State& state, const TrackLink& link, bool corridors_only,
+               double scatter_m) {
   TrackerOptions o;
   o.link = link;
   o.view.half_extent_m = 100;  // nothing leaves the view: every point stays live
@@ -27,12 +30,13 @@ void BM_Update(benchmark::State& state, const TrackLink& link) {
     std::vector<dataset::Detection> dets(5);
     for (dataset::Detection& d : dets) {
       const int feature = static_cast<int>(Uniform(rng) * 25);
-      const int cls = feature % 3;
+      const int cls = corridors_only ? 2 : feature % 3;
       d.cls = static_cast<FeatureClass>(cls);
       d.class_probability = {0.05f, 0.05f, 0.05f};
       d.class_probability[cls] = 0.9f;
       d.probability = 0.9f;
-      d.position_m = {1.2 * feature + 0.6 * (Uniform(rng) - 0.5), 0.6 * (Uniform(rng) - 0.5)};
+      d.position_m = {1.2 * feature + 2 * scatter_m * (Uniform(rng) - 0.5),
+                      2 * scatter_m * (Uniform(rng) - 0.5)};
     }
     return dets;
   };
@@ -45,8 +49,15 @@ void BM_Update(benchmark::State& state, const TrackLink& link) {
   state.counters["points"] = static_cast<double>(tracker.num_points());
 }
 
-BENCHMARK_CAPTURE(BM_Update, paper, TrackLink::Paper())->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Update, class_aware_default, TrackLink::Default())
+BENCHMARK_CAPTURE(BM_Update, paper, TrackLink::Paper(), false, 0.3)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Update, class_aware_default, TrackLink::Default(), false, 0.3)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Update, chained_corridors_no_split,
+                  ParseTrackLink("closed=1+open=1+corridor=0.6+cross=0.5"), true, 0.5)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Update, chained_corridors_mode_split,
+                  ParseTrackLink("closed=1+open=1+corridor=0.6+cross=0.5+corridor-modes=0.5"), true,
+                  0.5)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -456,7 +456,8 @@ TEST(TrackLinkTest, MatchesBruteForceOnRandomClouds) {
 
 TEST(TrackLinkTest, DefaultIsClassAware) {
   EXPECT_EQ(TrackerOptions().link, TrackLink::Default());
-  EXPECT_EQ(TrackLinkName(TrackLink::Default()), "closed=1+open=1+corridor=0.6+cross=0.5");
+  EXPECT_EQ(TrackLinkName(TrackLink::Default()),
+            "closed=1+open=1+corridor=0.6+cross=0.5+corridor-modes=0.5");
 }
 
 TEST(TrackLinkTest, ParsesAndNamesLinks) {
