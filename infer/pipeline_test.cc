@@ -124,35 +124,6 @@ TEST(Pipeline, OracleOnAShippedOffice) {
   EXPECT_EQ(run.true_trajectory.size(), static_cast<size_t>(run.stats.scans));
 }
 
-// Sees the labels from the robot's TRUE pose (looked up by scan time from an earlier run of
-// the same seed): the robot-frame detections a perfect detector makes, whatever the SLAM
-// pose of the frame is.
-class TrueOracleForTest : public FeatureDetector {
- public:
-  TrueOracleForTest(sim::map::MapLabels labels, std::map<double, Pose2> true_pose)
-      : labels_(std::move(labels)), true_pose_(std::move(true_pose)) {}
-  std::vector<Detection> Detect(const DetectorInput& in) override {
-    const Pose2 robot = true_pose_.at(in.time_s);
-    std::vector<dataset::Detection> found;
-    for (const sim::map::Feature& f : labels_.features) {
-      const Eigen::Vector2d p = robot.Inverse().Apply(f.position_m);
-      if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
-      dataset::Detection d;
-      d.cls = f.cls;
-      d.probability = 1.0f;
-      d.class_probability[static_cast<int>(f.cls)] = 1.0f;
-      d.position_m = p;
-      found.push_back(d);
-    }
-    return PlaceDetections(found, in.robot_pose);
-  }
-  std::string Name() const override { return "true-oracle"; }
-
- private:
-  sim::map::MapLabels labels_;
-  std::map<double, Pose2> true_pose_;
-};
-
 // Mean distance from each feature to the nearest label of its class, labels in the SLAM map
 // frame by the local (per place) alignment.
 double MeanLabelDistance(const RunResult& run, const std::vector<TrackedFeature>& features) {
@@ -181,7 +152,7 @@ TEST(Pipeline, FeatureMapIsReanchoredAtTheFinalPoses) {
   const RunResult truth = RunSimulation(src, first, o);
   std::map<double, Pose2> true_pose;
   for (const PipelineFrame& f : truth.frames) true_pose.emplace(f.time_s, *f.true_pose);
-  TrueOracleForTest perfect(*truth.labels, true_pose);
+  OracleDetector perfect(*truth.labels, true_pose);
   const RunResult run = RunSimulation(src, perfect, o);
   ASSERT_GT(run.stats.corrections, 0) << "no loop closure in this run: the test shows nothing";
   EXPECT_EQ(run.anchor, Anchor::kFinal);
@@ -204,7 +175,7 @@ TEST(Pipeline, FeatureMapIsReanchoredAtTheFinalPoses) {
 
   PipelineOptions online = o;
   online.anchor = Anchor::kOnline;
-  TrueOracleForTest again(*truth.labels, true_pose);
+  OracleDetector again(*truth.labels, true_pose);
   const RunResult old = RunSimulation(src, again, online);
   EXPECT_EQ(old.anchor, Anchor::kOnline);
   ASSERT_EQ(old.features.size(), run.online_features.size());

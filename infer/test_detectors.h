@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,15 +18,19 @@ namespace navfeat::infer {
 // Reports the labelled features inside the 8 x 8 m crop around the pose it is given, as
 // certain detections: the plumbing without a network. The labels' world positions are used
 // as positions in the pose's frame (a simulated run's SLAM map starts at the true start
-// pose; a static map is the world).
+// pose; a static map is the world). With `true_pose` (scan time -> the robot's true world
+// pose, e.g. from an earlier run of the same seed) the labels are seen from that pose: the
+// robot-frame detections of a perfect detector, whatever the frame's SLAM pose.
 class OracleDetector : public FeatureDetector {
  public:
-  explicit OracleDetector(sim::map::MapLabels labels) : labels_(std::move(labels)) {}
+  explicit OracleDetector(sim::map::MapLabels labels, std::map<double, Pose2> true_pose = {})
+      : labels_(std::move(labels)), true_pose_(std::move(true_pose)) {}
   std::vector<Detection> Detect(const DetectorInput& in) override {
     ++calls;
     std::vector<dataset::Detection> found;
+    const Pose2 seen_from = true_pose_.empty() ? in.robot_pose : true_pose_.at(in.time_s);
     for (const sim::map::Feature& f : labels_.features) {
-      const Eigen::Vector2d p = in.robot_pose.Inverse().Apply(f.position_m);
+      const Eigen::Vector2d p = seen_from.Inverse().Apply(f.position_m);
       if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
       dataset::Detection d;
       d.cls = f.cls;
@@ -45,6 +50,7 @@ class OracleDetector : public FeatureDetector {
 
  private:
   sim::map::MapLabels labels_;
+  std::map<double, Pose2> true_pose_;
 };
 
 }  // namespace navfeat::infer
