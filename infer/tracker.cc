@@ -345,6 +345,96 @@ double Tracker::PointWeight(const Point& p) {
   return std::max(1e-6, static_cast<double>(p.probability[static_cast<int>(p.cls)]));
 }
 
+namespace {
+
+// Points of one cluster for the mean shift: positions, weights and a grid of side h.
+struct ModeInput {
+  std::vector<Eigen::Vector2d> pos;
+  std::vector<double> w;
+  double h = 0.0;
+  std::unordered_map<Cell, std::vector<int>, CellHash> grid;
+  Cell CellOf(const Eigen::Vector2d& p) const {
+    return {static_cast<int64_t>(std::floor(p.x() / h)),
+            static_cast<int64_t>(std::floor(p.y() / h))};
+  }
+};
+
+// One flat-kernel mean shift step from m: the weighted mean of the points within h (found in
+// the 3 x 3 grid cells around m, summed in point order so that the result does not depend on
+// the grid).
+Eigen::Vector2d MeanShiftStep(const ModeInput& in, const Eigen::Vector2d& m,
+                              std::vector<int>& near) {
+  near.clear();
+  const Cell c = in.CellOf(m);
+  for (int64_t dx = -1; dx <= 1; ++dx) {
+    for (int64_t dy = -1; dy <= 1; ++dy) {
+      const auto it = in.grid.find({c.first + dx, c.second + dy});
+      if (it == in.grid.end()) continue;
+      for (int k : it->second) {
+        if ((in.pos[k] - m).squaredNorm() <= in.h * in.h) near.push_back(k);
+      }
+    }
+  }
+  std::sort(near.begin(), near.end());
+  Eigen::Vector2d acc(0, 0);
+  double sum_w = 0.0;
+  for (int k : near) {
+    acc += in.w[k] * in.pos[k];
+    sum_w += in.w[k];
+  }
+  return acc / sum_w;  // a window centred on a point, or on a mean of points, holds one
+}
+
+// Mean shift from every point in order: the modes and, per point, the mode it climbs to. A
+// path that comes within h / 8 of a mode found before stops there (it would climb the same
+// hill); a mode within h / 2 of an earlier one is that one.
+void ClimbToModes(const ModeInput& in, std::vector<Eigen::Vector2d>& modes,
+                  std::vector<int>& mode_of) {
+  const double h2 = in.h * in.h;
+  std::vector<int> near;
+  for (size_t k0 = 0; k0 < in.pos.size(); ++k0) {
+    Eigen::Vector2d m = in.pos[k0];
+    for (int iter = 0; iter < 50; ++iter) {
+      const Eigen::Vector2d next = MeanShiftStep(in, m, near);
+      bool done = (next - m).squaredNorm() < 1e-8;
+      m = next;
+      for (const Eigen::Vector2d& q : modes) {
+        if ((q - m).squaredNorm() <= h2 / 64) {
+          m = q;
+          done = true;
+          break;
+        }
+      }
+      if (done) break;
+    }
+    size_t k = 0;
+    while (k < modes.size() && (modes[k] - m).squaredNorm() > h2 / 4) ++k;
+    if (k == modes.size()) modes.push_back(m);
+    mode_of.push_back(static_cast<int>(k));
+  }
+}
+
+// A flat kernel stalls on sparse points (a point halfway between two mouths is a mode of its
+// own): a mode weighing less than a quarter of the heaviest joins the nearest mode that does
+// not. Returns, per mode, the mode it ends in.
+std::vector<int> JoinLightModes(const std::vector<Eigen::Vector2d>& modes,
+                                const std::vector<double>& weight) {
+  const double major = 0.25 * *std::max_element(weight.begin(), weight.end());
+  std::vector<int> to(modes.size());
+  for (size_t k = 0; k < modes.size(); ++k) {
+    to[k] = static_cast<int>(k);
+    if (weight[k] >= major) continue;
+    double best = INFINITY;
+    for (size_t j = 0; j < modes.size(); ++j) {
+      const double d2 = (modes[j] - modes[k]).squaredNorm();
+      if (weight[j] >= major && d2 < best) best = d2, to[k] = static_cast<int>(j);
+    }
+  }
+  return to;
+}
+
+}  // namespace
+
 std::vector<std::vector<int>> Tracker::SplitAtModes(std::vector<std::vector<int>> clusters) const {
   const std::array<double, 3>& radius = options_.link.mode_m;
   if (radius[0] <= 0.0 && radius[1] <= 0.0 && radius[2] <= 0.0) return clusters;
@@ -365,93 +455,23 @@ std::vector<std::vector<int>> Tracker::SplitAtModes(std::vector<std::vector<int>
       out.push_back(std::move(cluster));
       continue;
     }
-    // Mean shift from every point (flat kernel, weights P(own class)), in arrival order; a
-    // path that comes within h / 8 of a mode found before stops there, and a mode within
-    // h / 2 of an earlier one is that one. Neighbours come from a grid of
-    // side h (the 3 x 3 cells around the window's centre), summed in arrival order.
-    const double h2 = h * h;
-    const int n = static_cast<int>(cluster.size());
-    std::vector<Eigen::Vector2d> pos(n);
-    std::vector<double> w(n);
-    std::unordered_map<Cell, std::vector<int>, CellHash> grid;
-    const auto cell_of = [h](const Eigen::Vector2d& p) {
-      return Cell{static_cast<int64_t>(std::floor(p.x() / h)),
-                  static_cast<int64_t>(std::floor(p.y() / h))};
-    };
-    for (int k = 0; k < n; ++k) {
-      pos[k] = points_[cluster[k]].position_m;
-      w[k] = PointWeight(points_[cluster[k]]);
-      grid[cell_of(pos[k])].push_back(k);
+    ModeInput in;
+    in.h = h;
+    for (int i : cluster) {
+      in.pos.push_back(points_[i].position_m);
+      in.w.push_back(PointWeight(points_[i]));
+      in.grid[in.CellOf(in.pos.back())].push_back(static_cast<int>(in.pos.size()) - 1);
     }
     std::vector<Eigen::Vector2d> modes;
-    std::vector<std::vector<int>> parts;
-    std::vector<double> weight;
-    std::vector<int> near;
-    for (int k0 = 0; k0 < n; ++k0) {
-      const int start = cluster[k0];
-      Eigen::Vector2d m = pos[k0];
-      for (int iter = 0; iter < 50; ++iter) {
-        near.clear();
-        const Cell c = cell_of(m);
-        for (int64_t dx = -1; dx <= 1; ++dx) {
-          for (int64_t dy = -1; dy <= 1; ++dy) {
-            const auto it = grid.find({c.first + dx, c.second + dy});
-            if (it == grid.end()) continue;
-            for (int k : it->second) {
-              if ((pos[k] - m).squaredNorm() <= h2) near.push_back(k);
-            }
-          }
-        }
-        std::sort(near.begin(), near.end());
-        Eigen::Vector2d acc(0, 0);
-        double sum_w = 0.0;
-        for (int k : near) {
-          acc += w[k] * pos[k];
-          sum_w += w[k];
-        }
-        const Eigen::Vector2d next = acc / sum_w;  // the start point itself is always within h
-        bool done = (next - m).squaredNorm() < 1e-8;
-        m = next;
-        // A path that reaches a mode found before ends there (it would climb the same hill).
-        for (const Eigen::Vector2d& q : modes) {
-          if ((q - m).squaredNorm() <= h2 / 64) {
-            m = q;
-            done = true;
-            break;
-          }
-        }
-        if (done) break;
-      }
-      size_t k = 0;
-      while (k < modes.size() && (modes[k] - m).squaredNorm() > h2 / 4) ++k;
-      if (k == modes.size()) {
-        modes.push_back(m);
-        parts.emplace_back();
-      }
-      parts[k].push_back(start);
-      weight.resize(parts.size(), 0.0);
-      weight[k] += w[k0];
-    }
-    // A flat kernel stalls on sparse points (a point halfway between two mouths is a mode
-    // of its own): a mode weighing less than a quarter of the heaviest joins the nearest
-    // mode that does not.
-    const double major = 0.25 * *std::max_element(weight.begin(), weight.end());
-    std::vector<std::vector<int>> kept(parts.size());
-    for (size_t k = 0; k < parts.size(); ++k) {
-      size_t to = k;
-      if (weight[k] < major) {
-        double best = INFINITY;
-        for (size_t j = 0; j < parts.size(); ++j) {
-          const double d2 = (modes[j] - modes[k]).squaredNorm();
-          if (weight[j] >= major && d2 < best) best = d2, to = j;
-        }
-      }
-      kept[to].insert(kept[to].end(), parts[k].begin(), parts[k].end());
-    }
-    for (std::vector<int>& part : kept) {
-      if (part.empty()) continue;
-      std::sort(part.begin(), part.end());
-      out.push_back(std::move(part));
+    std::vector<int> mode_of;
+    ClimbToModes(in, modes, mode_of);
+    std::vector<double> weight(modes.size(), 0.0);
+    for (size_t k = 0; k < mode_of.size(); ++k) weight[mode_of[k]] += in.w[k];
+    const std::vector<int> to = JoinLightModes(modes, weight);
+    std::vector<std::vector<int>> parts(modes.size());
+    for (size_t k = 0; k < cluster.size(); ++k) parts[to[mode_of[k]]].push_back(cluster[k]);
+    for (std::vector<int>& part : parts) {
+      if (!part.empty()) out.push_back(std::move(part));  // in arrival order already
     }
   }
   // In the order of their earliest point (every part lists its points in arrival order).
