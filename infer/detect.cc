@@ -182,6 +182,31 @@ SkeletonWalk WalkSkeleton(const OccupancyGrid& grid, const WalkOptions& o,
   return walk;
 }
 
+DetectGmap ParseDetectGmap(const std::string& name) {
+  if (name == "seen") return DetectGmap::kSeen;
+  if (name == "map") return DetectGmap::kMap;
+  throw sim::common::Error("--gmap: expected seen or map, got '" + name + "'");
+}
+
+std::string DetectGmapName(DetectGmap gmap) { return gmap == DetectGmap::kSeen ? "seen" : "map"; }
+
+OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans, const std::vector<Pose2>& poses) {
+  if (scans.size() != poses.size()) throw sim::common::Error("SeenMap: one pose per scan");
+  const sim::slam::Options slam;
+  sim::slam::LogOddsOptions lo = slam.log_odds;
+  lo.resolution_m = slam.resolution_m;
+  lo.with_field = false;
+  sim::slam::LogOddsGrid grid(lo);
+  std::vector<Eigen::Vector2d> points;
+  std::vector<sim::slam::Beam> beams;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    sim::slam::SplitReadings(scans[k], slam, &points, &beams);
+    for (sim::slam::Beam& b : beams) b.end_m = poses[k].Apply(b.end_m);
+    grid.InsertScan(poses[k].Apply(scans[k].sensor_offset.Apply(Eigen::Vector2d::Zero())), beams);
+  }
+  return grid.ToOccupancyGrid(slam.occupied_prob, slam.free_prob);
+}
+
 MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
                          const std::vector<FeatureDetector*>& workers, const DetectOptions& options,
                          const DetectProgress& progress) {
@@ -194,8 +219,8 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
   MapDetection out;
   out.map = map;
   RunResult& run = out.run;
-  run.slam_map = ResampleMap(map);
-  out.walk = WalkSkeleton(run.slam_map, options.walk, source);
+  out.resampled = ResampleMap(map);
+  out.walk = WalkSkeleton(out.resampled, options.walk, source);
   const std::vector<Pose2>& poses = out.walk.poses;
   const int n = static_cast<int>(poses.size());
 
@@ -204,12 +229,48 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
   const sim::world::RayCaster caster(map, sim::world::UnknownPolicy::kHit);
   const sim::world::Lidar lidar(options.lidar, /*seed=*/0);  // exact casts: the seed is unused
   const Eigen::Vector3d mount = options.lidar.mount_offset;
-  std::vector<std::vector<Detection>> found(n);
   const int num_workers = static_cast<int>(workers.size());
   std::vector<double> input_s(num_workers, 0.0), detect_s(num_workers, 0.0);
   std::string error;
   std::atomic<bool> failed{false};
   std::mutex mu;
+
+  // Pass 1: the scans, as the simulator records them and the pipeline reads them (every
+  // one is needed before the seen map exists).
+  std::vector<sim::slam::Scan> scans(n);
+  std::vector<double> max_range_m(n, 0.0);
+#pragma omp parallel num_threads(num_workers)
+  {
+    const int w = std::min(omp_get_thread_num(), num_workers - 1);
+#pragma omp for schedule(dynamic, 16)
+    for (int k = 0; k < n; ++k) {
+      if (failed) continue;
+      try {
+        const auto t0 = Clock::now();
+        sim::run::Frame f;
+        f.index = k;
+        f.time_s = out.walk.times_s[k];
+        f.true_pose = f.odom_pose = poses[k].vector();
+        f.scan = lidar.MeasureExact(caster, f.true_pose);
+        scans[k] = dataset::SlamScanOf(f, mount);
+        max_range_m[k] = f.scan.max_range_m;
+        input_s[w] += SecondsSince(t0);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failed) error = e.what();
+        failed = true;
+      }
+    }
+  }
+  if (failed) throw sim::common::Error(source + ": detect: " + error);
+  {
+    const auto t0 = Clock::now();
+    run.slam_map = options.gmap == DetectGmap::kSeen ? SeenMap(scans, poses) : out.resampled;
+    input_s[0] += SecondsSince(t0);
+  }
+
+  // Pass 2: detection.
+  std::vector<std::vector<Detection>> found(n);
   int done = 0;
 #pragma omp parallel num_threads(num_workers)
   {
@@ -219,17 +280,10 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
       if (failed) continue;
       try {
         auto t0 = Clock::now();
-        // The frame as the simulator records it and the pipeline reads it.
-        sim::run::Frame f;
-        f.index = k;
-        f.time_s = out.walk.times_s[k];
-        f.true_pose = f.odom_pose = poses[k].vector();
-        f.scan = lidar.MeasureExact(caster, f.true_pose);
-        const sim::slam::Scan scan = dataset::SlamScanOf(f, mount);
         DetectorInput in;
-        in.time_s = f.time_s;
+        in.time_s = out.walk.times_s[k];
         in.robot_pose = poses[k];
-        in.scan = dataset::LaserScanOf(scan, f.scan.max_range_m);
+        in.scan = dataset::LaserScanOf(scans[k], max_range_m[k]);
         in.gmap = dataset::LocalMapOf(run.slam_map, poses[k], options.local_map_m);
         input_s[w] += SecondsSince(t0);
         t0 = Clock::now();

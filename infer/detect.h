@@ -57,6 +57,7 @@
 #include "sim/map/label_check.h"
 #include "sim/map/labels.h"
 #include "sim/plan/corridor_graph.h"
+#include "sim/slam/slam.h"
 #include "sim/world/lidar.h"
 #include "sim/world/raycast.h"
 
@@ -98,8 +99,23 @@ struct SkeletonWalk {
 SkeletonWalk WalkSkeleton(const sim::map::OccupancyGrid& grid, const WalkOptions& options,
                           const std::string& source);
 
+// What stands in for the GMap (step 1 of the top comment).
+//   kSeen: the map a robot driving the walk would have built. The walk's ray-cast scans are
+//          inserted at their poses into the SLAM's own log-odds grid (sim/slam/slam.h: the
+//          same beam splitting, evidence and thresholds as navfeat run's GMap), so only what
+//          the laser reaches from the corridors is known. A finished building map is
+//          complete (rooms mapped from inside, free space behind every wall), while the
+//          networks learned GMaps of corridor runs, where the space behind a wall is unknown
+//          unless a doorway shows it; fed the complete map they took walls with free space
+//          behind them for open doors (session 11, docs/runtime.md).
+//   kMap:  the resampled map itself (ResampleMap), sessions 9-10.
+enum class DetectGmap { kSeen, kMap };
+DetectGmap ParseDetectGmap(const std::string& name);  // "seen" | "map"; throws otherwise
+std::string DetectGmapName(DetectGmap gmap);
+
 struct DetectOptions {
   WalkOptions walk;
+  DetectGmap gmap = DetectGmap::kSeen;
   TrackerOptions tracker;
   sim::world::LidarConfig lidar;  // the simulator's laser (sim/run/simulator.h SimConfig)
   double local_map_m = 16.0;      // the GMap input's side (the dataset's)
@@ -107,12 +123,20 @@ struct DetectOptions {
 
 struct MapDetection {
   // features: Tracker::Map() after the final update; trajectory: the poses; slam_map: the
-  // resampled map; world_from_map: identity (the map is the world); source, detector,
-  // tracker; stats: scans = detector_frames = poses, detections, duration_s, timings.
+  // map the GMap input was cut from (DetectOptions::gmap); world_from_map: identity (the map is the
+  // world); source, detector, tracker; stats: scans = detector_frames = poses, detections,
+  // duration_s, timings.
   RunResult run;
   SkeletonWalk walk;
-  sim::map::OccupancyGrid map;  // the map as loaded (the laser's)
+  sim::map::OccupancyGrid map;        // the map as loaded (the laser's)
+  sim::map::OccupancyGrid resampled;  // ResampleMap(map): the walk's and the labels draft's
 };
+
+// The map a robot would have built from `scans` (laser frame, as SlamScanOf makes them)
+// taken at `poses` (world frame): each inserted into a sim::slam::LogOddsGrid with the
+// SLAM's default options, as Slam::Map() builds navfeat run's GMap from its keyframes.
+sim::map::OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans,
+                                const std::vector<Pose2>& poses);
 
 // (done, total) poses, from one thread at a time.
 using DetectProgress = std::function<void(int done, int total)>;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "dataset/frame_input.h"
 #include "infer/test_detectors.h"
 #include "sim/common/error.h"
 #include "sim/run/test_building.h"
@@ -192,8 +193,9 @@ TEST(DetectOnMap, OracleFindsTheDoorWhateverTheWorkers) {
   EXPECT_EQ(b.calls + c.calls, a.calls);
   EXPECT_EQ(run.stats.detector_frames, a.calls);
   EXPECT_EQ(run.trajectory.size(), one.walk.poses.size());
-  EXPECT_EQ(run.slam_map.resolution_m(), 0.05);  // the resampled map
-  EXPECT_EQ(run.slam_map.width(), 440);
+  EXPECT_EQ(one.resampled.resolution_m(), 0.05);
+  EXPECT_EQ(one.resampled.width(), 440);
+  EXPECT_EQ(run.slam_map.resolution_m(), 0.05);  // the seen map (DetectGmap::kSeen)
   ASSERT_TRUE(run.world_from_map.has_value());
   EXPECT_EQ(run.world_from_map->translation(), Eigen::Vector2d(0, 0));
   // One feature, exactly at the label (every point there), final, and the same with two
@@ -210,6 +212,57 @@ TEST(DetectOnMap, OracleFindsTheDoorWhateverTheWorkers) {
   EXPECT_EQ(two.run.features[0].last_seen_s, f.last_seen_s);
   EXPECT_EQ(run.stats.detections, two.run.stats.detections);
   EXPECT_THROW(DetectOnMap(grid, "building.yaml", {}, {}), sim::common::Error);
+}
+
+TEST(DetectOnMap, GmapIsTheSeenMapOrTheMapItself) {
+  const OccupancyGrid grid = sim::run::TestBuildingGrid();
+  const sim::map::MapLabels labels = sim::run::TestBuildingLabels("building.yaml");
+  OracleDetector a(labels), b(labels);
+  DetectOptions options;
+  options.gmap = DetectGmap::kMap;
+  const MapDetection as_map = DetectOnMap(grid, "building.yaml", {&a}, options);
+  EXPECT_EQ(as_map.run.slam_map.cells(), as_map.resampled.cells());
+  options.gmap = DetectGmap::kSeen;
+  const MapDetection seen = DetectOnMap(grid, "building.yaml", {&b}, options);
+  EXPECT_NE(seen.run.slam_map.cells(), seen.resampled.cells());
+  // The oracle does not look at the GMap: the same walk, the same features.
+  EXPECT_EQ(seen.walk.poses.size(), as_map.walk.poses.size());
+  ASSERT_EQ(seen.run.features.size(), as_map.run.features.size());
+  EXPECT_EQ(seen.run.features[0].position_m, as_map.run.features[0].position_m);
+  EXPECT_EQ(ParseDetectGmap("seen"), DetectGmap::kSeen);
+  EXPECT_EQ(DetectGmapName(ParseDetectGmap("map")), "map");
+  EXPECT_NE(ErrorOf([] { ParseDetectGmap("full"); }).find("expected seen or map"),
+            std::string::npos);
+}
+
+// A finished map: a corridor y in [0, 1.5), a wall y in [1.5, 1.7), and behind it a room
+// mapped from inside (free), 0.05 m cells. Seen from the corridor only the corridor and the
+// wall's near face are known; the room stays unknown, as in a GMap of a corridor run.
+TEST(SeenMap, OnlyWhatTheLaserReachesIsKnown) {
+  OccupancyGrid g = Grid(120, 80, 0.05, kOccupied);
+  Free(g, 1, 1, 119, 30);   // corridor: y in [0.05, 1.5)
+  Free(g, 1, 34, 119, 79);  // room: y in [1.7, 3.95)
+  const Pose2 pose(3.0, 0.75, 0.0);
+  const sim::world::RayCaster caster(g, sim::world::UnknownPolicy::kHit);
+  const sim::world::LidarConfig config;
+  const sim::world::Lidar lidar(config, 0);
+  sim::run::Frame f;
+  f.true_pose = f.odom_pose = pose.vector();
+  f.scan = lidar.MeasureExact(caster, f.true_pose);
+  const sim::slam::Scan scan = dataset::SlamScanOf(f, config.mount_offset);
+  // Two sightings: a miss is weaker evidence than a hit (sim/slam/log_odds_grid.h).
+  const OccupancyGrid seen = SeenMap({scan, scan}, {pose, pose});
+  EXPECT_EQ(seen.resolution_m(), 0.05);
+  auto at = [&](double x, double y) {
+    const Eigen::Vector2i c = seen.WorldToCell(Eigen::Vector2d(x, y));
+    return seen.Contains(c.x(), c.y()) ? seen.at(c.x(), c.y()) : kUnknown;
+  };
+  EXPECT_EQ(at(4.0, 0.75), kFree);
+  EXPECT_EQ(at(3.3, 0.4), kFree);
+  EXPECT_EQ(at(3.0, 1.52), kOccupied);  // the wall's near face, straight ahead of the left beams
+  EXPECT_EQ(at(3.0, 3.0), kUnknown);    // the room behind: free in the map, never seen
+  EXPECT_EQ(at(3.0, 1.65), kUnknown);   // inside the wall
+  EXPECT_THROW(SeenMap({scan}, {}), sim::common::Error);
 }
 
 // A 4 x 2 m room of 0.1 m cells with a wall at x = 2 m, poses at (1, 1).

@@ -31,6 +31,7 @@ struct DetectArgs {
   std::string track_link = TrackLinkName(TrackerOptions().link);
   double step_m = WalkOptions().step_m;
   double min_part_m = WalkOptions().min_part_m;
+  std::string gmap = DetectGmapName(DetectOptions().gmap);
   int threads = 1;
   bool quiet = false;
 };
@@ -105,6 +106,7 @@ void RunDetect(const DetectArgs& a) {
     }
   }
   DetectOptions options;
+  options.gmap = ParseDetectGmap(a.gmap);
   options.walk.step_m = a.step_m;
   options.walk.min_part_m = a.min_part_m;
   options.tracker.support = ParseTrackSupport(a.track_support);
@@ -154,16 +156,21 @@ void RunDetect(const DetectArgs& a) {
                 {"features", run.features.size()},
                 {"duration_s", run.stats.duration_s}};
   const WalkOptions& w = options.walk;
-  j["detect"] = {{"map_resolution_m", map.resolution_m()},
-                 {"gmap_resolution_m", kGmapResolutionM},
-                 {"step_m", w.step_m},
-                 {"speed_mps", w.speed_mps},
-                 {"footprint_radius_m", w.footprint_radius_m},
-                 {"min_part_m", w.min_part_m},
-                 {"graph_m", d.walk.graph_m},
-                 {"walk_m", d.walk.walk_m},
-                 {"parts", d.walk.parts},
-                 {"walked_parts", d.walk.walked_parts}};
+  j["detect"] = {
+      {"gmap", DetectGmapName(options.gmap)},
+      {"map_resolution_m", map.resolution_m()},
+      {"gmap_resolution_m", kGmapResolutionM},
+      // map.png draws this grid: cell (0, 0)'s corner, width and height in cells.
+      {"gmap_origin_m", {run.slam_map.info().origin.x(), run.slam_map.info().origin.y()}},
+      {"gmap_size_cells", {run.slam_map.width(), run.slam_map.height()}},
+      {"step_m", w.step_m},
+      {"speed_mps", w.speed_mps},
+      {"footprint_radius_m", w.footprint_radius_m},
+      {"min_part_m", w.min_part_m},
+      {"graph_m", d.walk.graph_m},
+      {"walk_m", d.walk.walk_m},
+      {"parts", d.walk.parts},
+      {"walked_parts", d.walk.walked_parts}};
   for (int c = 0; c < kNumClasses; ++c) {
     j["thresholds"][sim::map::ToString(static_cast<FeatureClass>(c))] = detector.thresholds()[c];
   }
@@ -207,7 +214,7 @@ void RunDetect(const DetectArgs& a) {
   s << "  thresholds on P(class): " << ThresholdsLine(detector.thresholds())
     << (a.threshold ? " (--threshold)" : " (the weights file's)") << "; track support "
     << TrackSupportName(options.tracker.support) << ", link " << TrackLinkName(options.tracker.link)
-    << "\n";
+    << "; GMap " << DetectGmapName(options.gmap) << "\n";
   s << "  wall s: inputs " << run.stats.input_wall_s << ", detector " << run.stats.detect_wall_s
     << " (summed over threads), tracking " << run.stats.track_wall_s << "\n";
   std::cout << s.str();
@@ -226,9 +233,9 @@ void RegisterDetectCommand(CLI::App& app) {
   auto a = std::make_shared<DetectArgs>();
   CLI::App* cmd = app.add_subcommand(
       "detect",
-      "Run the detector over a whole static map (no simulation, no SLAM): the map stands in "
-      "for the GMap, scans are ray-cast from it along the corridor skeleton, and the "
-      "tracked detections make one feature map");
+      "Run the detector over a whole static map (no simulation, no SLAM): scans are ray-cast "
+      "from it along the corridor skeleton, the map they build stands in for the GMap "
+      "(--gmap), and the tracked detections make one feature map");
   cmd->footer(
       "The map (0.02..0.2 m/px, resampled to the network's 0.05 m) is walked along its\n"
       "corridor graph (the planner's, sim/plan): every corridor twice, once each way, a pose\n"
@@ -260,6 +267,11 @@ void RegisterDetectCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--track-support", a->track_support, kTrackSupportHelp)->capture_default_str();
   cmd->add_option("--track-link", a->track_link, kTrackLinkHelp)->capture_default_str();
+  cmd->add_option("--gmap", a->gmap,
+                  "what stands in for the GMap: seen (the map the walk's ray-cast scans build, "
+                  "as navfeat run's SLAM would: only what the laser reaches from the corridors "
+                  "is known) or map (the map itself, resampled)")
+      ->capture_default_str();
   cmd->add_option("--step", a->step_m, "metres between poses along the walk")
       ->capture_default_str();
   cmd->add_option("--min-part", a->min_part_m,

@@ -24,7 +24,8 @@ enum Stream : uint64_t {
   kRooms = 2,
   kDetails = 3,
   kNoise = 4,
-  kSplit = 5
+  kSplit = 5,
+  kFurnitureGroups = 6
 };
 
 // To a multiple of q, as the nearest double to the decimal (files print short numbers).
@@ -184,6 +185,9 @@ GeneratedMap Generate(const GenOptions& o) {
   if (!(o.recesses_per_m >= 0 && o.recesses_per_m <= 1)) {
     throw common::Error("map generate: --recesses-per-m: expected 0..1 per metre of wall");
   }
+  if (!(o.furniture_groups >= 0 && o.furniture_groups <= 2)) {
+    throw common::Error("map generate: --furniture-groups: expected 0..2");
+  }
   if (!(o.noise <= 1) || !(o.clutter <= 2)) {
     throw common::Error("map generate: --noise expects 0..1, --clutter 0..2");
   }
@@ -243,6 +247,8 @@ GeneratedMap Generate(const GenOptions& o) {
   Rng rd = Rng::ForStream(o.seed, kDetails);
   DrawPillars(keep_clear, &plan, &canvas, rd);
   DrawClutter(st.clutter, plan, &canvas, rd);
+  Rng rf = Rng::ForStream(o.seed, kFurnitureGroups);
+  st.furniture_groups = DrawFurnitureGroups(o.furniture_groups, keep_clear, plan, &canvas, rf);
   DrawPanels(plan, &canvas);
   std::vector<Vec2> protect;
   for (const Vec2& p : keep_clear) protect.push_back(T.Apply(p));

@@ -34,6 +34,9 @@ struct GenOptions {
   // Door-wide shallow notches in corridor walls that are not doors, per metre of frontage:
   // real building maps show <= 0.01 (docs/generator.md); the shipped maps were drawn at 0.06.
   double recesses_per_m = 0.01;
+  // Furniture groups in halls and rooms (details.h DrawFurnitureGroups), density 0..2: 0
+  // (the default) draws none, so maps generated before it keep their bytes.
+  double furniture_groups = 0.0;
   SplitMode split = SplitMode::kNone;
 };
 
@@ -43,7 +46,7 @@ struct GenStats {
   int l_junctions = 0, t_junctions = 0, x_junctions = 0, other_junctions = 0;
   int hall_junctions = 0;  // halls two or more corridors open into (not labelled)
   int halls = 0, dead_ends = 0;
-  int rooms = 0, alcoves = 0, recesses = 0, pillars = 0;
+  int rooms = 0, alcoves = 0, recesses = 0, pillars = 0, furniture_groups = 0;
   int closed_doors = 0, open_doors = 0, open_doors_without_panel = 0, corridor_labels = 0;
 };
 

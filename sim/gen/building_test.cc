@@ -34,7 +34,7 @@ std::pair<bool, bool> ReachSides(const OccupancyGrid& g, const Vec2& c, const Ve
     plus = plus || s >= depth_m;
     minus = minus || s <= -depth_m;
     for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
-                                    Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
+                                     Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
       const Eigen::Vector2i n = q + d;
       if (!g.Contains(n.x(), n.y()) || g.at(n.x(), n.y()) != map::kFree) continue;
       if ((g.CellCenterWorld(n.x(), n.y()) - c).norm() > radius_m) continue;
@@ -191,6 +191,26 @@ TEST(GenerateTest, FixedOptionsAreHonoured) {
   EXPECT_EQ(g.stats.noise, 0);
   EXPECT_EQ(g.stats.yaw_deg, 30);
   EXPECT_DOUBLE_EQ(g.grid.resolution_m(), 0.05);
+}
+
+TEST(GenerateTest, FurnitureGroupsChangeOnlyTheMapAndOnlyWhenAsked) {
+  GenOptions o = Opts(3, "hall");
+  const GeneratedMap base = Generate(o);
+  o.furniture_groups = 0.0;
+  EXPECT_EQ(Generate(o).grid.cells(), base.grid.cells());
+  o.furniture_groups = 1.0;
+  const GeneratedMap g = Generate(o);
+  EXPECT_GT(g.stats.furniture_groups, 0);
+  EXPECT_EQ(base.stats.furniture_groups, 0);
+  EXPECT_NE(g.grid.cells(), base.grid.cells());
+  // The labels do not move: groups keep clear of them.
+  ASSERT_EQ(g.labels.features.size(), base.labels.features.size());
+  for (size_t i = 0; i < g.labels.features.size(); ++i) {
+    EXPECT_EQ(g.labels.features[i].position_m, base.labels.features[i].position_m);
+    EXPECT_EQ(g.labels.features[i].cls, base.labels.features[i].cls);
+  }
+  o.furniture_groups = 2.5;
+  EXPECT_THROW(Generate(o), common::Error);
 }
 
 TEST(GenerateTest, BadOptionsThrow) {

@@ -21,6 +21,7 @@ struct GenerateArgs {
   double yaw_deg = 0;
   double resolution_m = 0.05;
   double recesses_per_m = 0.01;
+  double furniture_groups = 0.0;
   std::string split = "none";
   std::string name;
   std::string out, labels_dir, preview;
@@ -62,6 +63,7 @@ void Run(const GenerateArgs& a, bool yaw_given) {
     m.options.clutter = a.clutter;
     m.options.resolution_m = a.resolution_m;
     m.options.recesses_per_m = a.recesses_per_m;
+    m.options.furniture_groups = a.furniture_groups;
     if (yaw_given) m.options.yaw_deg = a.yaw_deg;
     m.options.split = ParseSplit(a.split);
     jobs.push_back(m);
@@ -103,6 +105,11 @@ void RegisterCommands(CLI::App& app) {
   gen->add_option("--recesses-per-m", args->recesses_per_m,
                   "door-wide wall notches that are not doors, per metre of corridor wall "
                   "(real maps: <= 0.01)")
+      ->capture_default_str();
+  gen->add_option("--furniture-groups", args->furniture_groups,
+                  "furniture groups in halls and rooms (tables and chairs, desk rows, fields of "
+                  "chair legs, as real maps draw them), 0..2, about one group per 10-12 m^2 at 1; "
+                  "0 draws none (the maps made before it keep their bytes)")
       ->capture_default_str();
   CLI::Option* yaw = gen->add_option("--yaw-deg", args->yaw_deg,
                                      "rotation of the building in the map; default: from the seed");

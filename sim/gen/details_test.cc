@@ -74,5 +74,53 @@ TEST(DrawClutterTest, FurnitureStaysInsideRoomsAndClearOfDoors) {
   EXPECT_GT(occupied_in_room, 0);
 }
 
+TEST(DrawFurnitureGroupsTest, NoneAtDensityZeroAndGroupsClearOfEdgesLabelsAndDoors) {
+  // A 10 x 10 m hall centred at (6, 6) on 0.05 m cells, a doorway in its wall at (6, 1)
+  // and a label (keep-clear point) at (9, 6).
+  auto make = [](Canvas* c, Plan* plan) {
+    Hall h;
+    h.parts.push_back(Shape::Box(Vec2(6, 6), 0, 5, 5));
+    plan->skeleton.halls.push_back(h);
+    c->Claim(h.parts[0], 1);
+    DoorPlan d;
+    d.jamb_a = Vec2(5.5, 1);
+    d.jamb_b = Vec2(6.5, 1);
+    plan->doors.push_back(d);
+  };
+  const std::vector<Vec2> keep_clear = {Vec2(9, 6)};
+  {
+    Canvas c(240, 240, 0.05, Vec2(0, 0), Rigid2{});
+    Plan plan;
+    make(&c, &plan);
+    common::Rng rng(5), fresh(5);
+    EXPECT_EQ(DrawFurnitureGroups(0.0, keep_clear, plan, &c, rng), 0);
+    EXPECT_EQ(Count(c.grid(), map::kOccupied), 0);
+    EXPECT_EQ(rng.NextU64(), fresh.NextU64());  // no number drawn: old maps keep their bytes
+  }
+  Canvas c(240, 240, 0.05, Vec2(0, 0), Rigid2{}), again(240, 240, 0.05, Vec2(0, 0), Rigid2{});
+  Plan plan, plan2;
+  make(&c, &plan);
+  make(&again, &plan2);
+  common::Rng rng(5), rng2(5);
+  const int groups = DrawFurnitureGroups(2.0, keep_clear, plan, &c, rng);
+  EXPECT_GE(groups, 3);
+  EXPECT_EQ(DrawFurnitureGroups(2.0, keep_clear, plan2, &again, rng2), groups);
+  EXPECT_EQ(c.grid().cells(), again.grid().cells());
+  int occupied = 0;
+  for (int iy = 0; iy < 240; ++iy) {
+    for (int ix = 0; ix < 240; ++ix) {
+      if (c.grid().at(ix, iy) != map::kOccupied) continue;
+      ++occupied;
+      const Vec2 p = c.CellCenterBuilding(ix, iy);
+      EXPECT_LT(plan.skeleton.halls[0].parts[0].SignedDistance(p), -1.0) << ix << " " << iy;
+      EXPECT_GT((p - Vec2(9, 6)).norm(), 1.5);
+      EXPECT_GT((p - Vec2(6, 1)).norm(), 2.0);
+    }
+  }
+  // Legs and outlines, not blocks: a group is a few dozen cells at most.
+  EXPECT_GT(occupied, groups);
+  EXPECT_LT(occupied, 120 * groups);
+}
+
 }  // namespace
 }  // namespace navfeat::sim::gen

@@ -66,7 +66,10 @@ std::string Summary(const GeneratedMap& g) {
                 g.grid.height_m(), s.yaw_deg, s.noise, s.closed_doors, s.open_doors,
                 s.corridor_labels, s.l_junctions, s.t_junctions, s.x_junctions, s.other_junctions,
                 s.hall_junctions, s.dead_ends, s.rooms, s.alcoves, s.recesses);
-  return buf;
+  std::string out = buf;
+  if (s.furniture_groups > 0)
+    out += ", " + std::to_string(s.furniture_groups) + " furniture groups";
+  return out;
 }
 
 }  // namespace navfeat::sim::gen
