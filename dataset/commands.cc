@@ -9,6 +9,7 @@
 #include "dataset/generate.h"
 #include "dataset/loader.h"
 #include "dataset/manifest.h"
+#include "dataset/merge.h"
 #include "dataset/presets.h"
 #include "dataset/shard.h"
 #include "dataset/show.h"
@@ -195,6 +196,24 @@ void RegisterCommands(CLI::App& app) {
   y->add_option("--length-m", synth->length_m, "corridor length")->capture_default_str();
   y->add_option("--step-m", synth->step_m, "distance between frames")->capture_default_str();
   y->callback([synth] { RunSynth(*synth); });
+
+  auto merge_in = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>();
+  CLI::App* mg = group->add_subcommand(
+      "merge",
+      "One dataset from several: every input is checked (manifest, shard headers and\n"
+      "indexes), its shards are hard-linked (or copied) into OUT under their own names in\n"
+      "input order, and OUT/manifest.json and OUT/merge.json (the inputs) are written. Frames\n"
+      "are not rewritten. OUT must not exist; a failure leaves none. E.g. a recipe's buildings,\n"
+      "more drawn with other generator options and real maps' training regions, each from its\n"
+      "own `dataset generate`, for one `navfeat train --data`.");
+  mg->add_option("INPUTS", *merge_in, "dataset folders, in order")->required();
+  mg->add_option("--out", *merge_out, "the merged dataset folder (new)")->required();
+  mg->callback([merge_in, merge_out] {
+    const MergeSummary m = MergeDatasets(*merge_in, *merge_out);
+    std::cout << "dataset merge: " << m.frames << " frames in " << m.shards << " shards from "
+              << merge_in->size() << " datasets -> " << *merge_out << "\n";
+  });
 
   auto gen = std::make_shared<GenerateOptions>();
   auto preset = std::make_shared<std::string>();
