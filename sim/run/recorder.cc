@@ -29,6 +29,10 @@ ordered_json ConfigJson(const RunOptions& o, const plan::PlanOptions& plan) {
   j["rate_hz"] = s.rate_hz;
   j["max_time_s"] = s.max_time_s;
   j["stall_timeout_s"] = s.stall_timeout_s;
+  j["recovery"] = {{"after_s", s.recovery_after_s},
+                   {"duration_s", s.recovery_s},
+                   {"speed_mps", s.recovery_speed_mps},
+                   {"turn_radps", s.recovery_turn_radps}};
   j["robot"] = {{"length_m", s.robot.length_m},
                 {"width_m", s.robot.width_m},
                 {"max_linear_speed_mps", s.robot.max_linear_speed_mps},
@@ -156,6 +160,7 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   summary.path_length_m = path.length_m;
   summary.distance_m = sim.distance_m();
   summary.collisions = static_cast<int>(sim.collisions().size());
+  summary.recoveries = sim.num_recoveries();
   summary.final_odom_error_m = (f.odom_pose.head<2>() - f.true_pose.head<2>()).norm();
   summary.final_odom_yaw_error_rad = std::abs(robot::AngleDiff(f.odom_pose.z(), f.true_pose.z()));
   summary.graph_nodes = path.graph_nodes;
@@ -191,6 +196,7 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
                   {"path_length_m", summary.path_length_m},
                   {"distance_m", summary.distance_m},
                   {"collisions", summary.collisions},
+                  {"recoveries", summary.recoveries},
                   {"final_odom_error_m", summary.final_odom_error_m},
                   {"final_odom_yaw_error_rad", summary.final_odom_yaw_error_rad},
                   {"graph_nodes", summary.graph_nodes},

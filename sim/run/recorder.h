@@ -53,6 +53,7 @@ struct RunSummary {
   double path_length_m = 0.0;  // planned
   double distance_m = 0.0;     // driven (true)
   int collisions = 0;
+  int recoveries = 0;  // backing off after a contact (SimConfig::recovery_after_s)
   double final_odom_error_m = 0.0;
   double final_odom_yaw_error_rad = 0.0;
   int doors = 0;

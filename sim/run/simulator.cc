@@ -24,6 +24,12 @@ void SimConfig::Validate() const {
   if (max_time_s < 0.0 || !(stall_timeout_s > 0.0)) {
     throw common::Error("sim config: max_time_s must be >= 0 and stall_timeout_s > 0");
   }
+  if (!(recovery_after_s >= 0.0) || !(recovery_s > 0.0) || !(recovery_speed_mps > 0.0) ||
+      !(recovery_turn_radps >= 0.0)) {
+    throw common::Error(
+        "sim config: recovery_after_s and recovery_turn_radps must be >= 0, recovery_s and "
+        "recovery_speed_mps > 0");
+  }
   robot.Validate();
   odometry.Validate();
   controller.Validate();
@@ -64,7 +70,14 @@ Frame Simulator::Step() {
     const double dt = robot_->config().physics_dt_s;
     for (int k = 0; k < substeps_; ++k) {
       const Eigen::Vector3d before = robot_->pose();
-      const robot::Command cmd = follower_.Update(before);
+      robot::Command cmd;
+      if (recovery_left_s_ > 0.0) {
+        cmd.v_mps = -config_.recovery_speed_mps;
+        cmd.w_radps = (recoveries_ % 2 == 1 ? 1.0 : -1.0) * config_.recovery_turn_radps;
+        recovery_left_s_ -= dt;
+      } else {
+        cmd = follower_.Update(before);
+      }
       robot_->Step(cmd.v_mps, cmd.w_radps);
       const Eigen::Vector3d after = robot_->pose();
       odometry_.Update(after);
@@ -72,13 +85,21 @@ Frame Simulator::Step() {
     }
     if (follower_.progress_m() > best_progress_m_ + 0.05) {
       best_progress_m_ = follower_.progress_m();
-      last_progress_time_s_ = f.time_s;
+      last_progress_time_s_ = waiting_since_s_ = f.time_s;
+      collisions_at_progress_ = robot_->collisions().size();
+    }
+    if (config_.recovery_after_s > 0.0 && recovery_left_s_ <= 0.0 &&
+        (robot_->in_contact() || robot_->collisions().size() > collisions_at_progress_) &&
+        f.time_s - waiting_since_s_ > config_.recovery_after_s) {
+      ++recoveries_;
+      recovery_left_s_ = config_.recovery_s;
+      waiting_since_s_ = f.time_s + config_.recovery_s;
     }
     const Eigen::Vector3d p = robot_->pose();
     std::ostringstream where;
     where << "at t = " << f.time_s << " s, pose (" << p.x() << ", " << p.y() << ", " << p.z()
           << "), " << follower_.progress_m() << " of " << follower_.length_m() << " m driven, "
-          << robot_->collisions().size() << " collisions";
+          << robot_->collisions().size() << " collisions, " << recoveries_ << " recoveries";
     if (f.time_s - last_progress_time_s_ > config_.stall_timeout_s) {
       throw common::Error("simulator: the robot is stuck (no progress for " +
                           std::to_string(config_.stall_timeout_s) + " s) " + where.str());

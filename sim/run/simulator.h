@@ -36,6 +36,16 @@ struct SimConfig {
   // the controller's minimum speed + 120 s) or makes no progress for stall_timeout_s.
   double max_time_s = 0.0;
   double stall_timeout_s = 60.0;
+  // Recovery (session 11): a robot that touches something (or touched it since it last made
+  // progress) and has made no progress for
+  // recovery_after_s backs off — reversing at recovery_speed_mps for recovery_s, turning
+  // at recovery_turn_radps, left and right by turns — and then follows its path again,
+  // as move_base's recovery behaviours do. Pure pursuit alone pushed on against a corner it
+  // had hooked (2 of 72 recipe runs stuck, 2 of 24 with furniture). 0 disables it.
+  double recovery_after_s = 3.0;
+  double recovery_s = 1.5;
+  double recovery_speed_mps = 0.25;
+  double recovery_turn_radps = 0.5;
   void Validate() const;  // throws common::Error naming the bad field
 };
 
@@ -71,6 +81,7 @@ class Simulator {
   double path_length_m() const { return follower_.length_m(); }
   double max_time_s() const { return max_time_s_; }
   double distance_m() const { return odometry_.distance_m(); }
+  int num_recoveries() const { return recoveries_; }
 
  private:
   SimConfig config_;
@@ -85,6 +96,12 @@ class Simulator {
   double max_time_s_ = 0.0;
   double best_progress_m_ = 0.0;
   double last_progress_time_s_ = 0.0;
+  // Recovery state: time left backing off, how many so far, the collisions counted when
+  // progress (or the last recovery) was last made, and since when the robot is waiting.
+  double recovery_left_s_ = 0.0;
+  int recoveries_ = 0;
+  size_t collisions_at_progress_ = 0;
+  double waiting_since_s_ = 0.0;
 };
 
 }  // namespace navfeat::sim::run

@@ -81,9 +81,47 @@ TEST(SimulatorTest, AStuckRobotIsAnError) {
   EXPECT_GE(sim.collisions().size(), 1u);
 }
 
+// The test corridor with a 0.2 m pillar whose corner the straight path's robot hooks
+// (0.67 m wide on y = 2, its left side at y = 2.335; the pillar spans y in [2.3, 2.5]).
+world::World PillarBuilding() {
+  map::OccupancyGrid grid = TestBuildingGrid();
+  for (int iy = 23; iy < 25; ++iy) {
+    for (int ix = 60; ix < 62; ++ix) grid.at(ix, iy) = map::kOccupied;
+  }
+  return world::World(grid, TestBuildingLabels("building.yaml"), {}, 1);
+}
+
+TEST(SimulatorTest, AHookedRobotBacksOffAndGoesOn) {
+  const std::vector<Eigen::Vector2d> path = {{2.0, 2.0}, {12.0, 2.0}};
+  auto drive = [&](double recovery_after_s, int* recoveries) {
+    SimConfig config;
+    config.stall_timeout_s = 30.0;
+    config.recovery_after_s = recovery_after_s;
+    Simulator sim(PillarBuilding(), path, 0.0, config, 1);
+    try {
+      while (!sim.done()) sim.Step();
+    } catch (const common::Error& e) {
+      *recoveries = sim.num_recoveries();
+      return std::string(e.what());
+    }
+    *recoveries = sim.num_recoveries();
+    return std::string("done");
+  };
+  int without = -1, with = -1;
+  const std::string stuck = drive(0.0, &without);
+  EXPECT_NE(stuck.find("the robot is stuck"), std::string::npos) << stuck;
+  EXPECT_NE(stuck.find("0 recoveries"), std::string::npos) << stuck;
+  EXPECT_EQ(without, 0);
+  EXPECT_EQ(drive(3.0, &with), "done");
+  EXPECT_GE(with, 1);
+}
+
 TEST(SimulatorTest, BadConfigIsRejected) {
   SimConfig config;
   config.rate_hz = 0.0;
+  EXPECT_THROW(Simulator(Building(1), {{2.0, 2.0}}, 0.0, config, 1), common::Error);
+  config = SimConfig();
+  config.recovery_s = 0.0;
   EXPECT_THROW(Simulator(Building(1), {{2.0, 2.0}}, 0.0, config, 1), common::Error);
 }
 
