@@ -47,6 +47,31 @@ double PolylineLength(const std::vector<Eigen::Vector2d>& p) {
   return len;
 }
 
+// body(k, worker) for every pose k in [0, n) on num_workers OpenMP threads (dynamic chunks).
+// The first exception stops the others from starting poses and is rethrown, naming `source`.
+template <typename Body>
+void ForEachPose(int n, int num_workers, int chunk, const std::string& source, const Body& body) {
+  std::string error;
+  std::atomic<bool> failed{false};
+  std::mutex mu;
+#pragma omp parallel num_threads(num_workers)
+  {
+    const int w = std::min(omp_get_thread_num(), num_workers - 1);
+#pragma omp for schedule(dynamic, chunk)
+    for (int k = 0; k < n; ++k) {
+      if (failed) continue;
+      try {
+        body(k, w);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failed) error = e.what();
+        failed = true;
+      }
+    }
+  }
+  if (failed) throw sim::common::Error(source + ": detect: " + error);
+}
+
 }  // namespace
 
 OccupancyGrid ResampleMap(const OccupancyGrid& map, double resolution_m) {
@@ -231,38 +256,22 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
   const Eigen::Vector3d mount = options.lidar.mount_offset;
   const int num_workers = static_cast<int>(workers.size());
   std::vector<double> input_s(num_workers, 0.0), detect_s(num_workers, 0.0);
-  std::string error;
-  std::atomic<bool> failed{false};
-  std::mutex mu;
 
   // Pass 1: the scans, as the simulator records them and the pipeline reads them (every
   // one is needed before the seen map exists).
   std::vector<sim::slam::Scan> scans(n);
   std::vector<double> max_range_m(n, 0.0);
-#pragma omp parallel num_threads(num_workers)
-  {
-    const int w = std::min(omp_get_thread_num(), num_workers - 1);
-#pragma omp for schedule(dynamic, 16)
-    for (int k = 0; k < n; ++k) {
-      if (failed) continue;
-      try {
-        const auto t0 = Clock::now();
-        sim::run::Frame f;
-        f.index = k;
-        f.time_s = out.walk.times_s[k];
-        f.true_pose = f.odom_pose = poses[k].vector();
-        f.scan = lidar.MeasureExact(caster, f.true_pose);
-        scans[k] = dataset::SlamScanOf(f, mount);
-        max_range_m[k] = f.scan.max_range_m;
-        input_s[w] += SecondsSince(t0);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!failed) error = e.what();
-        failed = true;
-      }
-    }
-  }
-  if (failed) throw sim::common::Error(source + ": detect: " + error);
+  ForEachPose(n, num_workers, 16, source, [&](int k, int w) {
+    const auto t0 = Clock::now();
+    sim::run::Frame f;
+    f.index = k;
+    f.time_s = out.walk.times_s[k];
+    f.true_pose = f.odom_pose = poses[k].vector();
+    f.scan = lidar.MeasureExact(caster, f.true_pose);
+    scans[k] = dataset::SlamScanOf(f, mount);
+    max_range_m[k] = f.scan.max_range_m;
+    input_s[w] += SecondsSince(t0);
+  });
   {
     const auto t0 = Clock::now();
     run.slam_map = options.gmap == DetectGmap::kSeen ? SeenMap(scans, poses) : out.resampled;
@@ -271,35 +280,23 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
 
   // Pass 2: detection.
   std::vector<std::vector<Detection>> found(n);
+  std::mutex mu;
   int done = 0;
-#pragma omp parallel num_threads(num_workers)
-  {
-    const int w = std::min(omp_get_thread_num(), num_workers - 1);
-#pragma omp for schedule(dynamic, 4)
-    for (int k = 0; k < n; ++k) {
-      if (failed) continue;
-      try {
-        auto t0 = Clock::now();
-        DetectorInput in;
-        in.time_s = out.walk.times_s[k];
-        in.robot_pose = poses[k];
-        in.scan = dataset::LaserScanOf(scans[k], max_range_m[k]);
-        in.gmap = dataset::LocalMapOf(run.slam_map, poses[k], options.local_map_m);
-        input_s[w] += SecondsSince(t0);
-        t0 = Clock::now();
-        found[k] = workers[w]->Detect(in);
-        detect_s[w] += SecondsSince(t0);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!failed) error = e.what();
-        failed = true;
-      }
-      std::lock_guard<std::mutex> lock(mu);
-      ++done;
-      if (progress) progress(done, n);
-    }
-  }
-  if (failed) throw sim::common::Error(source + ": detect: " + error);
+  ForEachPose(n, num_workers, 4, source, [&](int k, int w) {
+    auto t0 = Clock::now();
+    DetectorInput in;
+    in.time_s = out.walk.times_s[k];
+    in.robot_pose = poses[k];
+    in.scan = dataset::LaserScanOf(scans[k], max_range_m[k]);
+    in.gmap = dataset::LocalMapOf(run.slam_map, poses[k], options.local_map_m);
+    input_s[w] += SecondsSince(t0);
+    t0 = Clock::now();
+    found[k] = workers[w]->Detect(in);
+    detect_s[w] += SecondsSince(t0);
+    std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    if (progress) progress(done, n);
+  });
 
   const auto t_track = Clock::now();
   Tracker tracker(options.tracker);
