@@ -215,21 +215,40 @@ DetectGmap ParseDetectGmap(const std::string& name) {
 
 std::string DetectGmapName(DetectGmap gmap) { return gmap == DetectGmap::kSeen ? "seen" : "map"; }
 
-OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans, const std::vector<Pose2>& poses) {
+OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans, const std::vector<Pose2>& poses,
+                      const OccupancyGrid& frame) {
   if (scans.size() != poses.size()) throw sim::common::Error("SeenMap: one pose per scan");
   const sim::slam::Options slam;
+  if (std::abs(frame.resolution_m() - slam.resolution_m) > 1e-9) {
+    throw sim::common::Error("SeenMap: the frame grid must have the SLAM's resolution");
+  }
   sim::slam::LogOddsOptions lo = slam.log_odds;
   lo.resolution_m = slam.resolution_m;
   lo.with_field = false;
   sim::slam::LogOddsGrid grid(lo);
+  // Inserted in the frame grid's own frame, so that the log-odds lattice (whole multiples
+  // of the resolution there) is the frame grid's lattice.
+  const Eigen::Vector3d& o = frame.info().origin;
+  const Pose2 grid_from_world = Pose2(o.x(), o.y(), o.z()).Inverse();
   std::vector<Eigen::Vector2d> points;
   std::vector<sim::slam::Beam> beams;
   for (size_t k = 0; k < scans.size(); ++k) {
+    const Pose2 pose = grid_from_world * poses[k];
     sim::slam::SplitReadings(scans[k], slam, &points, &beams);
-    for (sim::slam::Beam& b : beams) b.end_m = poses[k].Apply(b.end_m);
-    grid.InsertScan(poses[k].Apply(scans[k].sensor_offset.Apply(Eigen::Vector2d::Zero())), beams);
+    for (sim::slam::Beam& b : beams) b.end_m = pose.Apply(b.end_m);
+    grid.InsertScan(pose.Apply(scans[k].sensor_offset.Apply(Eigen::Vector2d::Zero())), beams);
   }
-  return grid.ToOccupancyGrid(slam.occupied_prob, slam.free_prob);
+  const OccupancyGrid seen = grid.ToOccupancyGrid(slam.occupied_prob, slam.free_prob);
+  OccupancyGrid out(frame.width(), frame.height(), frame.info(), sim::map::kUnknown);
+  if (seen.width() == 0) return out;
+  const int dx = static_cast<int>(std::lround(seen.info().origin.x() / slam.resolution_m));
+  const int dy = static_cast<int>(std::lround(seen.info().origin.y() / slam.resolution_m));
+  for (int iy = 0; iy < out.height(); ++iy) {
+    for (int ix = 0; ix < out.width(); ++ix) {
+      if (seen.Contains(ix - dx, iy - dy)) out.at(ix, iy) = seen.at(ix - dx, iy - dy);
+    }
+  }
+  return out;
 }
 
 MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
@@ -274,7 +293,8 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
   });
   {
     const auto t0 = Clock::now();
-    run.slam_map = options.gmap == DetectGmap::kSeen ? SeenMap(scans, poses) : out.resampled;
+    run.slam_map =
+        options.gmap == DetectGmap::kSeen ? SeenMap(scans, poses, out.resampled) : out.resampled;
     input_s[0] += SecondsSince(t0);
   }
 

@@ -134,9 +134,12 @@ struct MapDetection {
 
 // The map a robot would have built from `scans` (laser frame, as SlamScanOf makes them)
 // taken at `poses` (world frame): each inserted into a sim::slam::LogOddsGrid with the
-// SLAM's default options, as Slam::Map() builds navfeat run's GMap from its keyframes.
+// SLAM's default options, as Slam::Map() builds navfeat run's GMap from its keyframes, on
+// the lattice and within the extent of `frame` (origin, size; its cells are not read; its
+// resolution must be the SLAM's, 0.05 m): cell for cell comparable with the map itself.
 sim::map::OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans,
-                                const std::vector<Pose2>& poses);
+                                const std::vector<Pose2>& poses,
+                                const sim::map::OccupancyGrid& frame);
 
 // (done, total) poses, from one thread at a time.
 using DetectProgress = std::function<void(int done, int total)>;

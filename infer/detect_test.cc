@@ -225,6 +225,7 @@ TEST(DetectOnMap, GmapIsTheSeenMapOrTheMapItself) {
   options.gmap = DetectGmap::kSeen;
   const MapDetection seen = DetectOnMap(grid, "building.yaml", {&b}, options);
   EXPECT_NE(seen.run.slam_map.cells(), seen.resampled.cells());
+  EXPECT_EQ(seen.run.slam_map.width(), seen.resampled.width());
   // The oracle does not look at the GMap: the same walk, the same features.
   EXPECT_EQ(seen.walk.poses.size(), as_map.walk.poses.size());
   ASSERT_EQ(seen.run.features.size(), as_map.run.features.size());
@@ -251,8 +252,11 @@ TEST(SeenMap, OnlyWhatTheLaserReachesIsKnown) {
   f.scan = lidar.MeasureExact(caster, f.true_pose);
   const sim::slam::Scan scan = dataset::SlamScanOf(f, config.mount_offset);
   // Two sightings: a miss is weaker evidence than a hit (sim/slam/log_odds_grid.h).
-  const OccupancyGrid seen = SeenMap({scan, scan}, {pose, pose});
+  const OccupancyGrid seen = SeenMap({scan, scan}, {pose, pose}, g);
   EXPECT_EQ(seen.resolution_m(), 0.05);
+  EXPECT_EQ(seen.width(), g.width());  // on the map's lattice and extent
+  EXPECT_EQ(seen.height(), g.height());
+  EXPECT_EQ(seen.info().origin, g.info().origin);
   auto at = [&](double x, double y) {
     const Eigen::Vector2i c = seen.WorldToCell(Eigen::Vector2d(x, y));
     return seen.Contains(c.x(), c.y()) ? seen.at(c.x(), c.y()) : kUnknown;
@@ -262,7 +266,8 @@ TEST(SeenMap, OnlyWhatTheLaserReachesIsKnown) {
   EXPECT_EQ(at(3.0, 1.52), kOccupied);  // the wall's near face, straight ahead of the left beams
   EXPECT_EQ(at(3.0, 3.0), kUnknown);    // the room behind: free in the map, never seen
   EXPECT_EQ(at(3.0, 1.65), kUnknown);   // inside the wall
-  EXPECT_THROW(SeenMap({scan}, {}), sim::common::Error);
+  EXPECT_THROW(SeenMap({scan}, {}, g), sim::common::Error);
+  EXPECT_THROW(SeenMap({scan}, {pose}, Grid(10, 10, 0.1, kFree)), sim::common::Error);
 }
 
 // A 4 x 2 m room of 0.1 m cells with a wall at x = 2 m, poses at (1, 1).
