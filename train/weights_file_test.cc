@@ -28,7 +28,9 @@ bool Has(const std::string& s, const std::string& part) {
 class WeightsFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = ::testing::TempDir() + "/w.nvw";
+    // One file per test: ctest runs the tests of this suite as parallel processes.
+    path_ = ::testing::TempDir() + "/w_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".nvw";
     net_.Init(3);
     net_.trunk_blocks()[0]->bn1.state.running_var[2] = 7.5f;
     SaveWeights(path_, net_);
