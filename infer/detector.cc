@@ -65,6 +65,33 @@ std::vector<dataset::Detection> ToDatasetDetections(const std::vector<Detection>
   return out;
 }
 
+std::vector<dataset::Detection> SuppressDuplicates(std::vector<dataset::Detection> detections,
+                                                   double radius_m) {
+  if (radius_m <= 0 || detections.size() < 2) return detections;
+  std::vector<size_t> order(detections.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return detections[a].probability > detections[b].probability;
+  });
+  std::vector<bool> keep(detections.size(), false);
+  for (size_t i : order) {
+    bool dup = false;
+    for (size_t j : order) {
+      if (j == i) break;
+      if (keep[j] && detections[j].cls == detections[i].cls &&
+          (detections[j].position_m - detections[i].position_m).norm() < radius_m) {
+        dup = true;
+        break;
+      }
+    }
+    keep[i] = !dup;
+  }
+  std::vector<dataset::Detection> out;
+  for (size_t i = 0; i < detections.size(); ++i)
+    if (keep[i]) out.push_back(detections[i]);
+  return out;
+}
+
 void ActivateOutput(const float* raw_chw, int grid, float* cells) {
   const int plane = grid * grid;
   for (int i = 0; i < plane; ++i) {
@@ -195,7 +222,8 @@ std::vector<Detection> NetworkDetector::Detect(const DetectorInput& input) {
   std::erase_if(decoded, [&](const dataset::Detection& d) {
     return d.probability < thresholds_[static_cast<int>(d.cls)];
   });
-  return PlaceDetections(decoded, input.robot_pose);
+  return PlaceDetections(SuppressDuplicates(std::move(decoded), options_.duplicate_radius_m),
+                         input.robot_pose);
 }
 
 }  // namespace navfeat::infer

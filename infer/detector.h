@@ -103,7 +103,18 @@ struct NetworkDetectorOptions {
   // OpenMP threads of the network (0: OpenMP's default). One is best for small networks and
   // on a loaded machine, where idle threads spin.
   int threads = 0;
+  // Two detections of one class closer than this are one feature seen from two cells (a
+  // door on a cell border): only the more probable is kept. Below the closest two labels
+  // of one class come (the corridor mouths of a 1 m corridor's L, 1 m apart), so that two
+  // features are not merged; 0 keeps every cell's detection (the paper's decoding).
+  double duplicate_radius_m = 0.7;
 };
+
+// Greedy non-maximum suppression per class: in order of falling probability (ties: cell
+// order), a detection is dropped when a kept one of its class lies within radius_m. The
+// result stays in cell order. Thresholding before or after gives the same detections.
+std::vector<dataset::Detection> SuppressDuplicates(std::vector<dataset::Detection> detections,
+                                                   double radius_m);
 
 // Sigmoid of channels 0..2 and softmax of channels 3..5 of a raw network output
 // [6, G, G] (NCHW, one sample) into targets.h's layout float[G][G][6].

@@ -87,6 +87,47 @@ TEST(Decode, PositionProbabilityAndMapFrame) {
   EXPECT_EQ(back.class_probability, d[0].class_probability);
 }
 
+dataset::Detection At(FeatureClass cls, float p, double x_m, double y_m, int row) {
+  dataset::Detection d;
+  d.cls = cls;
+  d.probability = p;
+  d.position_m = {x_m, y_m};
+  d.row = row;
+  return d;
+}
+
+// One door seen from two cells 0.5 m apart: the less probable goes. A corridor mouth 0.5 m
+// from a door stays (another class), and so do two mouths 0.9 m apart. Output in cell order.
+TEST(SuppressDuplicates, PerClassByFallingProbability) {
+  using enum FeatureClass;
+  const std::vector<dataset::Detection> in = {
+      At(kOpenRoom, 0.6f, 0.0, 0.0, 0),  At(kOpenRoom, 0.9f, 0.5, 0.0, 1),
+      At(kCorridor, 0.7f, 0.0, 0.5, 2),  At(kCorridor, 0.8f, 0.9, 0.5, 3),
+      At(kOpenRoom, 0.95f, 3.0, 0.0, 4), At(kOpenRoom, 0.5f, 3.69, 0.0, 5),
+  };
+  const std::vector<dataset::Detection> out = SuppressDuplicates(in, 0.7);
+  std::vector<int> rows;
+  for (const auto& d : out) rows.push_back(d.row);
+  EXPECT_EQ(rows, (std::vector<int>{1, 2, 3, 4}));
+  // A chain: 0 suppresses 1, and 1 (dropped) does not suppress 2.
+  const std::vector<dataset::Detection> chain = {At(kClosedRoom, 0.9f, 0.0, 0.0, 0),
+                                                 At(kClosedRoom, 0.8f, 0.6, 0.0, 1),
+                                                 At(kClosedRoom, 0.7f, 1.2, 0.0, 2)};
+  EXPECT_EQ(SuppressDuplicates(chain, 0.7).size(), 2u);
+  EXPECT_EQ(SuppressDuplicates(chain, 0.0).size(), 3u);
+  // Thresholding after suppression keeps what suppression after thresholding keeps.
+  for (float t : {0.55f, 0.75f, 0.85f}) {
+    std::vector<dataset::Detection> above;
+    for (const auto& d : in)
+      if (d.probability >= t) above.push_back(d);
+    std::vector<int> a, b;
+    for (const auto& d : SuppressDuplicates(above, 0.7)) a.push_back(d.row);
+    for (const auto& d : out)
+      if (d.probability >= t) b.push_back(d.row);
+    EXPECT_EQ(a, b) << t;
+  }
+}
+
 TEST(ModelKind, NamesAndBranches) {
   EXPECT_EQ(ParseModelKind("laser"), ModelKind::kLaser);
   EXPECT_EQ(ParseModelKind("combined"), ModelKind::kCombined);

@@ -115,6 +115,9 @@ void RegisterCommands(CLI::App& app) {
                 "4,8,8,8,8)");
   c->add_option("--input-size", o.input_size,
                 "input pixels per side of the 8 x 8 m crop (reference 244; 160 = 5 cm/px)");
+  c->add_option("--last-stride", o.last_stride,
+                "the last trunk block's stride: 2 (reference; 160 px -> 5 x 5 cells of 1.6 m) or 1 "
+                "(10 x 10 cells of 0.8 m); --init may then start from the stride-2 twin");
   c->add_option("--head-kernel", o.head_kernel,
                 "head convolution size (reference 4: 8x8 -> 5x5; with --input-size 160, 1)");
   c->add_option("--alpha", a->alpha, "loss weights ce,xy,conf (must sum to 1)")

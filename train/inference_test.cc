@@ -31,27 +31,32 @@ TEST(InferenceEngine, MatchesEvalModeAndTorch) {
 }
 
 TEST(InferenceEngine, OneBranchMatchesTapeAndRepeats) {
-  NetworkConfig c = NetworkConfig::Tiny(1);
-  c.input_size = 72;
-  Network net(c);
-  net.Init(5);
-  sim::common::Rng rng(6);
-  for (auto* b : {net.branch_blocks()[0][1].get(), net.trunk_blocks()[0].get()}) {
-    for (int i = 0; i < b->cout; ++i) {
-      b->bn2.state.running_mean[i] = static_cast<float>(rng.Uniform(-0.2, 0.2));
-      b->bn2.state.running_var[i] = static_cast<float>(rng.Uniform(0.5, 2.0));
-      b->bn2.weight.value[i] = static_cast<float>(rng.Uniform(0.5, 1.5));
+  for (int last_stride : {2, 1}) {
+    SCOPED_TRACE("last stride " + std::to_string(last_stride));
+    NetworkConfig c = NetworkConfig::Tiny(1);
+    c.input_size = 72;
+    c.trunk_last_stride = last_stride;
+    Network net(c);
+    net.Init(5);
+    sim::common::Rng rng(6);
+    for (auto* b : {net.branch_blocks()[0][1].get(), net.trunk_blocks()[0].get()}) {
+      for (int i = 0; i < b->cout; ++i) {
+        b->bn2.state.running_mean[i] = static_cast<float>(rng.Uniform(-0.2, 0.2));
+        b->bn2.state.running_var[i] = static_cast<float>(rng.Uniform(0.5, 2.0));
+        b->bn2.weight.value[i] = static_cast<float>(rng.Uniform(0.5, 1.5));
+      }
     }
+    Tensor x(2, 1, 72, 72);
+    for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
+    Tape t;
+    Var y = net.Forward(t, {t.InputRef(x)}, false);
+    InferenceEngine engine(net, 2);
+    const Tensor a = engine.Run({&x});
+    const Tensor b = engine.Run({&x});
+    EXPECT_TRUE(Compare("engine vs tape", a, t.value(y), 1e-5, 1e-4).within);
+    EXPECT_EQ(a.shape().h, c.grid());
+    for (int64_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]);
   }
-  Tensor x(2, 1, 72, 72);
-  for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
-  Tape t;
-  Var y = net.Forward(t, {t.InputRef(x)}, false);
-  InferenceEngine engine(net, 2);
-  const Tensor a = engine.Run({&x});
-  const Tensor b = engine.Run({&x});
-  EXPECT_TRUE(Compare("engine vs tape", a, t.value(y), 1e-5, 1e-4).within);
-  for (int64_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]);
 }
 
 // The reference one-branch network (244 x 244): Winograd against the all-direct engine,

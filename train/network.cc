@@ -19,6 +19,12 @@ NetworkConfig NetworkConfig::Shipped(int branches) {
   return c;
 }
 
+NetworkConfig NetworkConfig::ShippedFine(int branches) {
+  NetworkConfig c = Shipped(branches);
+  c.trunk_last_stride = 1;
+  return c;
+}
+
 NetworkConfig NetworkConfig::ShippedLight(int branches) {
   NetworkConfig c = Shipped(branches);
   c.branch_widths = {8, 24, 48};
@@ -38,7 +44,8 @@ NetworkConfig NetworkConfig::Tiny(int branches) {
 
 int NetworkConfig::grid() const {
   int s = input_size;
-  for (int i = 0; i < 5; ++i) s = (s + 1) / 2;  // five stride-2 blocks, pad 1, 3x3
+  for (int i = 0; i < 4; ++i) s = (s + 1) / 2;  // four stride-2 blocks, pad 1, 3x3
+  if (trunk_last_stride == 2) s = (s + 1) / 2;
   return s - head_kernel + 1;
 }
 
@@ -47,7 +54,9 @@ std::string NetworkConfig::Describe() const {
          " input=" + std::to_string(input_size) + " branch=" + std::to_string(branch_widths[0]) +
          "," + std::to_string(branch_widths[1]) + "," + std::to_string(branch_widths[2]) +
          " trunk=" + std::to_string(trunk_widths[0]) + "," + std::to_string(trunk_widths[1]) +
-         " head=" + std::to_string(head_kernel) + " outputs=" + std::to_string(outputs);
+         " head=" + std::to_string(head_kernel) + " outputs=" + std::to_string(outputs) +
+         // Only when not the paper's, so that every earlier weights file keeps its text.
+         (trunk_last_stride == 2 ? "" : " last-stride=" + std::to_string(trunk_last_stride));
 }
 
 namespace {
@@ -88,7 +97,8 @@ std::unique_ptr<ResidualBlock> MakeResidualBlock(const std::string& name, int ci
 }
 
 Network::Network(const NetworkConfig& config) : config_(config) {
-  if (config.branches < 1 || config.branches > 2 || config.grid() < 1) {
+  if (config.branches < 1 || config.branches > 2 || config.grid() < 1 ||
+      (config.trunk_last_stride != 1 && config.trunk_last_stride != 2)) {
     throw sim::common::Error("Network: unsupported architecture: " + config.Describe());
   }
   const auto& bw = config.branch_widths;
@@ -101,7 +111,7 @@ Network::Network(const NetworkConfig& config) : config_(config) {
   }
   const auto& tw = config.trunk_widths;
   trunk_.push_back(MakeResidualBlock("trunk.rb0", bw[2] * config.branches, tw[0], 2));
-  trunk_.push_back(MakeResidualBlock("trunk.rb1", tw[0], tw[1], 2));
+  trunk_.push_back(MakeResidualBlock("trunk.rb1", tw[0], tw[1], config.trunk_last_stride));
   Shape4(head_w_, "head.weight", {config.outputs, tw[1], config.head_kernel, config.head_kernel});
   Shape4(head_b_, "head.bias", {1, config.outputs, 1, 1});
 }

@@ -2,8 +2,10 @@
 //   RB(cin, cout, s) = conv3x3(s, pad 1) -> BN -> ReLU -> conv3x3(1, pad 1) -> BN, plus a
 //   shortcut (identity if cin == cout and s == 1, else conv1x1(s) -> BN), then ReLU.
 //   Branch: RB(1, b0, 2) -> RB(b0, b1, 2) -> RB(b1, b2, 2)       (244 -> 122 -> 61 -> 31)
-//   Trunk:  concat of the branches -> RB(C, t0, 2) -> RB(t0, t1, 2) -> conv kxk (t1 -> 6,
+//   Trunk:  concat of the branches -> RB(C, t0, 2) -> RB(t0, t1, s1) -> conv kxk (t1 -> 6,
 //           valid, with bias)                                    (31 -> 16 -> 8 -> 5)
+//   s1 = trunk_last_stride: 2 (the paper's), or 1 for a finer output grid (the shipped
+//   160 px models: 20 -> 10 -> 10 with a 1x1 head, 10 x 10 cells of 0.8 m; docs/training.md).
 // Laser and Map models have one branch, Combined two. Convolutions have no bias except
 // the head. Output [N, 6, G, G]: channel 0 confidence, 1-2 x, y, 3-5 class scores (all
 // raw: the sigmoids / softmax are in the loss and the decoder).
@@ -30,11 +32,14 @@ struct NetworkConfig {
   std::array<int, 2> trunk_widths = {128, 128};
   int head_kernel = 4;
   int outputs = 6;
+  int trunk_last_stride = 2;  // 1: the last trunk block keeps its plane (twice the grid)
 
   static NetworkConfig Reference(int branches);  // the widths above
   // The shipped models' variant: 160 px input (5 cm/px over 8 m) and a 1x1 head, so the
   // last 5x5 feature map has one cell per target cell (docs/training.md).
   static NetworkConfig Shipped(int branches);
+  // Shipped with the last trunk block at stride 1: a 10 x 10 grid of 0.8 m cells.
+  static NetworkConfig ShippedFine(int branches);
   // Shipped with lighter widths 8-24-48 / 96-96 (0.48x the FLOPs): the fast Combined model,
   // weights/combined-light.nvw (docs/runtime.md, "Speed").
   static NetworkConfig ShippedLight(int branches);

@@ -119,6 +119,26 @@ TEST(NetworkTest, ReferenceParameterCounts) {
   EXPECT_EQ(NetworkConfig::Tiny(2).grid(), 2);
 }
 
+// The finer grid: the last trunk block at stride 1 doubles the cells per side and, its
+// input and output widths being equal, takes the identity shortcut (no projection).
+TEST(NetworkTest, LastStrideOneDoublesTheGrid) {
+  EXPECT_EQ(NetworkConfig::Shipped(2).grid(), 5);
+  EXPECT_EQ(NetworkConfig::ShippedFine(2).grid(), 10);
+  NetworkConfig c = NetworkConfig::Tiny(1);
+  c.trunk_last_stride = 1;
+  EXPECT_EQ(c.grid(), 3);  // 40 -> 20 -> 10 -> 5 -> 3 -> 3 (2 at stride 2)
+  Network coarse(NetworkConfig::Tiny(1)), fine(c);
+  EXPECT_TRUE(coarse.trunk_blocks()[1]->projection);
+  EXPECT_FALSE(fine.trunk_blocks()[1]->projection);
+  EXPECT_EQ(coarse.StateTensors().size(), fine.StateTensors().size() + 5);
+  Tensor x(2, 1, 40, 40);
+  x.Fill(0.5f);
+  fine.Init(3);
+  Tape t;
+  const Tensor& y = t.value(fine.Forward(t, {t.InputRef(x)}, false));
+  EXPECT_EQ(y.shape().ToString(), Shape({2, 6, 3, 3}).ToString());
+}
+
 // One training step's output, loss gradients and updated parameters as raw bytes.
 std::string StepBytes(int threads) {
   omp_set_num_threads(threads);

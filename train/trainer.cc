@@ -205,6 +205,7 @@ NetworkConfig ConfigFor(const TrainOptions& o) {
   }
   if (o.input_size) c.input_size = *o.input_size;
   if (o.head_kernel) c.head_kernel = *o.head_kernel;
+  if (o.last_stride) c.trunk_last_stride = *o.last_stride;
   return c;
 }
 
@@ -226,6 +227,8 @@ void ValidateOptions(const TrainOptions& o) {
       if (w < 1 || w > 4096) throw Error("--widths: expected five widths in 1..4096");
   if (o.input_size && (*o.input_size < 8 || *o.input_size > 2048))
     throw Error("--input-size: expected 8..2048 pixels, got " + std::to_string(*o.input_size));
+  if (o.last_stride && *o.last_stride != 1 && *o.last_stride != 2)
+    throw Error("--last-stride: expected 1 or 2, got " + std::to_string(*o.last_stride));
   if (o.head_kernel && *o.head_kernel < 1)
     throw Error("--head-kernel: expected >= 1, got " + std::to_string(*o.head_kernel));
   if (const NetworkConfig c = ConfigFor(o); c.grid() < 1)
@@ -358,7 +361,15 @@ TrainResult Train(const TrainOptions& o) {
                       std::string("--init: the file holds a ") + ModelKindName(kind) +
                           " model, this training is " + ModelKindName(o.model));
     }
-    LoadWeights(o.init, net);  // names both architectures when they differ
+    if (ReadWeightsConfig(o.init).trunk_last_stride == config.trunk_last_stride) {
+      LoadWeights(o.init, net);  // names both architectures when they differ
+    } else {
+      std::string left;
+      for (const std::string& name : LoadWeightsAcrossStride(o.init, net))
+        left += (left.empty() ? "" : ", ") + name;
+      std::fprintf(stderr, "--init %s: another last trunk stride; not used: %s\n", o.init.c_str(),
+                   left.empty() ? "(none)" : left.c_str());
+    }
   }
   Adadelta opt(net.Parameters(), o.adadelta);
   CheckpointInfo info;

@@ -49,6 +49,7 @@ struct TrainOptions {
   std::optional<std::array<int, 5>> widths;  // b0, b1, b2, t0, t1
   std::optional<int> input_size;             // input pixels per side (reference 244)
   std::optional<int> head_kernel;            // head convolution size (reference 4)
+  std::optional<int> last_stride;            // the last trunk block's stride (reference 2)
   LossWeights alpha;
   int64_t max_steps = 0;  // training batches per epoch at most (0: all)
   AdadeltaOptions adadelta;

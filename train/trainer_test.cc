@@ -244,6 +244,10 @@ TEST(Trainer, BadInputsNameTheFileAndWhatWasExpected) {
   EXPECT_TRUE(Has(ErrorOf(o), "--input-size: expected 8..2048 pixels, got 4")) << ErrorOf(o);
   o.input_size = 80;  // 80 -> 40 -> 20 -> 10 -> 5 -> 3 with the tiny net's 1x1 head: 3 x 3
   EXPECT_EQ(ConfigFor(o).grid(), 3);
+  o.last_stride = 1;  // ... -> 5 -> 5
+  EXPECT_EQ(ConfigFor(o).grid(), 5);
+  o.last_stride = 3;
+  EXPECT_TRUE(Has(ErrorOf(o), "--last-stride: expected 1 or 2, got 3")) << ErrorOf(o);
 
   o = Tiny("bad", 1);
   o.max_steps = 1;
@@ -312,7 +316,24 @@ TEST(Trainer, InitStartsFromGivenWeightsOfTheSameArchitecture) {
   other.model = ModelKind::kCombined;
   other.widths = std::array<int, 5>{4, 8, 8, 8, 16};
   EXPECT_TRUE(Has(ErrorOf(other), "best.nvw: architecture: file holds")) << ErrorOf(other);
+  // The stride-1 twin starts from the stride-2 file (the tensors it has, by name).
   other.widths.reset();
+  other.last_stride = 1;
+  other.after_step = [&](int epoch, int batch, Network& net) {
+    if (epoch != 1 || batch != 1) return;
+    Network from(ConfigFor(first));
+    LoadWeights(BestPath(first.out), from);
+    Network seeded(ConfigFor(other));
+    seeded.Init(other.seed);
+    // One step from the file's weights stays nearer them than a seeded start.
+    const float moved = std::abs(net.head_weight().value[0] - from.head_weight().value[0]);
+    EXPECT_LT(moved, std::abs(seeded.head_weight().value[0] - from.head_weight().value[0]));
+    EXPECT_LT(moved, 0.01f);
+  };
+  EXPECT_NO_THROW(Train(other));
+  EXPECT_EQ(ReadWeightsConfig(BestPath(other.out)).trunk_last_stride, 1);
+  other.last_stride.reset();
+  other.after_step = nullptr;
   other.init = Dir("nothing.nvw");
   EXPECT_TRUE(Has(ErrorOf(other), "nothing.nvw: --init: no such weights file")) << ErrorOf(other);
 }

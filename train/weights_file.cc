@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <sstream>
 
 #include "dataset/crc32.h"
@@ -197,6 +198,42 @@ void LoadWeights(const std::string& path, Network& net) {
   for (size_t i = 0; i < state.size(); ++i) *state[i].second = p.tensors[i].second;
 }
 
+std::vector<std::string> LoadWeightsAcrossStride(const std::string& path, Network& net) {
+  Parsed p = Parse(path);
+  NetworkConfig theirs;
+  try {
+    theirs = ParseDescription(p.description);
+  } catch (const Error& e) {
+    throw FileError(path, "architecture", e.what());
+  }
+  NetworkConfig mine = net.config();
+  theirs.trunk_last_stride = mine.trunk_last_stride;
+  if (!(theirs == mine)) {
+    throw FileError(path, "architecture",
+                    "file holds \"" + p.description + "\", the network is \"" + mine.Describe() +
+                        "\": only the last trunk stride may differ");
+  }
+  std::map<std::string, const Tensor*> by_name;
+  for (const auto& [name, t] : p.tensors) by_name[name] = &t;
+  const auto state = net.StateTensors();
+  for (const auto& [name, t] : state) {
+    const auto it = by_name.find(name);
+    if (it == by_name.end()) throw FileError(path, "tensors", "no tensor " + name);
+    if (!(it->second->shape() == t->shape())) {
+      throw FileError(path, "tensor " + name,
+                      "shape " + it->second->shape().ToString() + ", the network expects " +
+                          t->shape().ToString());
+    }
+  }
+  std::vector<std::string> left;
+  for (const auto& [name, t] : state) {
+    *t = *by_name.at(name);
+    by_name.erase(name);
+  }
+  for (const auto& [name, t] : by_name) left.push_back(name);
+  return left;
+}
+
 NetworkConfig ReadWeightsConfig(const std::string& path) {
   const std::string desc = Parse(path).description;
   try {
@@ -227,6 +264,10 @@ NetworkConfig ParseDescription(const std::string& text) {
                               &c.branches, &c.input_size, &c.branch_widths[0], &c.branch_widths[1],
                               &c.branch_widths[2], &c.trunk_widths[0], &c.trunk_widths[1],
                               &c.head_kernel, &c.outputs, &n);
+  int tail = 0;
+  if (got == 9 && n < static_cast<int>(text.size()) &&
+      std::sscanf(text.c_str() + n, " last-stride=%d%n", &c.trunk_last_stride, &tail) == 1)
+    n += tail;
   if (got != 9 || n != static_cast<int>(text.size()) || c.Describe() != text) {
     throw Error("malformed architecture description \"" + text + "\"");
   }

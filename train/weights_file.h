@@ -24,6 +24,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "train/network.h"
 
@@ -57,6 +58,13 @@ void SaveWeights(const std::string& path, Network& net, ModelKind model = ModelK
 // magic / version / checksum, another architecture (both descriptions), or a tensor
 // whose name or shape differs from the network's.
 void LoadWeights(const std::string& path, Network& net);
+
+// Warm start across the last trunk stride (a 5 x 5 model's weights into its 10 x 10 twin):
+// the file's architecture must equal the network's but for trunk_last_stride; every
+// tensor of the network is taken by name from the file (same shape), and the file's
+// tensors the network has no place for (the stride-2 block's projection shortcut) are
+// returned, so that the caller can say what was left. Errors as LoadWeights.
+std::vector<std::string> LoadWeightsAcrossStride(const std::string& path, Network& net);
 
 // The architecture stored in a weights file, to build the network that loads it.
 NetworkConfig ReadWeightsConfig(const std::string& path);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -205,9 +206,50 @@ TEST_F(WeightsFileTest, Version1FilesStillLoad) {
   EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
 }
 
+// A 5 x 5 model's weights into its 10 x 10 twin: every tensor by name, the projection
+// shortcut the twin does not have named as left over; any other difference is an error.
+TEST_F(WeightsFileTest, AcrossTheLastStrideByName) {
+  NetworkConfig c = NetworkConfig::Tiny(2);
+  c.trunk_last_stride = 1;
+  Network fine(c);
+  EXPECT_TRUE(Has(ErrorOf(path_, fine), "architecture"));  // LoadWeights refuses it
+  const std::vector<std::string> left = LoadWeightsAcrossStride(path_, fine);
+  EXPECT_EQ(left, (std::vector<std::string>{
+                      "trunk.rb1.shortcut.0.weight", "trunk.rb1.shortcut.1.bias",
+                      "trunk.rb1.shortcut.1.running_mean", "trunk.rb1.shortcut.1.running_var",
+                      "trunk.rb1.shortcut.1.weight"}));
+  EXPECT_EQ(fine.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
+  const auto mine = net_.StateTensors();
+  for (const auto& [name, t] : fine.StateTensors()) {
+    const auto it =
+        std::find_if(mine.begin(), mine.end(), [&](const auto& m) { return m.first == name; });
+    ASSERT_NE(it, mine.end()) << name;
+    for (int64_t i = 0; i < t->size(); ++i) ASSERT_EQ((*t)[i], (*it->second)[i]) << name;
+  }
+  NetworkConfig wide = c;
+  wide.trunk_widths = {8, 16};
+  Network other(wide);
+  try {
+    LoadWeightsAcrossStride(path_, other);
+    ADD_FAILURE() << "another width loaded";
+  } catch (const sim::common::Error& e) {
+    EXPECT_TRUE(Has(e.what(), path_ + ": architecture:")) << e.what();
+    EXPECT_TRUE(Has(e.what(), "only the last trunk stride may differ")) << e.what();
+  }
+}
+
 TEST(Description, ParsesWhatDescribeWrites) {
   const NetworkConfig c = NetworkConfig::Reference(1);
   EXPECT_EQ(ParseDescription(c.Describe()), c);
+  // The paper's stride writes no key (every earlier file keeps its text); stride 1 does.
+  EXPECT_EQ(NetworkConfig::Shipped(2).Describe(),
+            "navfeat-rbnet branches=2 input=160 branch=16,32,64 trunk=128,128 head=1 outputs=6");
+  const NetworkConfig fine = NetworkConfig::ShippedFine(2);
+  EXPECT_EQ(fine.Describe(), NetworkConfig::Shipped(2).Describe() + " last-stride=1");
+  EXPECT_EQ(ParseDescription(fine.Describe()), fine);
+  EXPECT_THROW(ParseDescription(fine.Describe() + "x"), sim::common::Error);
+  EXPECT_THROW(ParseDescription(NetworkConfig::Shipped(2).Describe() + " last-stride=2"),
+               sim::common::Error);  // not the canonical text
   EXPECT_THROW(ParseDescription("navfeat-rbnet branches=x"), sim::common::Error);
 }
 
