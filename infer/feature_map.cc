@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "infer/match.h"
 #include "sim/slam/local_map.h"
 
 namespace navfeat::infer {
@@ -53,39 +54,36 @@ std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run, Alignment alignme
 
 FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
                            const std::vector<LabelPoint>& labels, double radius_m) {
+  // infer/match.h's rule over the features in id order (its probability ties go to the
+  // lower index, here the lower id) and the counted labels only.
+  std::vector<int> by_id(features.size());
+  std::iota(by_id.begin(), by_id.end(), 0);
+  std::stable_sort(by_id.begin(), by_id.end(),
+                   [&](int a, int b) { return features[a].id < features[b].id; });
+  std::vector<ScoredPoint> dets, labs;
+  for (int fi : by_id)
+    dets.push_back({features[fi].cls, FeatureProbability(features[fi]), features[fi].position_m});
+  std::vector<int> label_index;
+  for (size_t li = 0; li < labels.size(); ++li) {
+    if (!labels[li].counted) continue;
+    labs.push_back({labels[li].cls, 1.0f, labels[li].position_m});
+    label_index.push_back(static_cast<int>(li));
+  }
+  const Matching matching = MatchGreedy(dets, labs, {.radius_m = radius_m});
+  const ClassCounts counts = CountMatches(dets, labs, matching);
   FeatureMatch m;
   m.label_of_feature.assign(features.size(), -1);
   m.feature_of_label.assign(labels.size(), -1);
-  std::vector<int> order(features.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const float pa = FeatureProbability(features[a]), pb = FeatureProbability(features[b]);
-    if (pa != pb) return pa > pb;
-    return features[a].id < features[b].id;
-  });
-  for (int fi : order) {
-    const TrackedFeature& f = features[fi];
-    int best = -1;
-    double best_d = INFINITY;
-    for (size_t li = 0; li < labels.size(); ++li) {
-      if (labels[li].cls != f.cls || m.feature_of_label[li] >= 0) continue;
-      const double d = (labels[li].position_m - f.position_m).norm();
-      if (d <= radius_m && d < best_d) {
-        best_d = d;
-        best = static_cast<int>(li);
-      }
-    }
-    const int c = static_cast<int>(f.cls);
-    if (best >= 0) {
-      m.label_of_feature[fi] = best;
-      m.feature_of_label[best] = fi;
-      ++m.tp[c];
-    } else {
-      ++m.fp[c];
-    }
+  for (size_t d = 0; d < dets.size(); ++d) {
+    const int l = matching.label_of_detection[d];
+    if (l < 0) continue;
+    m.label_of_feature[by_id[d]] = label_index[l];
+    m.feature_of_label[label_index[l]] = by_id[d];
   }
-  for (size_t li = 0; li < labels.size(); ++li) {
-    if (m.feature_of_label[li] < 0 && labels[li].counted) ++m.fn[static_cast<int>(labels[li].cls)];
+  for (int c = 0; c < kNumClasses; ++c) {
+    m.tp[c] = static_cast<int>(counts[c].tp);
+    m.fp[c] = static_cast<int>(counts[c].fp);
+    m.fn[c] = static_cast<int>(counts[c].fn);
   }
   return m;
 }

@@ -2,14 +2,13 @@
 // feature map as JSON (format in docs/runtime.md) and the run's PNG.
 //
 // Scoring rule (the paper's: the closest ground-truth point to every predicted feature, at
-// most 0.5 m; the same greedy rule as infer/eval/match.h): tracked features are taken in
-// order of decreasing probability (their class's mean P, ties: lower id); each matches the
-// nearest still unmatched label of its own class within radius_m (exactly radius_m
-// matches; ties: the lower label index). One-to-one. A matched feature is a true positive,
-// an unmatched one a false positive (×). An unmatched label is a false negative (○) only if
-// it was in the detector's field of view and in sight at some detector frame
-// (RunResult::label_in_view, LabelInSight): parts of the building the robot never saw, behind
-// walls included, are not misses.
+// most 0.5 m): infer/match.h's MatchGreedy, the one rule of every score, over the tracked
+// features (probability = their class's mean P, ties: lower id) and the counted labels:
+// those in the detector's field of view and in sight at some detector frame
+// (RunResult::label_in_view, LabelInSight). A matched feature is a true positive, an
+// unmatched one a false positive (×), an unmatched counted label a false negative (○).
+// Labels the robot never saw (behind walls included) take no part: they are no misses, and
+// a feature on one is a false positive, as in Experiments Two / Three (eval/map_score.h).
 //
 // Frames: labels are in the world frame; they are moved into the SLAM map frame before
 // matching, by default per place with the local alignment of infer/alignment.h (a label

@@ -48,6 +48,15 @@ TEST(MatchFeatures, GreedyByProbabilitySameClassWithinRadius) {
   EXPECT_EQ(
       MatchFeatures({Feature(1, C::kCorridor, 1, 0, 0)}, {Label(C::kCorridor, 0.51, 0)}).total_tp(),
       0);
+  // A feature on a label never in view is a false positive, as in Experiments Two / Three.
+  const FeatureMatch unseen = MatchFeatures({Feature(1, C::kCorridor, 0.9, 20.0, 0.0)}, l, 0.5);
+  EXPECT_EQ(unseen.fp, (std::array<int, 3>{0, 0, 1}));
+  EXPECT_EQ(unseen.feature_of_label, (std::vector<int>{-1, -1, -1, -1}));
+  // Equal probabilities: the lower id matches first, whatever the order of the list.
+  const FeatureMatch tie = MatchFeatures(
+      {Feature(7, C::kOpenRoom, 0.5, 0.2, 0.0), Feature(3, C::kOpenRoom, 0.5, 0.3, 0.0)},
+      {Label(C::kOpenRoom, 0.0, 0.0)}, 0.5);
+  EXPECT_EQ(tie.label_of_feature, (std::vector<int>{-1, 0}));
 }
 
 RunResult SmallRun() {

@@ -55,7 +55,7 @@
 #include "dataset/manifest.h"
 #include "infer/detector.h"
 #include "infer/eval/frames.h"
-#include "infer/eval/match.h"
+#include "infer/match.h"
 #include "sim/map/grid.h"
 #include "train/weights_file.h"
 

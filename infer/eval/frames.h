@@ -31,7 +31,7 @@
 #include "dataset/observability.h"
 #include "dataset/targets.h"
 #include "infer/detector.h"
-#include "infer/eval/match.h"
+#include "infer/match.h"
 
 namespace navfeat::infer::eval {
 

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "infer/alignment.h"
-#include "infer/eval/match.h"
+#include "infer/match.h"
 #include "infer/feature_map.h"
 #include "infer/tracker.h"
 #include "sim/map/labels.h"

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "infer/eval/match.h"
+#include "infer/match.h"
 
 namespace navfeat::infer::eval {
 

@@ -1,10 +1,10 @@
-#include "infer/eval/match.h"
+#include "infer/match.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace navfeat::infer::eval {
+namespace navfeat::infer {
 namespace {
 
 constexpr FeatureClass kClosed = FeatureClass::kClosedRoom;
@@ -196,4 +196,4 @@ TEST(MatchCountedTest, SweepEqualsMatchingAtEachThreshold) {
 }
 
 }  // namespace
-}  // namespace navfeat::infer::eval
+}  // namespace navfeat::infer

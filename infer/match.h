@@ -28,8 +28,8 @@
 //
 // Positions are in any one frame shared by detections and labels (robot frame for frames,
 // the map frame for tracked features), metres.
-#ifndef NAVFEAT_INFER_EVAL_MATCH_H_
-#define NAVFEAT_INFER_EVAL_MATCH_H_
+#ifndef NAVFEAT_INFER_MATCH_H_
+#define NAVFEAT_INFER_MATCH_H_
 
 #include <Eigen/Core>
 #include <array>
@@ -38,7 +38,7 @@
 
 #include "sim/map/labels.h"
 
-namespace navfeat::infer::eval {
+namespace navfeat::infer {
 
 using sim::map::FeatureClass;
 using sim::map::kNumClasses;
@@ -121,6 +121,6 @@ class ScoredMatches {
   std::array<int64_t, kNumClasses> labels_{};
 };
 
-}  // namespace navfeat::infer::eval
+}  // namespace navfeat::infer
 
-#endif  // NAVFEAT_INFER_EVAL_MATCH_H_
+#endif  // NAVFEAT_INFER_MATCH_H_

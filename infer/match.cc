@@ -1,11 +1,11 @@
-#include "infer/eval/match.h"
+#include "infer/match.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
-namespace navfeat::infer::eval {
+namespace navfeat::infer {
 
 namespace {
 
@@ -144,4 +144,4 @@ ClassCounts ScoredMatches::AllAt(double threshold) const {
   return c;
 }
 
-}  // namespace navfeat::infer::eval
+}  // namespace navfeat::infer
