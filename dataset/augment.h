@@ -37,8 +37,8 @@ inline float EncodeOccupancy(int8_t v) {
 }
 
 struct InputOptions {
-  double crop_m = 8.0;  // side of the robot-centred square the network sees
-  int size_px = 244;    // network input side
+  double crop_m = kNetworkViewM;  // side of the robot-centred square the network sees
+  int size_px = 244;              // network input side
   double resolution_m() const { return crop_m / size_px; }
 };
 

@@ -24,6 +24,10 @@
 
 namespace navfeat::dataset {
 
+// The side of the robot-centred square every network sees, metres (the paper's 8 x 8 m):
+// the one definition behind the input crop, the target grid, the detector and the tracker.
+inline constexpr double kNetworkViewM = 8.0;
+
 using sim::map::FeatureClass;
 using sim::map::Split;
 

@@ -27,7 +27,7 @@ inline constexpr int kTargetChannels = 6;
 
 struct GridOptions {
   int cells = 5;
-  double crop_m = 8.0;
+  double crop_m = kNetworkViewM;
   size_t size() const { return static_cast<size_t>(cells) * cells * kTargetChannels; }
 };
 

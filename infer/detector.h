@@ -99,7 +99,7 @@ struct NetworkDetectorOptions {
   // two branches; a one-branch file must record its kind, else this must be given). A kind
   // given here that differs from the one the file records is an error.
   std::optional<ModelKind> kind;
-  double crop_m = 8.0;  // the side of the square the network sees (dataset::InputOptions)
+  double crop_m = dataset::kNetworkViewM;  // the side of the square the network sees
   // OpenMP threads of the network (0: OpenMP's default). One is best for small networks and
   // on a loaded machine, where idle threads spin.
   int threads = 0;

@@ -37,11 +37,14 @@ DetectorInput Frame() {
   return in;
 }
 
-// light: the widths of weights/combined-light.nvw (train::NetworkConfig::ShippedLight).
-NetworkDetector Make(ModelKind kind, int threads, bool light = false) {
+// light: the widths of weights/combined-light.nvw (train::NetworkConfig::ShippedLight);
+// fine: the 10 x 10 grid (last trunk stride 1) of the session 12 files.
+NetworkDetector Make(ModelKind kind, int threads, bool light = false, bool fine = false) {
   const int branches = BranchesOf(kind);
-  auto net = std::make_unique<train::Network>(light ? train::NetworkConfig::ShippedLight(branches)
-                                                    : train::NetworkConfig::Shipped(branches));
+  train::NetworkConfig c = light ? train::NetworkConfig::ShippedLight(branches)
+                                 : train::NetworkConfig::Shipped(branches);
+  if (fine) c.trunk_last_stride = 1;
+  auto net = std::make_unique<train::Network>(c);
   net->Init(1);
   NetworkDetectorOptions o;
   o.kind = kind;
@@ -52,18 +55,18 @@ NetworkDetector Make(ModelKind kind, int threads, bool light = false) {
 void BM_Detect(benchmark::State& state) {
   const ModelKind kind = static_cast<ModelKind>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const bool light = state.range(2) != 0;
-  NetworkDetector det = Make(kind, threads, light);
+  const bool light = state.range(2) != 0, fine = state.range(3) != 0;
+  NetworkDetector det = Make(kind, threads, light, fine);
   const DetectorInput in = Frame();
   for (auto _ : state) benchmark::DoNotOptimize(det.Detect(in));
   state.SetLabel(std::string(ModelKindName(kind)) + (light ? "-light " : " ") +
-                 std::to_string(threads) + " thr");
+                 (fine ? "10x10 " : "5x5 ") + std::to_string(threads) + " thr");
   state.counters["Hz"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Detect)
-    ->ArgsProduct({{0, 1, 2}, {1, 2}, {0}})
-    ->ArgsProduct({{2}, {1, 2}, {1}})
-    ->ArgNames({"model", "threads", "light"})
+    ->ArgsProduct({{0, 1, 2}, {1, 2}, {0}, {0, 1}})
+    ->ArgsProduct({{2}, {1, 2}, {1}, {0, 1}})
+    ->ArgNames({"model", "threads", "light", "fine"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

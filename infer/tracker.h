@@ -66,9 +66,9 @@ using sim::map::FeatureClass;
 using sim::slam::Pose2;
 
 struct FieldOfView {
-  double half_extent_m = 4.0;                        // the 8 x 8 m detector crop (GridOptions)
-  double fan_half_angle_rad = 135.0 * M_PI / 180.0;  // 270° laser fan
-  double max_range_m = INFINITY;                     // no extra range limit by default
+  double half_extent_m = dataset::kNetworkViewM / 2;  // the detector crop (GridOptions)
+  double fan_half_angle_rad = 135.0 * M_PI / 180.0;   // 270° laser fan
+  double max_range_m = INFINITY;                      // no extra range limit by default
 };
 
 // Whether a global-frame point is in the field of view of a robot at `robot` (boundaries

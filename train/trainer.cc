@@ -284,10 +284,10 @@ TrainResult Train(const TrainOptions& o) {
   lo.batch_size = o.batch;
   lo.threads = o.loader_threads;
   lo.seed = sim::common::Rng::ForStream(o.seed, kLoaderStream).NextU64();
-  lo.input.crop_m = kCropM;
+  lo.input.crop_m = dataset::kNetworkViewM;
   lo.input.size_px = config.input_size;
   lo.grid.cells = grid;
-  lo.grid.crop_m = kCropM;
+  lo.grid.crop_m = dataset::kNetworkViewM;
   if (o.observable_targets) {
     lo.observed_in = o.model == ModelKind::kLaser ? dataset::ObservedIn::kLaser
                      : o.model == ModelKind::kMap ? dataset::ObservedIn::kGmap

@@ -32,8 +32,6 @@
 
 namespace navfeat::train {
 
-inline constexpr double kCropM = 8.0;  // the network's view, metres (paper: 8 x 8 m)
-
 struct TrainOptions {
   ModelKind model = ModelKind::kCombined;
   std::string data;      // dataset folder: split train for training, split val for validation

@@ -57,7 +57,8 @@ struct ObservabilityCheck {
 
 // The check for a detector: a network's input size and kind (laser -> kLaser, map -> kGmap,
 // combined -> kLaserOrGmap); the classical detector (any other) kLaserOrGmap at 160 px.
-ObservabilityCheck ObservabilityFor(const FeatureDetector& detector, double crop_m = 8.0);
+ObservabilityCheck ObservabilityFor(const FeatureDetector& detector,
+                                    double crop_m = dataset::kNetworkViewM);
 
 // The unaugmented network inputs of `frame` (dataset::MakeSample, identity transform).
 dataset::Sample UnaugmentedInputs(const dataset::Frame& frame, const dataset::InputOptions& input);
