@@ -268,7 +268,8 @@ NetworkConfig ParseDescription(const std::string& text) {
   if (got == 9 && n < static_cast<int>(text.size()) &&
       std::sscanf(text.c_str() + n, " last-stride=%d%n", &c.trunk_last_stride, &tail) == 1)
     n += tail;
-  if (got != 9 || n != static_cast<int>(text.size()) || c.Describe() != text) {
+  if (got != 9 || n != static_cast<int>(text.size()) || c.Describe() != text ||
+      (c.trunk_last_stride != 1 && c.trunk_last_stride != 2)) {
     throw Error("malformed architecture description \"" + text + "\"");
   }
   return c;

@@ -248,6 +248,8 @@ TEST(Description, ParsesWhatDescribeWrites) {
   EXPECT_EQ(fine.Describe(), NetworkConfig::Shipped(2).Describe() + " last-stride=1");
   EXPECT_EQ(ParseDescription(fine.Describe()), fine);
   EXPECT_THROW(ParseDescription(fine.Describe() + "x"), sim::common::Error);
+  EXPECT_THROW(ParseDescription(NetworkConfig::Shipped(2).Describe() + " last-stride=3"),
+               sim::common::Error);  // a stride no network takes
   EXPECT_THROW(ParseDescription(NetworkConfig::Shipped(2).Describe() + " last-stride=2"),
                sim::common::Error);  // not the canonical text
   EXPECT_THROW(ParseDescription("navfeat-rbnet branches=x"), sim::common::Error);
