@@ -50,7 +50,10 @@ include(cmake/NavfeatModule.cmake)
 set(NAVFEAT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(NAVFEAT_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared CACHE PATH "third-party data (maps, logs)")
 
-# Dependencies point one way: sim -> dataset -> train -> infer.
+# Dependencies point one way: common -> slam -> dataset -> train -> infer, and
+# common -> sim -> dataset (sim writes CARMEN logs with slam/log; it never runs the SLAM).
+add_subdirectory(common)
+add_subdirectory(slam)
 add_subdirectory(sim)
 add_subdirectory(dataset)
 add_subdirectory(train)

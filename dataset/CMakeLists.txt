@@ -1,1 +1,1 @@
-navfeat_module(NAME navfeat_dataset DEPS navfeat_sim nlohmann_json::nlohmann_json)
+navfeat_module(NAME navfeat_dataset DEPS navfeat_sim navfeat_slam nlohmann_json::nlohmann_json)

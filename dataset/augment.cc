@@ -67,7 +67,7 @@ void MarkFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int size, uint
 
 }  // namespace
 
-Similarity SampleAugmentation(const AugmentOptions& o, sim::common::Rng& rng) {
+Similarity SampleAugmentation(const AugmentOptions& o, common::Rng& rng) {
   Similarity t;
   t.rotation_rad = rng.Uniform(-o.max_rotation_rad, o.max_rotation_rad);
   t.translation_m.x() = rng.Uniform(-o.max_translation_m, o.max_translation_m);

@@ -22,8 +22,8 @@
 #include <cmath>
 #include <vector>
 
+#include "common/random.h"
 #include "dataset/frame.h"
-#include "sim/common/random.h"
 
 namespace navfeat::dataset {
 
@@ -66,7 +66,7 @@ struct Similarity {
 };
 
 // Draws rotation, then translation x, y, then scale from `rng`.
-Similarity SampleAugmentation(const AugmentOptions& options, sim::common::Rng& rng);
+Similarity SampleAugmentation(const AugmentOptions& options, common::Rng& rng);
 
 // The laser occupancy image, size_px * size_px floats, row-major.
 void RasterizeScan(const LaserScan& scan, const Similarity& t, const InputOptions& input,

@@ -4,12 +4,12 @@
 
 #include <limits>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 
 namespace navfeat::dataset {
 namespace {
 
-using sim::common::Rng;
+using common::Rng;
 
 LocalMap FreeMap(int n, double res) {
   LocalMap m;

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 
+#include "common/cli_util.h"
+#include "common/error.h"
 #include "dataset/generate.h"
 #include "dataset/loader.h"
 #include "dataset/manifest.h"
@@ -15,8 +17,6 @@
 #include "dataset/show.h"
 #include "dataset/stats.h"
 #include "dataset/synthetic.h"
-#include "sim/common/cli_util.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -68,7 +68,7 @@ void RunShow(const ShowArgs& a) {
                 a.data.c_str(), a.frame,
                 std::filesystem::path(data.shard(shard).path()).filename().c_str(), k,
                 frame.map.c_str(), frame.run_id, frame.step,
-                frame.split ? sim::map::ToString(*frame.split) : "none", frame.features.size(),
+                frame.split ? common::map::ToString(*frame.split) : "none", frame.features.size(),
                 t.rotation_rad * 180 / M_PI, t.translation_m.x(), t.translation_m.y(), t.scale);
   WriteFramePng(a.out, RenderFrame(frame, t, a.input, a.grid, caption));
   std::cout << "wrote " << a.out << "\n";
@@ -80,7 +80,7 @@ void RunSynth(const SynthArgs& a) {
   // thread count.
 #pragma omp parallel for schedule(dynamic)
   for (int w = 0; w < a.worlds; ++w) {
-    sim::common::Rng rng = sim::common::Rng::ForStream(a.seed, w);
+    common::Rng rng = common::Rng::ForStream(a.seed, w);
     SyntheticWorld world = MakeCorridorWorld(rng, a.length_m, a.step_m);
     char name[64];
     std::snprintf(name, sizeof(name), "synthetic_%03d", w);
@@ -148,7 +148,7 @@ void AddGridOptions(CLI::App* cmd, InputOptions* input, GridOptions* grid) {
 }  // namespace
 
 void RegisterCommands(CLI::App& app) {
-  CLI::App* group = sim::common::GetOrAddGroup(
+  CLI::App* group = common::GetOrAddGroup(
       app, "dataset", "labelled frames: inspect, render and (synthetic) generation");
 
   auto stats = std::make_shared<StatsArgs>();
@@ -283,11 +283,10 @@ void RegisterCommands(CLI::App& app) {
       if (!given("--val-map-size")) o.val_map_size = p.val_map_size;
     }
     if (o.val_maps > 0 && !o.labels_dir.empty()) {
-      throw sim::common::Error(
-          "dataset generate: --val-maps generates its own maps: give no --labels");
+      throw common::Error("dataset generate: --val-maps generates its own maps: give no --labels");
     }
     if (o.val_maps == 0 && o.labels_dir.empty()) {
-      throw sim::common::Error("dataset generate: give --labels DIR, --preset or --val-maps N");
+      throw common::Error("dataset generate: give --labels DIR, --preset or --val-maps N");
     }
     RunGenerate(o);
   });

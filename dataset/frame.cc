@@ -4,7 +4,7 @@
 
 namespace navfeat::dataset {
 
-std::optional<Split> FrameSplit(const sim::map::MapLabels& labels,
+std::optional<Split> FrameSplit(const common::map::MapLabels& labels,
                                 const Eigen::Vector3d& true_pose) {
   return labels.SplitAt(true_pose.head<2>());
 }
@@ -15,13 +15,13 @@ Eigen::Vector2d WorldToRobot(const Eigen::Vector3d& pose, const Eigen::Vector2d&
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
-std::vector<FrameFeature> FeaturesAround(const sim::map::MapLabels& labels,
+std::vector<FrameFeature> FeaturesAround(const common::map::MapLabels& labels,
                                          const Eigen::Vector3d& pose, double extent_m,
                                          const std::vector<float>& panel_angle_deg) {
   std::vector<FrameFeature> out;
   const double half = extent_m / 2.0;
   for (size_t i = 0; i < labels.features.size(); ++i) {
-    const sim::map::Feature& f = labels.features[i];
+    const common::map::Feature& f = labels.features[i];
     const Eigen::Vector2d p = WorldToRobot(pose, f.position_m);
     // Half-open like the image's pixels (which hold their top and left edges: x = +half
     // and y = +half are inside, -half outside), so a feature has exactly one pixel.

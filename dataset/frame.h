@@ -4,7 +4,7 @@
 //
 // Coordinate conventions (docs/dataset.md; the network and the runtime rely on them):
 //   - Robot frame: x forward, y left (REP 103), metres; yaw counter-clockwise, radians.
-//   - Poses (x_m, y_m, yaw_rad) are in the map frame of sim/map/grid.h.
+//   - Poses (x_m, y_m, yaw_rad) are in the map frame of common/map/grid.h.
 //   - Every local image (laser or GMap, any size) is centred on the robot and aligned with
 //     it: robot forward = image up (row 0 side), robot left = image left (column 0 side).
 //     Pixel (r, c) of an H x W image at res m/px has its centre at robot coordinates
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/map/labels.h"
+#include "common/map/labels.h"
 
 namespace navfeat::dataset {
 
@@ -28,8 +28,8 @@ namespace navfeat::dataset {
 // the one definition behind the input crop, the target grid, the detector and the tracker.
 inline constexpr double kNetworkViewM = 8.0;
 
-using sim::map::FeatureClass;
-using sim::map::Split;
+using common::map::FeatureClass;
+using common::map::Split;
 
 // Robot-frame point -> continuous image coordinates (u = column, v = row), see above.
 inline Eigen::Vector2d RobotToImage(const Eigen::Vector2d& p_m, int height_px, int width_px,
@@ -101,7 +101,7 @@ struct Frame {
 
 // The split of a frame: the split region of the map containing the robot's true position
 // (MapLabels::SplitAt).
-std::optional<Split> FrameSplit(const sim::map::MapLabels& labels,
+std::optional<Split> FrameSplit(const common::map::MapLabels& labels,
                                 const Eigen::Vector3d& true_pose);
 
 // World (map-frame) point -> robot frame of a robot at `pose`.
@@ -110,7 +110,7 @@ Eigen::Vector2d WorldToRobot(const Eigen::Vector3d& pose, const Eigen::Vector2d&
 // The features of `labels` inside the robot-centred square of side `extent_m` (the local
 // map's extent), in the robot frame, in the labels' order. `panel_angle_deg` per feature
 // (may be empty: 0) records the door state of the run.
-std::vector<FrameFeature> FeaturesAround(const sim::map::MapLabels& labels,
+std::vector<FrameFeature> FeaturesAround(const common::map::MapLabels& labels,
                                          const Eigen::Vector3d& pose, double extent_m,
                                          const std::vector<float>& panel_angle_deg = {});
 

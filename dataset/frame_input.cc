@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <opencv2/core.hpp>
 
-#include "sim/slam/local_map.h"
+#include "slam/local_map.h"
 
 namespace navfeat::dataset {
 
-sim::slam::Scan SlamScanOf(const sim::run::Frame& f, const Eigen::Vector3d& mount) {
-  sim::slam::Scan scan;
+slam::Scan SlamScanOf(const sim::run::Frame& f, const Eigen::Vector3d& mount) {
+  slam::Scan scan;
   scan.time_s = f.time_s;
-  scan.odometry = sim::slam::Pose2(f.odom_pose);
-  scan.sensor_offset = sim::slam::Pose2(mount);
+  scan.odometry = slam::Pose2(f.odom_pose);
+  scan.sensor_offset = slam::Pose2(mount);
   scan.ranges_m = f.scan.ranges_m;
   scan.angles_rad.reserve(f.scan.ranges_m.size());
   for (size_t i = 0; i < f.scan.ranges_m.size(); ++i) {
@@ -20,7 +20,7 @@ sim::slam::Scan SlamScanOf(const sim::run::Frame& f, const Eigen::Vector3d& moun
   return scan;
 }
 
-LaserScan LaserScanOf(const sim::slam::Scan& scan, double max_range_m) {
+LaserScan LaserScanOf(const slam::Scan& scan, double max_range_m) {
   LaserScan out;
   out.range_max_m = static_cast<float>(max_range_m);
   out.sensor_pose = scan.sensor_offset.vector();
@@ -33,12 +33,12 @@ LaserScan LaserScanOf(const sim::slam::Scan& scan, double max_range_m) {
   return out;
 }
 
-LocalMap LocalMapOf(const sim::map::OccupancyGrid& map, const sim::slam::Pose2& robot,
-                    double size_m, double resolution_m) {
-  sim::slam::LocalMapOptions lm;
+LocalMap LocalMapOf(const common::map::OccupancyGrid& map, const slam::Pose2& robot, double size_m,
+                    double resolution_m) {
+  slam::LocalMapOptions lm;
   lm.size_m = size_m;
   lm.resolution_m = resolution_m;
-  const cv::Mat local = sim::slam::LocalMap(map, robot, lm);
+  const cv::Mat local = slam::LocalMap(map, robot, lm);
   LocalMap out;
   out.height_px = local.rows;
   out.width_px = local.cols;

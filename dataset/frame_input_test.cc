@@ -13,7 +13,7 @@ TEST(FrameInput, SlamScanAndLaserScanOfASimulatedFrame) {
   f.scan.angle_increment_rad = 0.5;
   f.scan.max_range_m = 20.0;
   f.scan.ranges_m = {1.0, 2.5, 20.0};
-  const sim::slam::Scan s = SlamScanOf(f, {0.2, 0.0, 0.0});
+  const slam::Scan s = SlamScanOf(f, {0.2, 0.0, 0.0});
   EXPECT_EQ(s.time_s, 1.5);
   EXPECT_EQ(s.odometry.vector(), Eigen::Vector3d(1.0, 2.0, 0.5));
   EXPECT_EQ(s.angles_rad, (std::vector<double>{-1.0, -0.5, 0.0}));
@@ -31,11 +31,11 @@ TEST(FrameInput, SlamScanAndLaserScanOfASimulatedFrame) {
 // +x sees its centre (3.5, 2.5) 1.5 m ahead, 0.5 m left -> local 4 x 4 image at 1 m: row 0
 // (x in [1, 2]), column 1 (y in [0, 1]).
 TEST(FrameInput, LocalMapIsRobotAligned) {
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 1.0;
-  sim::map::OccupancyGrid grid(4, 4, info, sim::map::kFree);
-  grid.at(3, 2) = sim::map::kOccupied;
-  const LocalMap m = LocalMapOf(grid, sim::slam::Pose2(2.0, 2.0, 0.0), 4.0, 1.0);
+  common::map::OccupancyGrid grid(4, 4, info, common::map::kFree);
+  grid.at(3, 2) = common::map::kOccupied;
+  const LocalMap m = LocalMapOf(grid, slam::Pose2(2.0, 2.0, 0.0), 4.0, 1.0);
   ASSERT_EQ(m.height_px, 4);
   ASSERT_EQ(m.width_px, 4);
   EXPECT_EQ(m.resolution_m, 1.0);
@@ -44,7 +44,7 @@ TEST(FrameInput, LocalMapIsRobotAligned) {
   for (int8_t v : m.cells) occupied += v == 100;
   EXPECT_EQ(occupied, 1);
   // Facing +y: the centre is at robot x = 0.5, y = -1.5 (right) -> row 1, column 3.
-  const LocalMap r = LocalMapOf(grid, sim::slam::Pose2(2.0, 2.0, M_PI / 2), 4.0, 1.0);
+  const LocalMap r = LocalMapOf(grid, slam::Pose2(2.0, 2.0, M_PI / 2), 4.0, 1.0);
   EXPECT_EQ(r.at(1, 3), 100);
 }
 

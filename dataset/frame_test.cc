@@ -7,7 +7,7 @@
 namespace navfeat::dataset {
 namespace {
 
-using sim::map::MapLabels;
+using common::map::MapLabels;
 
 TEST(FrameTest, ImageConventionPixelCentres) {
   // A 4 x 6 image at 0.5 m/px: pixel (0, 0) is ahead-left, (3, 5) behind-right.
@@ -39,14 +39,14 @@ TEST(FrameTest, WorldToRobot) {
 
 MapLabels TwoFeatureLabels() {
   MapLabels labels;
-  sim::map::Feature door;
+  common::map::Feature door;
   door.cls = FeatureClass::kOpenRoom;
   door.position_m = {3, 0};
-  sim::map::Doorway d;
+  common::map::Doorway d;
   d.jamb_a_m = {2.5, 0};
   d.jamb_b_m = {3.5, 0};
   door.door = d;
-  sim::map::Feature corridor;
+  common::map::Feature corridor;
   corridor.cls = FeatureClass::kCorridor;
   corridor.position_m = {0, 9};
   labels.features = {door, corridor};

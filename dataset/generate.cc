@@ -6,19 +6,19 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
-#include "dataset/crc32.h"
+#include "common/atomic_file.h"
+#include "common/crc32.h"
+#include "common/error.h"
+#include "common/map/map_io.h"
+#include "common/random.h"
 #include "dataset/frame_input.h"
 #include "dataset/manifest.h"
 #include "dataset/presets.h"
 #include "dataset/shard.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/common/random.h"
-#include "sim/map/map_io.h"
 #include "sim/run/recorder.h"
 #include "sim/run/trajectory.h"
-#include "sim/slam/slam.h"
 #include "sim/world/world.h"
+#include "slam/slam.h"
 
 namespace navfeat::dataset {
 namespace fs = std::filesystem;
@@ -30,9 +30,9 @@ std::string LabelsDir(const GenerateOptions& o) {
 
 std::vector<RunJob> ListJobs(const GenerateOptions& o) {
   const std::string labels_dir = LabelsDir(o);
-  if (labels_dir.empty()) throw sim::common::Error("dataset generate: no labels folder given");
+  if (labels_dir.empty()) throw common::Error("dataset generate: no labels folder given");
   if (!fs::is_directory(labels_dir)) {
-    throw sim::common::FileError(labels_dir, "", "is not a folder of labels files");
+    throw common::FileError(labels_dir, "", "is not a folder of labels files");
   }
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(labels_dir)) {
@@ -41,7 +41,7 @@ std::vector<RunJob> ListJobs(const GenerateOptions& o) {
   std::sort(files.begin(), files.end());
   std::vector<RunJob> jobs;
   for (const fs::path& f : files) {
-    const sim::map::MapLabels labels = sim::map::LoadLabels(f.string());
+    const common::map::MapLabels labels = common::map::LoadLabels(f.string());
     const fs::path map = o.maps_dir.empty()
                              ? f.parent_path() / labels.map
                              : fs::path(o.maps_dir) / fs::path(labels.map).filename();
@@ -61,16 +61,16 @@ std::vector<RunJob> ListJobs(const GenerateOptions& o) {
 
 std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
                                const std::function<void(double, size_t)>& on_frame) {
-  const uint64_t seed = sim::common::Rng::ForStream(o.seed, job.run_id).NextU64();
-  const sim::map::OccupancyGrid grid = sim::map::LoadMap(job.map_yaml);
-  const sim::map::MapLabels map_labels = sim::map::LoadLabels(job.labels_path);
+  const uint64_t seed = common::Rng::ForStream(o.seed, job.run_id).NextU64();
+  const common::map::OccupancyGrid grid = common::map::LoadMap(job.map_yaml);
+  const common::map::MapLabels map_labels = common::map::LoadLabels(job.labels_path);
   sim::world::World world(grid, map_labels, sim::world::WorldConfig{}, seed);
   sim::run::RunOptions run_options;
   run_options.sim = o.sim;
   const sim::plan::PlannedPath path = sim::run::PlanTrajectory(
       world, o.trajectory, sim::run::EffectivePlanOptions(run_options), job.map_yaml);
   // The run's labels (door classes follow its doors) and panel angles per feature.
-  const sim::map::MapLabels labels = world.labels();
+  const common::map::MapLabels labels = world.labels();
   std::vector<float> panel_deg(labels.features.size(), 0.0f);
   for (const sim::world::DoorState& d : world.doors()) {
     for (size_t i = 0; i < labels.features.size(); ++i) {
@@ -79,15 +79,15 @@ std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
   }
   const Eigen::Vector3d mount = o.sim.lidar.mount_offset;
   sim::run::Simulator simulator(std::move(world), path.points_m, path.start_yaw_rad, o.sim, seed);
-  sim::slam::Slam slam;
+  slam::Slam slam;
   std::vector<Frame> frames;
   double last_record_s = -1e9;
   Eigen::Vector3d first_true(0, 0, 0);  // set by frame 0
   do {
     const sim::run::Frame f = simulator.Step();
     if (f.index == 0) first_true = f.true_pose;
-    const sim::slam::Scan scan = SlamScanOf(f, mount);
-    const sim::slam::AddScanResult r = slam.AddScan(scan);
+    const slam::Scan scan = SlamScanOf(f, mount);
+    const slam::AddScanResult r = slam.AddScan(scan);
     if (!r.map_updated && f.time_s - last_record_s < o.record_interval_s) continue;
     last_record_s = f.time_s;
     Frame out;
@@ -97,7 +97,7 @@ std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
     out.time_s = f.time_s;
     out.true_pose = f.true_pose;
     // The SLAM estimate in the world frame (its map frame starts at the first true pose).
-    const sim::slam::Pose2 est = slam.WorldFromMap(sim::slam::Pose2(first_true)) * slam.pose();
+    const slam::Pose2 est = slam.WorldFromMap(slam::Pose2(first_true)) * slam.pose();
     out.estimated_pose = est.vector();
     out.split = FrameSplit(labels, f.true_pose);
     // The network's inputs exactly as the runtime builds them (dataset/frame_input.h).
@@ -139,8 +139,8 @@ nlohmann::ordered_json GenerationRecord(const GenerateOptions& o, const std::vec
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (const RunJob& r : jobs) {
     char crc[32];
-    std::snprintf(crc, sizeof(crc), "%08x %08x", Crc32(sim::common::ReadFile(r.labels_path)),
-                  Crc32(sim::common::ReadFile(r.map_yaml)));
+    std::snprintf(crc, sizeof(crc), "%08x %08x", common::Crc32(common::ReadFile(r.labels_path)),
+                  common::Crc32(common::ReadFile(r.map_yaml)));
     runs.push_back({{"shard", r.shard}, {"map", r.name}, {"crc32_labels_map", crc}});
   }
   j["runs"] = runs;
@@ -157,21 +157,21 @@ void CheckOrWriteRecord(const GenerateOptions& o, const std::vector<RunJob>& job
   if (fs::exists(path)) {
     nlohmann::ordered_json before;
     try {
-      before = nlohmann::ordered_json::parse(sim::common::ReadFile(path));
+      before = nlohmann::ordered_json::parse(common::ReadFile(path));
     } catch (const nlohmann::json::exception& e) {
-      throw sim::common::FileError(path, "", std::string("invalid JSON: ") + e.what());
+      throw common::FileError(path, "", std::string("invalid JSON: ") + e.what());
     }
     for (const auto& [key, value] : now.items()) {
       if (!before.contains(key) || before[key] != value) {
-        throw sim::common::FileError(path, key,
-                                     "this folder was generated with " +
-                                         (before.contains(key) ? before[key].dump() : "none") +
-                                         ", now " + value.dump() +
-                                         ": resuming would mix two datasets (use another --out)");
+        throw common::FileError(path, key,
+                                "this folder was generated with " +
+                                    (before.contains(key) ? before[key].dump() : "none") +
+                                    ", now " + value.dump() +
+                                    ": resuming would mix two datasets (use another --out)");
       }
     }
   }
-  if (!options_only) sim::common::WriteFileAtomically(path, now.dump(2) + "\n");
+  if (!options_only) common::WriteFileAtomically(path, now.dump(2) + "\n");
 }
 
 // Temporary files of an interrupted process (atomic_file.h names them <path>.tmp.<pid>).
@@ -267,12 +267,12 @@ GenerateSummary Generate(const GenerateOptions& o,
     }
     shards = std::move(complete);
   } else if (num_failed > 0) {
-    throw sim::common::Error(std::to_string(num_failed) + " of " + std::to_string(jobs.size()) +
-                             " runs failed (their shards were not written; the " +
-                             std::to_string(jobs.size() - num_failed) +
-                             " others are complete and a rerun keeps them; no manifest "
-                             "written):" +
-                             failed);
+    throw common::Error(std::to_string(num_failed) + " of " + std::to_string(jobs.size()) +
+                        " runs failed (their shards were not written; the " +
+                        std::to_string(jobs.size() - num_failed) +
+                        " others are complete and a rerun keeps them; no manifest "
+                        "written):" +
+                        failed);
   }
   WriteManifest(o.out_dir, shards, summary.failed);
   summary.frames = p.frames;

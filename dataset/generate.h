@@ -1,9 +1,9 @@
 // Dataset generation (issue 5 §1, the paper's "Dataset"): for every labelled map and run,
 // the simulator (sim/run) drives the robot along a planned trajectory with this run's door
-// panels, the SLAM (sim/slam) builds its map online, and a Frame (dataset/frame.h) is
+// panels, the SLAM (slam) builds its map online, and a Frame (dataset/frame.h) is
 // recorded at every SLAM map update and at least every record_interval_s: the raw scan,
 // the 16 x 16 m robot-centred, robot-aligned local map of the SLAM map around the estimated
-// pose (sim/slam/local_map.h already uses frame.h's image layout, so no conversion), the
+// pose (slam/local_map.h already uses frame.h's image layout, so no conversion), the
 // true and estimated poses, and the run's labels (door classes follow its door states)
 // within the local map, relative to the TRUE pose, split by MapLabels::SplitAt.
 //
@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "common/map/labels.h"
 #include "dataset/frame.h"
 #include "dataset/manifest.h"
-#include "sim/map/labels.h"
 #include "sim/run/simulator.h"
 
 namespace navfeat::dataset {

@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/map_io.h"
 #include "dataset/manifest.h"
 #include "dataset/shard.h"
 #include "dataset/test_frames.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/map/map_io.h"
 #include "sim/run/test_building.h"
 
 namespace navfeat::dataset {
@@ -25,12 +25,12 @@ namespace fs = std::filesystem;
 GenerateOptions SmallBuilding(const testing::TempDir& dir) {
   const fs::path maps = fs::path(dir.path()) / "maps";
   fs::create_directories(maps);
-  sim::map::SaveMap(sim::run::TestBuildingGrid(), (maps / "building.yaml").string());
-  sim::map::MapLabels labels = sim::run::TestBuildingLabels("../maps/building.yaml");
+  common::map::SaveMap(sim::run::TestBuildingGrid(), (maps / "building.yaml").string());
+  common::map::MapLabels labels = sim::run::TestBuildingLabels("../maps/building.yaml");
   labels.regions.push_back({Split::kTrain, {{0, 0}, {11, 0}, {11, 8}, {0, 8}}});
   labels.regions.push_back({Split::kTest, {{11, 0}, {23, 0}, {23, 8}, {11, 8}}});
   fs::create_directories(fs::path(dir.path()) / "labels");
-  sim::map::SaveLabels(labels, dir.path() + "/labels/building.yaml");
+  common::map::SaveLabels(labels, dir.path() + "/labels/building.yaml");
   GenerateOptions o;
   o.labels_dir = dir.path() + "/labels";
   o.out_dir = dir.path() + "/data";
@@ -48,7 +48,7 @@ TEST(GenerateTest, RecordsFramesWithSplitsAndLabels) {
   EXPECT_EQ(jobs[1].shard, "building-run1.nvfd");
   const std::vector<Frame> frames = GenerateRun(jobs[0], o);
   ASSERT_EQ(frames.size(), 12u);
-  const sim::map::MapLabels labels = sim::map::LoadLabels(jobs[0].labels_path);
+  const common::map::MapLabels labels = common::map::LoadLabels(jobs[0].labels_path);
   for (const Frame& f : frames) {
     EXPECT_EQ(f.map, "building");
     EXPECT_EQ(f.split, labels.SplitAt(f.true_pose.head<2>()));
@@ -110,7 +110,7 @@ TEST(GenerateTest, GmapLinesUpWithTheLaser) {
 std::map<std::string, std::string> Files(const std::string& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    out[e.path().filename().string()] = sim::common::ReadFile(e.path().string());
+    out[e.path().filename().string()] = common::ReadFile(e.path().string());
   }
   return out;
 }
@@ -154,7 +154,7 @@ TEST(GenerateTest, InterruptedGenerationResumesWithTheSameBytes) {
   // As if killed while writing run 1: its shard not renamed yet, no manifest.
   fs::remove(o.out_dir + "/building-run1.nvfd");
   fs::remove(o.out_dir + "/manifest.json");
-  sim::common::WriteFileAtomically(o.out_dir + "/building-run1.nvfd.tmp.4242", "half a shard");
+  common::WriteFileAtomically(o.out_dir + "/building-run1.nvfd.tmp.4242", "half a shard");
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   const GenerateSummary second = Generate(o);
@@ -175,7 +175,7 @@ TEST(GenerateTest, ResumingWithOtherOptionsIsRefused) {
   try {
     Generate(o);
     FAIL() << "expected an error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("generation.json"));
     EXPECT_THAT(e.what(), ::testing::HasSubstr("seed"));
   }
@@ -187,16 +187,16 @@ TEST(GenerateTest, EveryFailedRunIsNamedAndTheOthersAreKept) {
   testing::TempDir dir;
   const GenerateOptions o = SmallBuilding(dir);
   // A second building that is solid wall: nowhere to drive, so both of its runs fail.
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  sim::map::SaveMap(sim::map::OccupancyGrid(220, 80, info, sim::map::kOccupied),
-                    dir.path() + "/maps/solid.yaml");
-  sim::map::SaveLabels(sim::run::TestBuildingLabels("../maps/solid.yaml"),
-                       dir.path() + "/labels/broken.yaml");
+  common::map::SaveMap(common::map::OccupancyGrid(220, 80, info, common::map::kOccupied),
+                       dir.path() + "/maps/solid.yaml");
+  common::map::SaveLabels(sim::run::TestBuildingLabels("../maps/solid.yaml"),
+                          dir.path() + "/labels/broken.yaml");
   try {
     Generate(o);
     FAIL() << "expected an error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     const std::string what = e.what();
     EXPECT_THAT(what, ::testing::HasSubstr("2 of 4 runs failed"));
     EXPECT_THAT(what, ::testing::HasSubstr("broken-run0.nvfd"));
@@ -218,7 +218,7 @@ TEST(GenerateTest, EveryFailedRunIsNamedAndTheOthersAreKept) {
   const Dataset data(o.out_dir);
   EXPECT_EQ(data.num_shards(), 2u);
   EXPECT_EQ(data.size(), s.frames);
-  const std::string manifest = sim::common::ReadFile(o.out_dir + "/manifest.json");
+  const std::string manifest = common::ReadFile(o.out_dir + "/manifest.json");
   EXPECT_THAT(manifest, ::testing::HasSubstr("\"failed_runs\""));
   EXPECT_THAT(manifest, ::testing::HasSubstr("broken-run1.nvfd"));
 }

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "sim/common/error.h"
-#include "sim/common/random.h"
+#include "common/error.h"
+#include "common/random.h"
 
 namespace navfeat::dataset {
 
-using sim::common::Rng;
+using common::Rng;
 
 std::vector<size_t> FramesOfSplit(const Dataset& dataset, std::optional<Split> split) {
   std::vector<size_t> out;
@@ -30,8 +30,8 @@ Similarity AugmentationFor(const LoaderOptions& options, uint64_t epoch, size_t 
 
 BatchLoader::BatchLoader(const Dataset& dataset, std::vector<size_t> frames, LoaderOptions options)
     : dataset_(dataset), frames_(std::move(frames)), options_(options) {
-  if (options_.batch_size < 1) throw sim::common::Error("BatchLoader: batch_size must be >= 1");
-  if (options_.threads < 1) throw sim::common::Error("BatchLoader: threads must be >= 1");
+  if (options_.batch_size < 1) throw common::Error("BatchLoader: batch_size must be >= 1");
+  if (options_.threads < 1) throw common::Error("BatchLoader: threads must be >= 1");
   options_.prefetch_batches = std::max(options_.prefetch_batches, options_.threads);
 }
 
@@ -95,7 +95,7 @@ void BatchLoader::Work() {
 }
 
 std::optional<Batch> BatchLoader::Next() {
-  if (!started_) throw sim::common::Error("BatchLoader::Next called before StartEpoch");
+  if (!started_) throw common::Error("BatchLoader::Next called before StartEpoch");
   std::unique_lock<std::mutex> lock(mu_);
   if (next_to_hand_ >= batches_per_epoch()) return std::nullopt;
   const size_t b = next_to_hand_;

@@ -22,7 +22,7 @@ const std::string& BenchData() {
     const std::string d = (std::filesystem::temp_directory_path() /
                            ("navfeat_loader_bench_" + std::to_string(::getpid())))
                               .string();
-    sim::common::Rng rng(1);
+    common::Rng rng(1);
     const SyntheticWorld w = MakeCorridorWorld(rng, 30.0, 1.0);
     std::vector<Frame> frames;
     for (const Eigen::Vector3d& p : w.trajectory) frames.push_back(MakeSyntheticFrame(w, p));
@@ -58,7 +58,7 @@ BENCHMARK(BM_Loader)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecon
 void BM_MakeSample(benchmark::State& state) {
   const Dataset data(BenchData());
   const Frame f = data.Read(data.size() / 3);
-  sim::common::Rng rng(2);
+  common::Rng rng(2);
   const InputOptions in;
   for (auto _ : state) {
     const Sample s = MakeSample(f, SampleAugmentation(AugmentOptions{}, rng), in);
@@ -71,7 +71,7 @@ BENCHMARK(BM_MakeSample)->Unit(benchmark::kMicrosecond);
 void BM_RasterizeScan(benchmark::State& state) {
   const Dataset data(BenchData());
   const Frame f = data.Read(data.size() / 3);
-  sim::common::Rng rng(2);
+  common::Rng rng(2);
   const InputOptions in;
   std::vector<float> out(in.size_px * in.size_px);
   for (auto _ : state) {
@@ -84,7 +84,7 @@ BENCHMARK(BM_RasterizeScan)->Unit(benchmark::kMicrosecond);
 void BM_ResampleLocalMap(benchmark::State& state) {
   const Dataset data(BenchData());
   const Frame f = data.Read(data.size() / 3);
-  sim::common::Rng rng(2);
+  common::Rng rng(2);
   const InputOptions in;
   std::vector<float> out(in.size_px * in.size_px);
   for (auto _ : state) {

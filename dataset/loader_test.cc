@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
 #include "dataset/test_frames.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -109,10 +109,10 @@ TEST(LoaderTest, EvaluationIsUnaugmentedAndInOrder) {
 TEST(LoaderTest, CorruptShardErrorReachesTheConsumer) {
   TempDir dir;
   WriteTinyDataset(dir);
-  std::string bytes = sim::common::ReadFile(dir.File("b.nvfd"));
+  std::string bytes = common::ReadFile(dir.File("b.nvfd"));
   const size_t record = EncodeFrame(TinyFrame(0)).size();
   bytes[32 + 8 * 16 + 3 * record + 170] ^= 4;  // frame 3 of shard b = global frame 18
-  sim::common::WriteFileAtomically(dir.File("b.nvfd"), bytes);
+  common::WriteFileAtomically(dir.File("b.nvfd"), bytes);
   const Dataset data(dir.path());
   LoaderOptions o = SmallOptions(2);
   o.shuffle = false;
@@ -120,7 +120,7 @@ TEST(LoaderTest, CorruptShardErrorReachesTheConsumer) {
   loader.StartEpoch(0);
   for (int b = 0; b < 4; ++b) ASSERT_TRUE(loader.Next().has_value());  // frames 0..15
   EXPECT_THAT([&] { loader.Next(); },
-              ::testing::ThrowsMessage<sim::common::Error>(::testing::AllOf(
+              ::testing::ThrowsMessage<common::Error>(::testing::AllOf(
                   ::testing::HasSubstr(dir.File("b.nvfd")), ::testing::HasSubstr("frame 3"))));
 }
 

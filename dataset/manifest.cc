@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::dataset {
 
-using sim::common::FileError;
+using common::FileError;
 
 void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards,
                    const std::vector<FailedRun>& failed) {
@@ -29,15 +29,15 @@ void WriteManifest(const std::string& dir, const std::vector<ShardInfo>& shards,
     for (const FailedRun& r : failed) f.push_back({{"shard", r.shard}, {"error", r.error}});
     j["failed_runs"] = f;
   }
-  sim::common::WriteFileAtomically((std::filesystem::path(dir) / kManifestName).string(),
-                                   j.dump(2) + "\n");
+  common::WriteFileAtomically((std::filesystem::path(dir) / kManifestName).string(),
+                              j.dump(2) + "\n");
 }
 
 Dataset::Dataset(const std::string& dir) : dir_(dir) {
   const std::string manifest = (std::filesystem::path(dir) / kManifestName).string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(sim::common::ReadFile(manifest));
+    j = nlohmann::json::parse(common::ReadFile(manifest));
   } catch (const nlohmann::json::exception& e) {
     throw FileError(manifest, "", std::string("invalid JSON: ") + e.what());
   }

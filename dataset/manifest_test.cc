@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "dataset/test_frames.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -25,11 +25,11 @@ TEST(ManifestTest, DatasetNumbersFramesAcrossShards) {
   EXPECT_EQ(data.Read(3), TinyFrame(9));
   EXPECT_EQ(data.Read(1), TinyFrame(1));
   EXPECT_EQ(data.Locate(3), std::make_pair(size_t{1}, size_t{0}));
-  EXPECT_THROW(data.Read(4), sim::common::Error);
+  EXPECT_THROW(data.Read(4), common::Error);
   // The manifest's frame count must match the shard.
   WriteManifest(dir.path(), {{"s0.nvfd", 2}});
   EXPECT_THAT([&] { Dataset{dir.path()}; },
-              ::testing::ThrowsMessage<sim::common::Error>(HasSubstr("s0.nvfd")));
+              ::testing::ThrowsMessage<common::Error>(HasSubstr("s0.nvfd")));
 }
 
 }  // namespace

@@ -6,15 +6,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
 #include "dataset/manifest.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 
 namespace fs = std::filesystem;
-using sim::common::Error;
-using sim::common::FileError;
+using common::Error;
+using common::FileError;
 
 MergeSummary MergeDatasets(const std::vector<std::string>& inputs, const std::string& out_dir) {
   if (inputs.empty()) throw Error("dataset merge: no input dataset");
@@ -62,7 +62,7 @@ MergeSummary MergeDatasets(const std::vector<std::string>& inputs, const std::st
     }
     record["frames"] = summary.frames;
     WriteManifest(tmp.string(), shards);
-    sim::common::WriteFileAtomically((tmp / "merge.json").string(), record.dump(2) + "\n");
+    common::WriteFileAtomically((tmp / "merge.json").string(), record.dump(2) + "\n");
     Dataset check(tmp.string());  // what a reader will see
     if (check.size() != summary.frames) throw Error("dataset merge: frame count mismatch");
     fs::rename(tmp, out);

@@ -22,7 +22,7 @@ struct MergeSummary {
   size_t shards = 0;
 };
 
-// Throws sim::common::Error / FileError naming the input or OUT: fewer than one input, OUT
+// Throws common::Error / FileError naming the input or OUT: fewer than one input, OUT
 // already existing, an input that is not a valid dataset, or two inputs holding a shard of
 // the same name (the same run recorded twice, or a clash to rename first).
 MergeSummary MergeDatasets(const std::vector<std::string>& inputs, const std::string& out_dir);

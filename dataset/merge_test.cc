@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
+#include "common/error.h"
 #include "dataset/manifest.h"
 #include "dataset/test_frames.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -55,17 +55,17 @@ TEST(MergeDatasetsTest, ErrorsNameTheFolderAndLeaveNothing) {
       [&] {
         MergeDatasets({dir.File("a"), dir.File("b")}, dir.File("out"));
       },
-      ::testing::ThrowsMessage<sim::common::Error>(HasSubstr("also in " + dir.File("a"))));
+      ::testing::ThrowsMessage<common::Error>(HasSubstr("also in " + dir.File("a"))));
   EXPECT_FALSE(fs::exists(dir.File("out")));
   EXPECT_THAT(
       [&] {
         MergeDatasets({dir.File("a"), dir.File("missing")}, dir.File("out"));
       },
-      ::testing::ThrowsMessage<sim::common::Error>(HasSubstr("missing")));
+      ::testing::ThrowsMessage<common::Error>(HasSubstr("missing")));
   EXPECT_FALSE(fs::exists(dir.File("out")));
   EXPECT_THAT([&] { MergeDatasets({dir.File("a")}, dir.File("b")); },
-              ::testing::ThrowsMessage<sim::common::Error>(HasSubstr("already exists")));
-  EXPECT_THROW(MergeDatasets({}, dir.File("out")), sim::common::Error);
+              ::testing::ThrowsMessage<common::Error>(HasSubstr("already exists")));
+  EXPECT_THROW(MergeDatasets({}, dir.File("out")), common::Error);
   int entries = 0;
   for (const auto& e : fs::directory_iterator(dir.path())) entries += !e.path().empty();
   EXPECT_EQ(entries, 2);

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.h"
 #include "dataset/augment.h"
 #include "dataset/frame.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 
@@ -61,7 +61,7 @@ bool ObservableIn(const float* image, int size_px, double res_m, const Eigen::Ve
 bool LabelObservable(ObservedIn which, const float* laser, const float* gmap, int size_px,
                      double res_m, const Eigen::Vector2d& p_m, const ObservabilityOptions& o) {
   auto in = [&](const float* image, const char* name) {
-    if (!image) throw sim::common::Error(std::string("LabelObservable: no ") + name + " image");
+    if (!image) throw common::Error(std::string("LabelObservable: no ") + name + " image");
     return ObservableIn(image, size_px, res_m, p_m, o);
   };
   switch (which) {

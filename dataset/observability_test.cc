@@ -4,8 +4,8 @@
 
 #include <vector>
 
+#include "common/error.h"
 #include "dataset/augment.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -66,7 +66,7 @@ TEST(LabelObservable, TheModelsInputsDecide) {
   one[2 * kSize + 2] = kFreeValue;
   EXPECT_FALSE(ObservableIn(one.data(), kSize, kRes, p, o));
   EXPECT_THROW(LabelObservable(ObservedIn::kLaser, nullptr, gmap.data(), kSize, kRes, p, o),
-               sim::common::Error);
+               common::Error);
 }
 
 TEST(ObservedIn, NamesRoundTrip) {

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/gen/building.h"
 #include "sim/gen/writer.h"
 
@@ -33,8 +33,8 @@ GenerateOptions PresetOptions(const std::string& name, const GenerateOptions& ba
     o.val_maps = kPaperValMaps;
     o.runs_per_map = 1;
   } else {
-    throw sim::common::Error("unknown preset \"" + name +
-                             "\": expected demo, demo-val, paper or paper-val");
+    throw common::Error("unknown preset \"" + name +
+                        "\": expected demo, demo-val, paper or paper-val");
   }
   return o;
 }
@@ -44,7 +44,7 @@ std::pair<double, double> ParseSize(const std::string& text) {
   char x = 0, rest = 0;
   if (std::sscanf(text.c_str(), "%lf%c%lf%c", &w, &x, &h, &rest) != 3 || x != 'x' || w <= 0 ||
       h <= 0) {
-    throw sim::common::Error("building size \"" + text + "\": expected WxH in metres, e.g. 50x40");
+    throw common::Error("building size \"" + text + "\": expected WxH in metres, e.g. 50x40");
   }
   return {w, h};
 }

@@ -5,10 +5,10 @@
 
 #include <filesystem>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/labels.h"
 #include "dataset/test_frames.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/map/labels.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -35,16 +35,16 @@ TEST(PresetsTest, PresetOptions) {
   EXPECT_TRUE(val.labels_dir.empty());
   EXPECT_EQ(LabelsDir(val), "/tmp/x/val-maps/labels");
   EXPECT_EQ(PresetOptions("demo-val", base).val_map_size, "36x30");
-  EXPECT_THROW(PresetOptions("huge", base), sim::common::Error);
+  EXPECT_THROW(PresetOptions("huge", base), common::Error);
   EXPECT_EQ(PresetNames().size(), 4u);
 }
 
 TEST(PresetsTest, ParseSize) {
   EXPECT_EQ(ParseSize("50x40"), (std::pair<double, double>{50, 40}));
   EXPECT_EQ(ParseSize("36.5x30"), (std::pair<double, double>{36.5, 30}));
-  EXPECT_THROW(ParseSize("50"), sim::common::Error);
-  EXPECT_THROW(ParseSize("50x40x3"), sim::common::Error);
-  EXPECT_THROW(ParseSize("-5x40"), sim::common::Error);
+  EXPECT_THROW(ParseSize("50"), common::Error);
+  EXPECT_THROW(ParseSize("50x40x3"), common::Error);
+  EXPECT_THROW(ParseSize("-5x40"), common::Error);
 }
 
 TEST(PresetsTest, ValidationMapsAreWhollyValAndReproducible) {
@@ -57,16 +57,16 @@ TEST(PresetsTest, ValidationMapsAreWhollyValAndReproducible) {
   const std::string labels_dir = WriteValidationMaps(o);
   EXPECT_EQ(labels_dir, dir.path() + "/val-maps/labels");
   const std::string labels_file = labels_dir + "/val_4321.yaml";
-  const sim::map::MapLabels labels = sim::map::LoadLabels(labels_file);
+  const common::map::MapLabels labels = common::map::LoadLabels(labels_file);
   EXPECT_EQ(labels.whole_map, Split::kVal);
   EXPECT_TRUE(labels.regions.empty());
   EXPECT_GT(labels.features.size(), 3u);
   EXPECT_TRUE(fs::exists(dir.path() + "/val-maps/maps/val_4321.pgm"));
-  const std::string bytes = sim::common::ReadFile(labels_file);
-  const std::string pgm = sim::common::ReadFile(dir.path() + "/val-maps/maps/val_4321.pgm");
+  const std::string bytes = common::ReadFile(labels_file);
+  const std::string pgm = common::ReadFile(dir.path() + "/val-maps/maps/val_4321.pgm");
   WriteValidationMaps(o);
-  EXPECT_TRUE(sim::common::ReadFile(labels_file) == bytes);
-  EXPECT_TRUE(sim::common::ReadFile(dir.path() + "/val-maps/maps/val_4321.pgm") == pgm);
+  EXPECT_TRUE(common::ReadFile(labels_file) == bytes);
+  EXPECT_TRUE(common::ReadFile(dir.path() + "/val-maps/maps/val_4321.pgm") == pgm);
   // Its frames are validation frames.
   o.max_frames_per_run = 3;
   const std::vector<RunJob> jobs = ListJobs(o);

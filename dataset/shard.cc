@@ -8,14 +8,14 @@
 #include <cerrno>
 #include <cstring>
 
-#include "dataset/crc32.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/crc32.h"
+#include "common/error.h"
 
 namespace navfeat::dataset {
 namespace {
 
-using sim::common::FileError;
+using common::FileError;
 
 // The format is little-endian; memcpy of host values is only right on such hosts.
 static_assert(std::endian::native == std::endian::little, "big-endian hosts unsupported");
@@ -80,13 +80,13 @@ Eigen::Vector3d GetPose(std::string_view in, size_t pos) {
 std::string EncodeFrame(const Frame& f) {
   const size_t beams = f.scan.ranges_m.size();
   if (f.scan.angles_rad.size() != beams) {
-    throw sim::common::Error("EncodeFrame: scan has " + std::to_string(beams) + " ranges but " +
-                             std::to_string(f.scan.angles_rad.size()) + " angles");
+    throw common::Error("EncodeFrame: scan has " + std::to_string(beams) + " ranges but " +
+                        std::to_string(f.scan.angles_rad.size()) + " angles");
   }
   const size_t cells = static_cast<size_t>(f.gmap.height_px) * f.gmap.width_px;
   if (f.gmap.cells.size() != cells) {
-    throw sim::common::Error("EncodeFrame: local map has " + std::to_string(f.gmap.cells.size()) +
-                             " cells, expected " + std::to_string(cells));
+    throw common::Error("EncodeFrame: local map has " + std::to_string(f.gmap.cells.size()) +
+                        " cells, expected " + std::to_string(cells));
   }
   // Run-length encode the map: local maps are mostly long runs of unknown and free.
   std::vector<int8_t> run_values;
@@ -242,10 +242,10 @@ std::string EncodeShard(const std::vector<Frame>& frames) {
   std::string index;
   uint64_t offset = kShardHeaderBytes + kIndexEntryBytes * frames.size();
   for (const std::string& r : records) {
-    if (r.size() > UINT32_MAX) throw sim::common::Error("EncodeShard: frame record over 4 GiB");
+    if (r.size() > UINT32_MAX) throw common::Error("EncodeShard: frame record over 4 GiB");
     Put<uint64_t>(index, offset);
     Put<uint32_t>(index, r.size());
-    Put<uint32_t>(index, Crc32(r));
+    Put<uint32_t>(index, common::Crc32(r));
     offset += r.size();
   }
   std::string out;
@@ -253,8 +253,8 @@ std::string EncodeShard(const std::vector<Frame>& frames) {
   out.append(kShardMagic, 8);
   Put<uint32_t>(out, kFormatVersion);
   Put<uint32_t>(out, frames.size());
-  Put<uint32_t>(out, Crc32(index));
-  Put<uint32_t>(out, Crc32(out.data(), 20));
+  Put<uint32_t>(out, common::Crc32(index));
+  Put<uint32_t>(out, common::Crc32(out.data(), 20));
   Put<uint64_t>(out, 0);  // reserved
   out += index;
   for (const std::string& r : records) out += r;
@@ -262,7 +262,7 @@ std::string EncodeShard(const std::vector<Frame>& frames) {
 }
 
 void WriteShard(const std::string& path, const std::vector<Frame>& frames) {
-  sim::common::WriteFileAtomically(path, EncodeShard(frames));
+  common::WriteFileAtomically(path, EncodeShard(frames));
 }
 
 ShardReader::ShardReader(std::string path) : path_(std::move(path)) {
@@ -288,7 +288,7 @@ ShardReader::ShardReader(std::string path) : path_(std::move(path)) {
     if (std::memcmp(h.data(), kShardMagic, 8) != 0) {
       throw FileError(path_, "byte 0", "not a navfeat dataset shard (expected magic NAVFEATD)");
     }
-    if (Crc32(h.data(), 20) != Get<uint32_t>(h, 20)) {
+    if (common::Crc32(h.data(), 20) != Get<uint32_t>(h, 20)) {
       throw FileError(path_, "byte 20", "shard header checksum mismatch");
     }
     const uint32_t version = Get<uint32_t>(h, 8);
@@ -304,7 +304,7 @@ ShardReader::ShardReader(std::string path) : path_(std::move(path)) {
                       "truncated in the index of " + std::to_string(n) + " frames");
     }
     const std::string idx = read_at(kShardHeaderBytes, index_end - kShardHeaderBytes);
-    if (Crc32(idx) != Get<uint32_t>(h, 16)) {
+    if (common::Crc32(idx) != Get<uint32_t>(h, 16)) {
       throw FileError(path_, "byte 32", "index checksum mismatch");
     }
     index_.resize(n);
@@ -358,7 +358,7 @@ std::string ShardReader::ReadRecord(size_t k) const {
         path_, Where(k, e.offset),
         "truncated: read " + std::to_string(got) + " of " + std::to_string(e.size) + " bytes");
   }
-  const uint32_t crc = Crc32(rec);
+  const uint32_t crc = common::Crc32(rec);
   if (crc != e.crc) {
     throw FileError(path_, Where(k, e.offset),
                     "checksum mismatch: stored " + Hex(e.crc) + ", computed " + Hex(crc));

@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "dataset/crc32.h"
+#include "common/atomic_file.h"
+#include "common/crc32.h"
+#include "common/error.h"
 #include "dataset/test_frames.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -53,8 +53,8 @@ TEST(ShardTest, WritesReadsAndIsByteIdenticalTwice) {
   TempDir dir;
   WriteShard(dir.File("a.nvfd"), ThreeFrames());
   WriteShard(dir.File("b.nvfd"), ThreeFrames());
-  const std::string a = sim::common::ReadFile(dir.File("a.nvfd"));
-  EXPECT_EQ(a, sim::common::ReadFile(dir.File("b.nvfd")));
+  const std::string a = common::ReadFile(dir.File("a.nvfd"));
+  EXPECT_EQ(a, common::ReadFile(dir.File("b.nvfd")));
   EXPECT_EQ(a, EncodeShard(ThreeFrames()));
   EXPECT_EQ(a.substr(0, 8), "NAVFEATD");
   ShardReader reader(dir.File("a.nvfd"));
@@ -76,19 +76,19 @@ TEST(ShardTest, TruncatedShardNamesFileAndFrame) {
   const std::string bytes = EncodeShard(ThreeFrames());
   const size_t record = EncodeFrame(TinyFrame(0)).size();
   const size_t frame2_start = 32 + 3 * 16 + 2 * record;
-  sim::common::WriteFileAtomically(path, bytes.substr(0, frame2_start + 10));
+  common::WriteFileAtomically(path, bytes.substr(0, frame2_start + 10));
   try {
     ShardReader reader(path);
     FAIL() << "no error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr(path),
                                 HasSubstr("frame 2 (byte " + std::to_string(frame2_start) + ")"),
                                 HasSubstr("truncated")));
   }
-  sim::common::WriteFileAtomically(path, bytes.substr(0, 20));
-  EXPECT_THROW(ShardReader{path}, sim::common::Error);
-  sim::common::WriteFileAtomically(path, bytes + "x");
-  EXPECT_THROW(ShardReader{path}, sim::common::Error);  // trailing garbage
+  common::WriteFileAtomically(path, bytes.substr(0, 20));
+  EXPECT_THROW(ShardReader{path}, common::Error);
+  common::WriteFileAtomically(path, bytes + "x");
+  EXPECT_THROW(ShardReader{path}, common::Error);  // trailing garbage
 }
 
 TEST(ShardTest, CorruptByteNamesFileAndFrame) {
@@ -98,13 +98,13 @@ TEST(ShardTest, CorruptByteNamesFileAndFrame) {
   const size_t record = EncodeFrame(TinyFrame(0)).size();
   const size_t frame1_start = 32 + 3 * 16 + record;
   bytes[frame1_start + 200] ^= 0x10;  // in frame 1's sections
-  sim::common::WriteFileAtomically(path, bytes);
+  common::WriteFileAtomically(path, bytes);
   ShardReader reader(path);  // the index is fine: the open succeeds
   EXPECT_EQ(reader.ReadFrame(0), TinyFrame(0));
   try {
     reader.ReadFrame(1);
     FAIL() << "no error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr(path),
                                 HasSubstr("frame 1 (byte " + std::to_string(frame1_start) + ")"),
                                 HasSubstr("checksum mismatch")));
@@ -112,9 +112,9 @@ TEST(ShardTest, CorruptByteNamesFileAndFrame) {
   // A corrupt index is caught at open.
   std::string bad_index = EncodeShard(ThreeFrames());
   bad_index[40] ^= 1;
-  sim::common::WriteFileAtomically(path, bad_index);
+  common::WriteFileAtomically(path, bad_index);
   EXPECT_THAT([&] { ShardReader{path}; },
-              ::testing::ThrowsMessage<sim::common::Error>(HasSubstr("index checksum")));
+              ::testing::ThrowsMessage<common::Error>(HasSubstr("index checksum")));
 }
 
 TEST(ShardTest, DecodeRejectsInconsistentRecords) {
@@ -122,9 +122,9 @@ TEST(ShardTest, DecodeRejectsInconsistentRecords) {
   std::string bad = rec;
   bad[16] = 9;  // 9 runs claimed: sections no longer tile the record
   EXPECT_THAT([&] { DecodeFrame(bad, "f.nvfd", 4); },
-              ::testing::ThrowsMessage<sim::common::Error>(
+              ::testing::ThrowsMessage<common::Error>(
                   AllOf(HasSubstr("f.nvfd: frame 4"), HasSubstr("section"))));
-  EXPECT_THROW(DecodeFrame(rec.substr(0, 100), "f.nvfd", 0), sim::common::Error);
+  EXPECT_THROW(DecodeFrame(rec.substr(0, 100), "f.nvfd", 0), common::Error);
 }
 
 }  // namespace
@@ -148,7 +148,7 @@ TEST(ShardTest, PythonReadsShards) {
       0);
   // Frame 1: true pose (1, 2, 0.5), 4 x 6 map with 3 occupied cells, classes open_room and
   // corridor, the first feature at (1.5, -0.25).
-  EXPECT_EQ(sim::common::ReadFile(out),
+  EXPECT_EQ(common::ReadFile(out),
             "0 tiny_map [1.  2.  0.5] (4, 6) 3 [1 2] [[ 1.5  -0.25]]\n"
             "1 tiny_map [1.  2.  0.5] (4, 6) 3 [1 2] [[ 1.5  -0.25]]\n");
 }

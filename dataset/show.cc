@@ -4,9 +4,9 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
 #include "dataset/observability.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -129,7 +129,7 @@ cv::Mat RenderFrame(const Frame& frame, const Similarity& t, const InputOptions&
         cv::rectangle(targets, tl, br, c * 0.35 + cv::Scalar(165, 165, 165), cv::FILLED);
         const cv::Point2d dot(tl.x + v[1] * cell_px, tl.y + v[2] * cell_px);
         cv::circle(targets, dot, 6, c, cv::FILLED, cv::LINE_AA);
-        cv::putText(targets, sim::map::ToString(static_cast<FeatureClass>(cls)),
+        cv::putText(targets, common::map::ToString(static_cast<FeatureClass>(cls)),
                     {tl.x + 4, br.y - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
       }
       cv::rectangle(targets, tl, br, {90, 90, 90}, 1);
@@ -150,9 +150,9 @@ cv::Mat RenderFrame(const Frame& frame, const Similarity& t, const InputOptions&
 void WriteFramePng(const std::string& path, const cv::Mat& image) {
   std::vector<uint8_t> png;
   if (!cv::imencode(".png", image, png)) {
-    throw sim::common::FileError(path, "", "PNG encoding failed");
+    throw common::FileError(path, "", "PNG encoding failed");
   }
-  sim::common::WriteFileAtomically(
+  common::WriteFileAtomically(
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 
 namespace navfeat::dataset {
 namespace {
 
-using sim::map::Feature;
+using common::map::Feature;
 
 void AddWall(SyntheticWorld& w, double x0, double y0, double x1, double y1) {
   w.walls.push_back({{x0, y0}, {x1, y1}});
@@ -36,7 +36,7 @@ double DistanceToSegment(const Eigen::Vector2d& p, const Segment& s) {
 
 }  // namespace
 
-SyntheticWorld MakeCorridorWorld(sim::common::Rng& rng, double length_m, double step_m) {
+SyntheticWorld MakeCorridorWorld(common::Rng& rng, double length_m, double step_m) {
   SyntheticWorld w;
   const double xc = std::round(length_m / 2.0);  // crossing corridor x in [xc-1, xc+1]
   std::vector<std::pair<double, double>> gaps_top{{xc - 1, xc + 1}}, gaps_bottom{{xc - 1, xc + 1}};
@@ -58,7 +58,7 @@ SyntheticWorld MakeCorridorWorld(sim::common::Rng& rng, double length_m, double 
       f.id = (open ? "open_" : "closed_") + std::to_string(w.labels.features.size());
       f.cls = open ? FeatureClass::kOpenRoom : FeatureClass::kClosedRoom;
       f.position_m = {(door0 + door1) / 2.0, sign * 1.0};
-      sim::map::Doorway d;
+      common::map::Doorway d;
       d.jamb_a_m = {door0, sign * 1.0};
       d.jamb_b_m = {door1, sign * 1.0};
       f.door = d;
@@ -140,7 +140,7 @@ Frame MakeSyntheticFrame(const SyntheticWorld& world, const Eigen::Vector3d& pos
   LocalMap& m = f.gmap;
   m.height_px = m.width_px = o.local_map_px;
   m.resolution_m = o.resolution_m;
-  m.cells.assign(static_cast<size_t>(m.height_px) * m.width_px, sim::map::kUnknown);
+  m.cells.assign(static_cast<size_t>(m.height_px) * m.width_px, common::map::kUnknown);
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   const double extent_m = o.local_map_px * o.resolution_m;
   // Only walls near the robot matter: cull once per frame.
@@ -154,12 +154,12 @@ Frame MakeSyntheticFrame(const SyntheticWorld& world, const Eigen::Vector3d& pos
           ImageToRobot({col + 0.5, r + 0.5}, m.height_px, m.width_px, m.resolution_m);
       const Eigen::Vector2d p_w =
           pose.head<2>() + Eigen::Vector2d(c * p_r.x() - s * p_r.y(), s * p_r.x() + c * p_r.y());
-      int8_t v = sim::map::kUnknown;
+      int8_t v = common::map::kUnknown;
       for (const Box& b : world.free) {
-        if (b.Contains(p_w)) v = sim::map::kFree;
+        if (b.Contains(p_w)) v = common::map::kFree;
       }
       for (const Segment& w : near) {
-        if (DistanceToSegment(p_w, w) <= o.wall_half_thickness_m) v = sim::map::kOccupied;
+        if (DistanceToSegment(p_w, w) <= o.wall_half_thickness_m) v = common::map::kOccupied;
       }
       m.at(r, col) = v;
     }

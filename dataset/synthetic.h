@@ -3,7 +3,7 @@
 // segments and the "GMap" local map is rasterised from them (walls occupied, the corridors
 // and open rooms free, closed rooms and outside unknown). For tests, the loader benchmark
 // and `navfeat dataset synth` before real generation exists. World coordinates are the map
-// frame of sim/map/grid.h; frames follow dataset/frame.h.
+// frame of common/map/grid.h; frames follow dataset/frame.h.
 #ifndef NAVFEAT_DATASET_SYNTHETIC_H_
 #define NAVFEAT_DATASET_SYNTHETIC_H_
 
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "common/map/labels.h"
+#include "common/random.h"
 #include "dataset/frame.h"
-#include "sim/common/random.h"
-#include "sim/map/labels.h"
 
 namespace navfeat::dataset {
 
@@ -31,7 +31,7 @@ struct SyntheticWorld {
   std::string name = "synthetic";
   std::vector<Segment> walls;
   std::vector<Box> free;  // free space in the GMap
-  sim::map::MapLabels labels;
+  common::map::MapLabels labels;
   std::vector<Eigen::Vector3d> trajectory;  // robot poses, world frame
 };
 
@@ -39,8 +39,7 @@ struct SyntheticWorld {
 // 0.9 m doorways (each open or closed at random), a crossing corridor at x = length_m / 2,
 // and split regions: x < 60 % train, < 80 % validation, else test. Trajectory: along the
 // corridor and back, then along the crossing corridor, every `step_m`.
-SyntheticWorld MakeCorridorWorld(sim::common::Rng& rng, double length_m = 30.0,
-                                 double step_m = 0.5);
+SyntheticWorld MakeCorridorWorld(common::Rng& rng, double length_m = 30.0, double step_m = 0.5);
 
 struct SyntheticOptions {
   int beams = 541;  // 270 degrees at 0.5 degrees, as a SICK LMS-111

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 
 namespace navfeat::dataset {
 namespace {
@@ -30,7 +30,7 @@ TEST(SyntheticTest, CastScanInASquareRoom) {
 }
 
 TEST(SyntheticTest, CorridorWorldFrames) {
-  sim::common::Rng rng(5);
+  common::Rng rng(5);
   const SyntheticWorld w = MakeCorridorWorld(rng, 20.0, 1.0);
   // Rooms every 4 m on both sides except where the crossing corridor (x in [9, 11]) is
   // (the room at [8, 12]): 4 rooms per side, plus 4 corridor mouths.
@@ -46,9 +46,9 @@ TEST(SyntheticTest, CorridorWorldFrames) {
   EXPECT_EQ(f.scan.ranges_m.size(), 541u);
   // The corridor's left wall is 1 m to the left: columns 139 and 140 (centres at y = 1.025,
   // 0.975 m); the robot's own pixel is free.
-  EXPECT_EQ(f.gmap.at(150, 139), sim::map::kOccupied);
-  EXPECT_EQ(f.gmap.at(150, 140), sim::map::kOccupied);
-  EXPECT_EQ(f.gmap.at(160, 160), sim::map::kFree);
+  EXPECT_EQ(f.gmap.at(150, 139), common::map::kOccupied);
+  EXPECT_EQ(f.gmap.at(150, 140), common::map::kOccupied);
+  EXPECT_EQ(f.gmap.at(160, 160), common::map::kFree);
   // Beams every 0.5 degrees from -135: index 450 points left, 270 ahead; the forward beam
   // runs along the corridor to the end wall, 20 - 5 - 0.2 m ahead.
   EXPECT_NEAR(f.scan.angles_rad[450], M_PI / 2, 1e-6);

@@ -1,13 +1,13 @@
 #include "infer/alignment.h"
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 
 Alignment ParseAlignment(const std::string& text) {
   if (text == "local") return Alignment::kLocal;
   if (text == "global") return Alignment::kGlobal;
-  throw sim::common::Error("alignment \"" + text + "\": expected local or global");
+  throw common::Error("alignment \"" + text + "\": expected local or global");
 }
 
 const char* ToString(Alignment a) { return a == Alignment::kLocal ? "local" : "global"; }
@@ -15,9 +15,9 @@ const char* ToString(Alignment a) { return a == Alignment::kLocal ? "local" : "g
 LocalAlignment::LocalAlignment(std::vector<Pose2> slam_map, std::vector<Pose2> true_world)
     : slam_map_(std::move(slam_map)), true_world_(std::move(true_world)) {
   if (slam_map_.empty() || slam_map_.size() != true_world_.size()) {
-    throw sim::common::Error("LocalAlignment: " + std::to_string(slam_map_.size()) +
-                             " SLAM poses for " + std::to_string(true_world_.size()) +
-                             " true poses (expected as many, at least one)");
+    throw common::Error("LocalAlignment: " + std::to_string(slam_map_.size()) + " SLAM poses for " +
+                        std::to_string(true_world_.size()) +
+                        " true poses (expected as many, at least one)");
   }
 }
 

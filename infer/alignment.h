@@ -9,8 +9,8 @@
 // nearest to p_world (ties: the earlier scan). With no drift (S_i = G^-1 * T_i for one G)
 // both equal the global alignment G.
 //
-// Frames: sim/map/grid.h's world frame and the SLAM map frame (sim/slam/slam.h), Pose2
-// conventions (sim/slam/pose2.h).
+// Frames: common/map/grid.h's world frame and the SLAM map frame (slam/slam.h), Pose2
+// conventions (slam/pose2.h).
 #ifndef NAVFEAT_INFER_ALIGNMENT_H_
 #define NAVFEAT_INFER_ALIGNMENT_H_
 
@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/slam/pose2.h"
+#include "slam/pose2.h"
 
 namespace navfeat::infer {
 
-using sim::slam::Pose2;
+using slam::Pose2;
 
 // How features and labels of a simulated run are brought into one frame for scoring.
 enum class Alignment {

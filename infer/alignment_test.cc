@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 namespace {
@@ -48,15 +48,15 @@ TEST(LocalAlignmentTest, EachPlaceTakesItsNearestScan) {
 }
 
 TEST(LocalAlignmentTest, RejectsBadInput) {
-  EXPECT_THROW(LocalAlignment({}, {}), sim::common::Error);
-  EXPECT_THROW(LocalAlignment({Pose2()}, {Pose2(), Pose2()}), sim::common::Error);
+  EXPECT_THROW(LocalAlignment({}, {}), common::Error);
+  EXPECT_THROW(LocalAlignment({Pose2()}, {Pose2(), Pose2()}), common::Error);
   EXPECT_EQ(ParseAlignment("local"), Alignment::kLocal);
   EXPECT_EQ(ParseAlignment("global"), Alignment::kGlobal);
   EXPECT_STREQ(ToString(Alignment::kGlobal), "global");
   try {
     ParseAlignment("world");
     ADD_FAILURE();
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("alignment \"world\": expected local or global"),
               std::string::npos);
   }

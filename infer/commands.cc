@@ -9,11 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
 #include "infer/detector.h"
 #include "infer/feature_map.h"
 #include "infer/pipeline.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 
 namespace navfeat::infer {
 namespace {
@@ -62,16 +62,16 @@ class Speaker {
 void WritePng(const std::string& path, const cv::Mat& img) {
   std::vector<uchar> png;
   cv::imencode(".png", img, png);
-  sim::common::WriteFileAtomically(
+  common::WriteFileAtomically(
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 void Run(const RunArgs& a) {
   if (a.log_path.empty() == a.map_path.empty()) {
-    throw sim::common::Error("navfeat run: give either --map (simulation) or --log (replay)");
+    throw common::Error("navfeat run: give either --map (simulation) or --log (replay)");
   }
   if (!a.log_path.empty() && !a.labels_path.empty()) {
-    throw sim::common::Error("navfeat run: --labels go with --map (a log has no labels)");
+    throw common::Error("navfeat run: --labels go with --map (a log has no labels)");
   }
   NetworkDetectorOptions dopt;
   dopt.threshold = a.threshold;
@@ -115,7 +115,7 @@ void Run(const RunArgs& a) {
     labels = LabelsInMapFrame(run);
     match = MatchFeatures(run.features, labels);
   }
-  sim::common::WriteFileAtomically(
+  common::WriteFileAtomically(
       a.out_dir + "/features.json",
       FeatureMapJson(run, scored ? &labels : nullptr, scored ? &match : nullptr));
   WritePng(a.out_dir + "/run.png",
@@ -130,7 +130,7 @@ void Run(const RunArgs& a) {
       << st.sentences << " sentences\n";
   sum << std::setprecision(2) << "  thresholds on P(class):";
   for (int c = 0; c < 3; ++c) {
-    sum << " " << sim::map::ToString(static_cast<FeatureClass>(c)) << " "
+    sum << " " << common::map::ToString(static_cast<FeatureClass>(c)) << " "
         << detector.thresholds()[c] << (c < 2 ? "," : "");
   }
   sum << (a.threshold ? " (--threshold)\n" : " (the weights file's)\n");
@@ -142,7 +142,7 @@ void Run(const RunArgs& a) {
   if (scored) {
     sum << "  vs labels (0.5 m, misses only among labels seen):";
     for (int c = 0; c < 3; ++c) {
-      sum << " " << sim::map::ToString(static_cast<FeatureClass>(c)) << " tp " << match.tp[c]
+      sum << " " << common::map::ToString(static_cast<FeatureClass>(c)) << " tp " << match.tp[c]
           << " fp " << match.fp[c] << " fn " << match.fn[c] << (c < 2 ? ";" : "\n");
     }
   }

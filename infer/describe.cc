@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 
@@ -66,7 +66,7 @@ Describer::Describer(const DescribeOptions& options) : options_(options) {
   if (!(o.range_m > 0.0) || !(o.front_max_deg > 0.0) || !(o.side_min_deg >= o.front_max_deg) ||
       !(o.side_max_deg > o.side_min_deg) || !(o.side_max_deg <= 180.0) || o.min_frames < 1 ||
       !(o.min_class_age_s >= 0.0)) {
-    throw sim::common::Error(
+    throw common::Error(
         "describe: options need range_m > 0, 0 < front_max_deg <= side_min_deg < side_max_deg "
         "<= 180, min_frames >= 1 and min_class_age_s >= 0");
   }

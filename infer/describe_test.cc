@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 namespace {
@@ -159,10 +159,10 @@ TEST(DescribeTest, StableAfterMinFrames) {
 TEST(DescribeTest, RejectsInconsistentOptions) {
   DescribeOptions o;
   o.side_min_deg = 20;  // below front_max_deg: the ranges would overlap
-  EXPECT_THROW(Describer{o}, sim::common::Error);
+  EXPECT_THROW(Describer{o}, common::Error);
   o = {};
   o.min_frames = 0;
-  EXPECT_THROW(Describer{o}, sim::common::Error);
+  EXPECT_THROW(Describer{o}, common::Error);
 }
 
 }  // namespace

@@ -11,9 +11,9 @@
 #include <numeric>
 #include <sstream>
 
+#include "common/error.h"
+#include "common/map/label_check.h"
 #include "dataset/frame_input.h"
-#include "sim/common/error.h"
-#include "sim/map/label_check.h"
 #include "sim/plan/bridges.h"
 #include "sim/plan/planner.h"
 #include "sim/plan/route.h"
@@ -22,8 +22,8 @@
 namespace navfeat::infer {
 namespace {
 
-using sim::common::FileError;
-using sim::map::OccupancyGrid;
+using common::FileError;
+using common::map::OccupancyGrid;
 using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) {
@@ -31,9 +31,9 @@ double SecondsSince(Clock::time_point start) {
 }
 
 int8_t Trinary(const OccupancyGrid& map, int ix, int iy) {
-  if (!map.Contains(ix, iy)) return sim::map::kUnknown;
-  if (map.IsOccupied(ix, iy)) return sim::map::kOccupied;
-  return map.IsFree(ix, iy) ? sim::map::kFree : sim::map::kUnknown;
+  if (!map.Contains(ix, iy)) return common::map::kUnknown;
+  if (map.IsOccupied(ix, iy)) return common::map::kOccupied;
+  return map.IsFree(ix, iy) ? common::map::kFree : common::map::kUnknown;
 }
 
 // The source cells whose centres (i + 0.5, in source cells) lie in target cell j of
@@ -69,14 +69,14 @@ void ForEachPose(int n, int num_workers, int chunk, const std::string& source, c
       }
     }
   }
-  if (failed) throw sim::common::Error(source + ": detect: " + error);
+  if (failed) throw common::Error(source + ": detect: " + error);
 }
 
 }  // namespace
 
 OccupancyGrid ResampleMap(const OccupancyGrid& map, double resolution_m) {
-  if (!(resolution_m > 0)) throw sim::common::Error("ResampleMap: resolution must be > 0");
-  sim::map::MapInfo info;
+  if (!(resolution_m > 0)) throw common::Error("ResampleMap: resolution must be > 0");
+  common::map::MapInfo info;
   info.resolution_m = resolution_m;
   info.origin = map.info().origin;
   const double ratio = resolution_m / map.resolution_m();  // source cells per target cell
@@ -111,14 +111,14 @@ OccupancyGrid ResampleMap(const OccupancyGrid& map, double resolution_m) {
       for (int iy = y0; iy < y1; ++iy) {
         for (int ix = x0; ix < x1; ++ix) {
           const int8_t v = Trinary(map, ix, iy);
-          occupied += v == sim::map::kOccupied;
-          free += v == sim::map::kFree;
-          unknown += v == sim::map::kUnknown;
+          occupied += v == common::map::kOccupied;
+          free += v == common::map::kFree;
+          unknown += v == common::map::kUnknown;
         }
       }
-      out.at(jx, jy) = occupied > 0                  ? sim::map::kOccupied
-                       : free > 0 && free >= unknown ? sim::map::kFree
-                                                     : sim::map::kUnknown;
+      out.at(jx, jy) = occupied > 0                  ? common::map::kOccupied
+                       : free > 0 && free >= unknown ? common::map::kFree
+                                                     : common::map::kUnknown;
     }
   }
   return out;
@@ -150,12 +150,12 @@ void CheckDetectMap(const OccupancyGrid& map, const std::string& source, double 
 SkeletonWalk WalkSkeleton(const OccupancyGrid& grid, const WalkOptions& o,
                           const std::string& source) {
   if (!(o.step_m > 0) || !(o.speed_mps > 0)) {
-    throw sim::common::Error("WalkSkeleton: step_m and speed_mps must be > 0");
+    throw common::Error("WalkSkeleton: step_m and speed_mps must be > 0");
   }
   SkeletonWalk walk;
   try {
     walk.graph = sim::plan::BuildCorridorGraph(grid, {o.footprint_radius_m, o.min_spur_m});
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     throw FileError(source, "", e.what());
   }
   const sim::plan::CorridorGraph& g = walk.graph;
@@ -210,36 +210,36 @@ SkeletonWalk WalkSkeleton(const OccupancyGrid& grid, const WalkOptions& o,
 DetectGmap ParseDetectGmap(const std::string& name) {
   if (name == "seen") return DetectGmap::kSeen;
   if (name == "map") return DetectGmap::kMap;
-  throw sim::common::Error("--gmap: expected seen or map, got '" + name + "'");
+  throw common::Error("--gmap: expected seen or map, got '" + name + "'");
 }
 
 std::string DetectGmapName(DetectGmap gmap) { return gmap == DetectGmap::kSeen ? "seen" : "map"; }
 
-OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans, const std::vector<Pose2>& poses,
+OccupancyGrid SeenMap(const std::vector<slam::Scan>& scans, const std::vector<Pose2>& poses,
                       const OccupancyGrid& frame) {
-  if (scans.size() != poses.size()) throw sim::common::Error("SeenMap: one pose per scan");
-  const sim::slam::Options slam;
+  if (scans.size() != poses.size()) throw common::Error("SeenMap: one pose per scan");
+  const slam::Options slam;
   if (std::abs(frame.resolution_m() - slam.resolution_m) > 1e-9) {
-    throw sim::common::Error("SeenMap: the frame grid must have the SLAM's resolution");
+    throw common::Error("SeenMap: the frame grid must have the SLAM's resolution");
   }
-  sim::slam::LogOddsOptions lo = slam.log_odds;
+  slam::LogOddsOptions lo = slam.log_odds;
   lo.resolution_m = slam.resolution_m;
   lo.with_field = false;
-  sim::slam::LogOddsGrid grid(lo);
+  slam::LogOddsGrid grid(lo);
   // Inserted in the frame grid's own frame, so that the log-odds lattice (whole multiples
   // of the resolution there) is the frame grid's lattice.
   const Eigen::Vector3d& o = frame.info().origin;
   const Pose2 grid_from_world = Pose2(o.x(), o.y(), o.z()).Inverse();
   std::vector<Eigen::Vector2d> points;
-  std::vector<sim::slam::Beam> beams;
+  std::vector<slam::Beam> beams;
   for (size_t k = 0; k < scans.size(); ++k) {
     const Pose2 pose = grid_from_world * poses[k];
-    sim::slam::SplitReadings(scans[k], slam, &points, &beams);
-    for (sim::slam::Beam& b : beams) b.end_m = pose.Apply(b.end_m);
+    slam::SplitReadings(scans[k], slam, &points, &beams);
+    for (slam::Beam& b : beams) b.end_m = pose.Apply(b.end_m);
     grid.InsertScan(pose.Apply(scans[k].sensor_offset.Apply(Eigen::Vector2d::Zero())), beams);
   }
   const OccupancyGrid seen = grid.ToOccupancyGrid(slam.occupied_prob, slam.free_prob);
-  OccupancyGrid out(frame.width(), frame.height(), frame.info(), sim::map::kUnknown);
+  OccupancyGrid out(frame.width(), frame.height(), frame.info(), common::map::kUnknown);
   if (seen.width() == 0) return out;
   const int dx = static_cast<int>(std::lround(seen.info().origin.x() / slam.resolution_m));
   const int dy = static_cast<int>(std::lround(seen.info().origin.y() / slam.resolution_m));
@@ -255,9 +255,9 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
                          const std::vector<FeatureDetector*>& workers, const DetectOptions& options,
                          const DetectProgress& progress) {
   const auto start = Clock::now();
-  if (workers.empty()) throw sim::common::Error("detect: no detector");
+  if (workers.empty()) throw common::Error("detect: no detector");
   for (const FeatureDetector* d : workers) {
-    if (!d) throw sim::common::Error("detect: null detector");
+    if (!d) throw common::Error("detect: null detector");
   }
   options.lidar.Validate();
   MapDetection out;
@@ -278,7 +278,7 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
 
   // Pass 1: the scans, as the simulator records them and the pipeline reads them (every
   // one is needed before the seen map exists).
-  std::vector<sim::slam::Scan> scans(n);
+  std::vector<slam::Scan> scans(n);
   std::vector<double> max_range_m(n, 0.0);
   ForEachPose(n, num_workers, 16, source, [&](int k, int w) {
     const auto t0 = Clock::now();
@@ -345,7 +345,7 @@ MapDetection DetectOnMap(const OccupancyGrid& map, const std::string& source,
   return out;
 }
 
-std::vector<bool> LabelsSeen(const sim::map::MapLabels& labels, const std::vector<Pose2>& poses,
+std::vector<bool> LabelsSeen(const common::map::MapLabels& labels, const std::vector<Pose2>& poses,
                              const sim::world::RayCaster& caster, const FieldOfView& view,
                              const Eigen::Vector3d& mount) {
   std::vector<bool> seen(labels.features.size(), false);
@@ -362,10 +362,10 @@ std::vector<bool> LabelsSeen(const sim::map::MapLabels& labels, const std::vecto
   return seen;
 }
 
-std::optional<sim::map::Doorway> EstimateDoorway(const OccupancyGrid& map,
-                                                 const sim::world::RayCaster& caster,
-                                                 const Eigen::Vector2d& p_m,
-                                                 const DoorwaySearch& s) {
+std::optional<common::map::Doorway> EstimateDoorway(const OccupancyGrid& map,
+                                                    const sim::world::RayCaster& caster,
+                                                    const Eigen::Vector2d& p_m,
+                                                    const DoorwaySearch& s) {
   const double half_cell_m = 0.5 * map.resolution_m();
   // A wall cell for a jamb: occupied, or unknown inside the map (real scan maps draw most
   // walls as unknown between sparse occupied cells).
@@ -396,8 +396,8 @@ std::optional<sim::map::Doorway> EstimateDoorway(const OccupancyGrid& map,
     }
     if (!wall(c + (*fwd + half_cell_m) * u) || !wall(c - (*back + half_cell_m) * u)) return false;
     if (3 * fwd_wall < 2 * samples || 3 * back_wall < 2 * samples) return false;
-    return std::isfinite(sim::map::NearestOccupiedM(map, c + *fwd * u, s.jamb_wall_radius_m)) &&
-           std::isfinite(sim::map::NearestOccupiedM(map, c - *back * u, s.jamb_wall_radius_m));
+    return std::isfinite(common::map::NearestOccupiedM(map, c + *fwd * u, s.jamb_wall_radius_m)) &&
+           std::isfinite(common::map::NearestOccupiedM(map, c - *back * u, s.jamb_wall_radius_m));
   };
   struct Best {
     double width_m = INFINITY, offset_m = INFINITY, yaw = 0.0;
@@ -461,7 +461,7 @@ std::optional<sim::map::Doorway> EstimateDoorway(const OccupancyGrid& map,
   const Eigen::Vector2d c = best.c + 0.5 * (lo + hi) * n;
   double fwd, back;
   if (!door_chord(c, best.yaw, &fwd, &back)) return std::nullopt;
-  sim::map::Doorway door;
+  common::map::Doorway door;
   door.jamb_a_m = c - back * u;
   door.jamb_b_m = c + fwd * u;
   // The label sits at the jambs' midpoint: it must still match the detection.
@@ -469,8 +469,8 @@ std::optional<sim::map::Doorway> EstimateDoorway(const OccupancyGrid& map,
   return door;
 }
 
-sim::map::MapLabels DetectedLabels(const MapDetection& d, const std::string& map_path) {
-  sim::map::MapLabels labels;
+common::map::MapLabels DetectedLabels(const MapDetection& d, const std::string& map_path) {
+  common::map::MapLabels labels;
   labels.map = map_path;
   const sim::world::RayCaster caster(d.map, sim::world::UnknownPolicy::kHit);
   const sim::plan::CorridorGraph& g = d.walk.graph;
@@ -479,7 +479,7 @@ sim::map::MapLabels DetectedLabels(const MapDetection& d, const std::string& map
     return Eigen::Vector2d(std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000);
   };
   for (const TrackedFeature& f : d.run.features) {
-    sim::map::Feature x;
+    common::map::Feature x;
     x.cls = f.cls;
     x.position_m = round_mm(f.position_m);
     if (f.cls == FeatureClass::kCorridor) {
@@ -497,7 +497,7 @@ sim::map::MapLabels DetectedLabels(const MapDetection& d, const std::string& map
       if (nearest >= 0) x.intersection = "x" + std::to_string(nearest);
     } else {
       x.id = "d" + std::to_string(f.id);
-      if (std::optional<sim::map::Doorway> door = EstimateDoorway(d.map, caster, f.position_m)) {
+      if (std::optional<common::map::Doorway> door = EstimateDoorway(d.map, caster, f.position_m)) {
         door->jamb_a_m = round_mm(door->jamb_a_m);
         door->jamb_b_m = round_mm(door->jamb_b_m);
         // The midpoint to 0.1 mm (so within labels check's 0.05 m), short in the file.

@@ -40,7 +40,7 @@
 // nearest junction of the corridor graph within 3 m as their intersection.
 //
 // Frames: every position and pose is in the map's own (world) frame, metres, radians,
-// sim/map/grid.h; robot frame x forward, y left (REP 103).
+// common/map/grid.h; robot frame x forward, y left (REP 103).
 #ifndef NAVFEAT_INFER_DETECT_H_
 #define NAVFEAT_INFER_DETECT_H_
 
@@ -50,16 +50,16 @@
 #include <string>
 #include <vector>
 
+#include "common/map/grid.h"
+#include "common/map/label_check.h"
+#include "common/map/labels.h"
 #include "infer/detector.h"
 #include "infer/pipeline.h"
 #include "infer/tracker.h"
-#include "sim/map/grid.h"
-#include "sim/map/label_check.h"
-#include "sim/map/labels.h"
 #include "sim/plan/corridor_graph.h"
-#include "sim/slam/slam.h"
 #include "sim/world/lidar.h"
 #include "sim/world/raycast.h"
+#include "slam/slam.h"
 
 namespace navfeat::infer {
 
@@ -71,8 +71,8 @@ inline constexpr double kGmapResolutionM = 0.05;
 
 // The map at `resolution_m`, trinary (kOccupied / kFree / kUnknown from the map's own
 // thresholds), same origin; rule in the top comment.
-sim::map::OccupancyGrid ResampleMap(const sim::map::OccupancyGrid& map,
-                                    double resolution_m = kGmapResolutionM);
+common::map::OccupancyGrid ResampleMap(const common::map::OccupancyGrid& map,
+                                       double resolution_m = kGmapResolutionM);
 
 struct WalkOptions {
   double step_m = 0.5;               // between poses along the route
@@ -96,12 +96,12 @@ struct SkeletonWalk {
 // The walk over `grid`'s corridor graph (top comment). Throws common::FileError naming
 // `source` when the map has no free space, none wide enough for the footprint, or no
 // corridor long enough to walk.
-SkeletonWalk WalkSkeleton(const sim::map::OccupancyGrid& grid, const WalkOptions& options,
+SkeletonWalk WalkSkeleton(const common::map::OccupancyGrid& grid, const WalkOptions& options,
                           const std::string& source);
 
 // What stands in for the GMap (step 1 of the top comment).
 //   kSeen: the map a robot driving the walk would have built. The walk's ray-cast scans are
-//          inserted at their poses into the SLAM's own log-odds grid (sim/slam/slam.h: the
+//          inserted at their poses into the SLAM's own log-odds grid (slam/slam.h: the
 //          same beam splitting, evidence and thresholds as navfeat run's GMap), so only what
 //          the laser reaches from the corridors is known. A finished building map is
 //          complete (rooms mapped from inside, free space behind every wall), while the
@@ -128,18 +128,18 @@ struct MapDetection {
   // duration_s, timings.
   RunResult run;
   SkeletonWalk walk;
-  sim::map::OccupancyGrid map;        // the map as loaded (the laser's)
-  sim::map::OccupancyGrid resampled;  // ResampleMap(map): the walk's and the labels draft's
+  common::map::OccupancyGrid map;        // the map as loaded (the laser's)
+  common::map::OccupancyGrid resampled;  // ResampleMap(map): the walk's and the labels draft's
 };
 
 // The map a robot would have built from `scans` (laser frame, as SlamScanOf makes them)
-// taken at `poses` (world frame): each inserted into a sim::slam::LogOddsGrid with the
+// taken at `poses` (world frame): each inserted into a slam::LogOddsGrid with the
 // SLAM's default options, as Slam::Map() builds navfeat run's GMap from its keyframes, on
 // the lattice and within the extent of `frame` (origin, size; its cells are not read; its
 // resolution must be the SLAM's, 0.05 m): cell for cell comparable with the map itself.
-sim::map::OccupancyGrid SeenMap(const std::vector<sim::slam::Scan>& scans,
-                                const std::vector<Pose2>& poses,
-                                const sim::map::OccupancyGrid& frame);
+common::map::OccupancyGrid SeenMap(const std::vector<slam::Scan>& scans,
+                                   const std::vector<Pose2>& poses,
+                                   const common::map::OccupancyGrid& frame);
 
 // (done, total) poses, from one thread at a time.
 using DetectProgress = std::function<void(int done, int total)>;
@@ -147,17 +147,18 @@ using DetectProgress = std::function<void(int done, int total)>;
 // Checks the map (resolution within [kDetectMinResolutionM, kDetectMaxResolutionM], at
 // least `crop_m` on each side, some free space) and throws common::FileError naming
 // `source` otherwise.
-void CheckDetectMap(const sim::map::OccupancyGrid& map, const std::string& source, double crop_m);
+void CheckDetectMap(const common::map::OccupancyGrid& map, const std::string& source,
+                    double crop_m);
 
 // The whole algorithm on a loaded map. `workers`: one detector per worker thread (the same
 // detector, equal options; not shared between threads), at least one.
-MapDetection DetectOnMap(const sim::map::OccupancyGrid& map, const std::string& source,
+MapDetection DetectOnMap(const common::map::OccupancyGrid& map, const std::string& source,
                          const std::vector<FeatureDetector*>& workers, const DetectOptions& options,
                          const DetectProgress& progress = {});
 
 // Per label of `labels`: at some pose it was in the field of view and in sight of the
 // laser (LabelInSight on `caster`), the rule navfeat run and eval map count misses by.
-std::vector<bool> LabelsSeen(const sim::map::MapLabels& labels, const std::vector<Pose2>& poses,
+std::vector<bool> LabelsSeen(const common::map::MapLabels& labels, const std::vector<Pose2>& poses,
                              const sim::world::RayCaster& caster, const FieldOfView& view,
                              const Eigen::Vector3d& mount);
 
@@ -165,11 +166,11 @@ struct DoorwaySearch {
   double radius_m = 0.5;        // chord centres within this of the feature
   double step_m = 0.1;          // their spacing
   double angle_step_deg = 5.0;  // chord directions in [0, 180)
-  // What labels check accepts (sim/map/label_check.h): door widths, a wall cell this near
+  // What labels check accepts (common/map/label_check.h): door widths, a wall cell this near
   // each jamb.
-  double min_width_m = sim::map::CheckOptions().min_door_width_m;
-  double max_width_m = sim::map::CheckOptions().max_door_width_m;
-  double jamb_wall_radius_m = sim::map::CheckOptions().jamb_wall_radius_m;
+  double min_width_m = common::map::CheckOptions().min_door_width_m;
+  double max_width_m = common::map::CheckOptions().max_door_width_m;
+  double jamb_wall_radius_m = common::map::CheckOptions().jamb_wall_radius_m;
   double flare_offset_m = 0.3;  // the chord moved this far to either side...
   double flare_gain_m = 0.25;   // ...must be this much wider (it is a gap, not a corridor)
   double wall_beyond_m = 0.15;  // the wall (2/3 of it) goes on this far beyond each jamb
@@ -179,15 +180,15 @@ struct DoorwaySearch {
 // The doorway at a door feature near `p_m`, or nullopt (top comment). `caster` over `map`
 // (unknown cells hit). Jambs on the wall's centreline, hinge / swing / room at their
 // defaults (a map does not show them).
-std::optional<sim::map::Doorway> EstimateDoorway(const sim::map::OccupancyGrid& map,
-                                                 const sim::world::RayCaster& caster,
-                                                 const Eigen::Vector2d& p_m,
-                                                 const DoorwaySearch& search = {});
+std::optional<common::map::Doorway> EstimateDoorway(const common::map::OccupancyGrid& map,
+                                                    const sim::world::RayCaster& caster,
+                                                    const Eigen::Vector2d& p_m,
+                                                    const DoorwaySearch& search = {});
 
 // The labels draft of a detection (top comment); `map_path`: the map YAML relative to the
 // folder the labels will be written to. Ids: d<tracker id> for doors, c<tracker id> for
 // corridors; intersections x<graph node>.
-sim::map::MapLabels DetectedLabels(const MapDetection& detection, const std::string& map_path);
+common::map::MapLabels DetectedLabels(const MapDetection& detection, const std::string& map_path);
 
 }  // namespace navfeat::infer
 

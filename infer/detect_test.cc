@@ -4,21 +4,21 @@
 
 #include <cmath>
 
+#include "common/error.h"
 #include "dataset/frame_input.h"
 #include "infer/test_detectors.h"
-#include "sim/common/error.h"
 #include "sim/run/test_building.h"
 
 namespace navfeat::infer {
 namespace {
 
-using sim::map::kFree;
-using sim::map::kOccupied;
-using sim::map::kUnknown;
-using sim::map::OccupancyGrid;
+using common::map::kFree;
+using common::map::kOccupied;
+using common::map::kUnknown;
+using common::map::OccupancyGrid;
 
 OccupancyGrid Grid(int w, int h, double res, int8_t fill, double x0 = 0.0, double y0 = 0.0) {
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = res;
   info.origin = {x0, y0, 0.0};
   return OccupancyGrid(w, h, info, fill);
@@ -34,7 +34,7 @@ void Free(OccupancyGrid& g, int x0, int y0, int x1, int y1) {
 std::string ErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     return e.what();
   }
   return "no error";
@@ -177,7 +177,7 @@ TEST(WalkSkeleton, ErrorsNameTheMap) {
 // a 1 m doorway at x 9.5..10.5 (the wall y 3..3.2); its door label at (10, 3.1).
 TEST(DetectOnMap, OracleFindsTheDoorWhateverTheWorkers) {
   const OccupancyGrid grid = sim::run::TestBuildingGrid();
-  const sim::map::MapLabels labels = sim::run::TestBuildingLabels("building.yaml");
+  const common::map::MapLabels labels = sim::run::TestBuildingLabels("building.yaml");
   OracleDetector a(labels), b(labels), c(labels);
   // The frame: the 16 m GMap at 0.05 m, the simulator's 541-beam scan.
   const auto check = [](const DetectorInput& in) {
@@ -211,12 +211,12 @@ TEST(DetectOnMap, OracleFindsTheDoorWhateverTheWorkers) {
   EXPECT_EQ(two.run.features[0].num_frames, f.num_frames);
   EXPECT_EQ(two.run.features[0].last_seen_s, f.last_seen_s);
   EXPECT_EQ(run.stats.detections, two.run.stats.detections);
-  EXPECT_THROW(DetectOnMap(grid, "building.yaml", {}, {}), sim::common::Error);
+  EXPECT_THROW(DetectOnMap(grid, "building.yaml", {}, {}), common::Error);
 }
 
 TEST(DetectOnMap, GmapIsTheSeenMapOrTheMapItself) {
   const OccupancyGrid grid = sim::run::TestBuildingGrid();
-  const sim::map::MapLabels labels = sim::run::TestBuildingLabels("building.yaml");
+  const common::map::MapLabels labels = sim::run::TestBuildingLabels("building.yaml");
   OracleDetector a(labels), b(labels);
   DetectOptions options;
   options.gmap = DetectGmap::kMap;
@@ -250,8 +250,8 @@ TEST(SeenMap, OnlyWhatTheLaserReachesIsKnown) {
   sim::run::Frame f;
   f.true_pose = f.odom_pose = pose.vector();
   f.scan = lidar.MeasureExact(caster, f.true_pose);
-  const sim::slam::Scan scan = dataset::SlamScanOf(f, config.mount_offset);
-  // Two sightings: a miss is weaker evidence than a hit (sim/slam/log_odds_grid.h).
+  const slam::Scan scan = dataset::SlamScanOf(f, config.mount_offset);
+  // Two sightings: a miss is weaker evidence than a hit (slam/log_odds_grid.h).
   const OccupancyGrid seen = SeenMap({scan, scan}, {pose, pose}, g);
   EXPECT_EQ(seen.resolution_m(), 0.05);
   EXPECT_EQ(seen.width(), g.width());  // on the map's lattice and extent
@@ -266,8 +266,8 @@ TEST(SeenMap, OnlyWhatTheLaserReachesIsKnown) {
   EXPECT_EQ(at(3.0, 1.52), kOccupied);  // the wall's near face, straight ahead of the left beams
   EXPECT_EQ(at(3.0, 3.0), kUnknown);    // the room behind: free in the map, never seen
   EXPECT_EQ(at(3.0, 1.65), kUnknown);   // inside the wall
-  EXPECT_THROW(SeenMap({scan}, {}, g), sim::common::Error);
-  EXPECT_THROW(SeenMap({scan}, {pose}, Grid(10, 10, 0.1, kFree)), sim::common::Error);
+  EXPECT_THROW(SeenMap({scan}, {}, g), common::Error);
+  EXPECT_THROW(SeenMap({scan}, {pose}, Grid(10, 10, 0.1, kFree)), common::Error);
 }
 
 // A 4 x 2 m room of 0.1 m cells with a wall at x = 2 m, poses at (1, 1).
@@ -275,10 +275,10 @@ TEST(LabelsSeen, InViewAndInSightAtSomePose) {
   OccupancyGrid grid = Grid(40, 20, 0.1, kFree);
   for (int row = 0; row < 20; ++row) grid.at(20, row) = kOccupied;
   const sim::world::RayCaster caster(grid);
-  sim::map::MapLabels labels;
+  common::map::MapLabels labels;
   for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(2.25, 1.0),
                                    Eigen::Vector2d(3.5, 0.5), Eigen::Vector2d(0.2, 1.0)}) {
-    sim::map::Feature f;
+    common::map::Feature f;
     f.position_m = p;
     labels.features.push_back(f);
   }
@@ -305,7 +305,7 @@ OccupancyGrid WallWithGap() {
 TEST(EstimateDoorway, JambsAtTheWallEndsOnItsCentreline) {
   const OccupancyGrid g = WallWithGap();
   const sim::world::RayCaster caster(g);
-  const std::optional<sim::map::Doorway> d = EstimateDoorway(g, caster, {5.6, 2.3});
+  const std::optional<common::map::Doorway> d = EstimateDoorway(g, caster, {5.6, 2.3});
   ASSERT_TRUE(d.has_value());
   // Exact along the wall; across it within a cell of the centreline y = 2.075 (cells are
   // closed squares, so a chord on a cell boundary touches the wall).
@@ -317,7 +317,7 @@ TEST(EstimateDoorway, JambsAtTheWallEndsOnItsCentreline) {
   EXPECT_EQ(d->jamb_a_m.y(), d->jamb_b_m.y());
   EXPECT_NEAR(d->width_m(), 1.0, 1e-9);
   // Defaults for what a map does not show.
-  EXPECT_EQ(d->hinge, sim::map::Jamb::kA);
+  EXPECT_EQ(d->hinge, common::map::Jamb::kA);
   EXPECT_FALSE(d->panel_in_map);
   // Too far from the gap, or in an unbroken wall / corridor: none.
   EXPECT_FALSE(EstimateDoorway(g, caster, {3.0, 2.1}).has_value());
@@ -335,7 +335,7 @@ TEST(EstimateDoorway, WallsOfUnknownCellsWithAnOccupiedOneNearEachJamb) {
     }
   }
   g.at(98, 41) = g.at(122, 41) = kOccupied;  // 0.1 m from the jambs
-  const std::optional<sim::map::Doorway> d =
+  const std::optional<common::map::Doorway> d =
       EstimateDoorway(g, sim::world::RayCaster(g), {5.6, 2.3});
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(std::min(d->jamb_a_m.x(), d->jamb_b_m.x()), 5.0, 1e-9);
@@ -354,7 +354,7 @@ TEST(EstimateDoorway, NoneWhereAPanelClosesTheGapOrAPanelTipMakesANarrowerOne) {
   // a panel's tip); the doorway is still the gap between the wall ends.
   OccupancyGrid open = WallWithGap();
   for (int iy = 43; iy < 59; ++iy) open.at(100, iy) = kOccupied;
-  const std::optional<sim::map::Doorway> d =
+  const std::optional<common::map::Doorway> d =
       EstimateDoorway(open, sim::world::RayCaster(open), {5.5, 2.3});
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(std::min(d->jamb_a_m.x(), d->jamb_b_m.x()), 5.0, 1e-9);
@@ -381,7 +381,7 @@ TEST(DetectedLabels, DoorsWithJambsCorridorsWithIntersections) {
                     feature(4, FeatureClass::kClosedRoom, 8.0, 3.5),  // no gap there
                     feature(7, FeatureClass::kCorridor, 10.0, 4.5),   // 1.8 m from node 1
                     feature(9, FeatureClass::kCorridor, 2.0, 3.5)};   // no junction within 3 m
-  const sim::map::MapLabels l = DetectedLabels(d, "../maps/m.yaml");
+  const common::map::MapLabels l = DetectedLabels(d, "../maps/m.yaml");
   EXPECT_EQ(l.map, "../maps/m.yaml");
   ASSERT_EQ(l.features.size(), 4u);
   EXPECT_EQ(l.features[0].id, "d3");

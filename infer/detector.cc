@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/inference.h"
 #include "train/network.h"
 #include "train/weights_file.h"
@@ -15,7 +15,7 @@ namespace navfeat::infer {
 ModelKind ParseKnownModelKind(const std::string& text, const std::string& option) {
   const std::optional<ModelKind> k = ParseModelKind(text);
   if (!k || *k == ModelKind::kUnknown) {
-    throw sim::common::Error(option + " " + text + ": expected laser, map or combined");
+    throw common::Error(option + " " + text + ": expected laser, map or combined");
   }
   return *k;
 }
@@ -116,12 +116,12 @@ NetworkDetector::NetworkDetector(const std::string& weights_path,
   // Recorded by the trainer (weights version >= 2); kUnknown in older files.
   const ModelKind recorded = train::ReadWeightsModel(weights_path);
   if (options_.kind == ModelKind::kUnknown) {
-    throw sim::common::Error("NetworkDetector: the model kind must be laser, map or combined");
+    throw common::Error("NetworkDetector: the model kind must be laser, map or combined");
   }
   if (options_.kind && recorded != ModelKind::kUnknown && recorded != *options_.kind) {
-    throw sim::common::FileError(weights_path, "model kind",
-                                 std::string("the file holds the ") + ModelKindName(recorded) +
-                                     " model, not the " + ModelKindName(*options_.kind) + " one");
+    throw common::FileError(weights_path, "model kind",
+                            std::string("the file holds the ") + ModelKindName(recorded) +
+                                " model, not the " + ModelKindName(*options_.kind) + " one");
   }
   if (!options_.kind) {
     if (config.branches == 2) {
@@ -129,17 +129,16 @@ NetworkDetector::NetworkDetector(const std::string& weights_path,
     } else if (recorded != ModelKind::kUnknown) {
       options_.kind = recorded;
     } else {
-      throw sim::common::FileError(weights_path, "architecture",
-                                   "a one-branch network without a recorded model kind: "
-                                   "say whether it is the laser or the map model (--model)");
+      throw common::FileError(weights_path, "architecture",
+                              "a one-branch network without a recorded model kind: "
+                              "say whether it is the laser or the map model (--model)");
     }
   }
   if (BranchesOf(*options_.kind) != config.branches) {
-    throw sim::common::FileError(weights_path, "architecture",
-                                 "the " + std::string(ModelKindName(*options_.kind)) +
-                                     " model needs " + std::to_string(BranchesOf(*options_.kind)) +
-                                     " branch(es), the file has " +
-                                     std::to_string(config.branches));
+    throw common::FileError(weights_path, "architecture",
+                            "the " + std::string(ModelKindName(*options_.kind)) + " model needs " +
+                                std::to_string(BranchesOf(*options_.kind)) +
+                                " branch(es), the file has " + std::to_string(config.branches));
   }
   network_ = std::make_unique<train::Network>(config);
   train::LoadWeights(weights_path, *network_);
@@ -150,15 +149,14 @@ NetworkDetector::NetworkDetector(const std::string& weights_path,
 NetworkDetector::NetworkDetector(std::unique_ptr<train::Network> network,
                                  const NetworkDetectorOptions& options)
     : options_(options), network_(std::move(network)) {
-  if (!network_) throw sim::common::Error("NetworkDetector: no network");
+  if (!network_) throw common::Error("NetworkDetector: no network");
   if (!options_.kind || *options_.kind == ModelKind::kUnknown) {
-    throw sim::common::Error(
-        "NetworkDetector: the model kind (laser, map or combined) is required");
+    throw common::Error("NetworkDetector: the model kind (laser, map or combined) is required");
   }
   if (BranchesOf(*options_.kind) != network_->config().branches) {
-    throw sim::common::Error("NetworkDetector: the " + std::string(ModelKindName(*options_.kind)) +
-                             " model does not fit a network with " +
-                             std::to_string(network_->config().branches) + " branch(es)");
+    throw common::Error("NetworkDetector: the " + std::string(ModelKindName(*options_.kind)) +
+                        " model does not fit a network with " +
+                        std::to_string(network_->config().branches) + " branch(es)");
   }
   Init();
 }

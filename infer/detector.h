@@ -14,7 +14,7 @@
 //
 // Frames: robot frame x forward, y left (REP 103), images in dataset/frame.h's layout;
 // `robot_pose` and Detection::position_map_m are in the global (SLAM map) frame of
-// sim/map/grid.h, p_map = robot_pose.Apply(p_robot) (sim/slam/pose2.h).
+// common/map/grid.h, p_map = robot_pose.Apply(p_robot) (slam/pose2.h).
 #ifndef NAVFEAT_INFER_DETECTOR_H_
 #define NAVFEAT_INFER_DETECTOR_H_
 
@@ -25,11 +25,11 @@
 #include <string>
 #include <vector>
 
+#include "common/map/labels.h"
 #include "dataset/augment.h"
 #include "dataset/frame.h"
 #include "dataset/targets.h"
-#include "sim/map/labels.h"
-#include "sim/slam/pose2.h"
+#include "slam/pose2.h"
 #include "train/weights_file.h"
 
 namespace navfeat::train {
@@ -38,8 +38,8 @@ class InferenceEngine;
 
 namespace navfeat::infer {
 
-using sim::map::FeatureClass;
-using sim::slam::Pose2;
+using common::map::FeatureClass;
+using slam::Pose2;
 
 // The model kinds are train's (train/weights_file.h: laser, map, combined, unknown).
 using train::BranchesOf;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <type_traits>
 
+#include "common/error.h"
 #include "dataset/augment.h"
-#include "sim/common/error.h"
 #include "train/inference.h"
 #include "train/network.h"
 #include "train/weights_file.h"
@@ -143,10 +143,10 @@ TEST(ModelKind, NamesAndBranches) {
   try {
     ParseKnownModelKind("unknown", "--model");
     FAIL() << "unknown is not a model to run";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_STREQ(e.what(), "--model unknown: expected laser, map or combined");
   }
-  EXPECT_THROW(ParseKnownModelKind("Laser"), sim::common::Error);
+  EXPECT_THROW(ParseKnownModelKind("Laser"), common::Error);
 }
 
 // A frame with a scan of 4 beams and a small GMap holding a wall.
@@ -295,7 +295,7 @@ TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   EXPECT_EQ(d.config(), train::NetworkConfig::Tiny(1));
   EXPECT_EQ(d.grid().cells, 2);
   // A one-branch file without a kind needs one; a kind must fit the branches.
-  EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw"), sim::common::Error);
+  EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw"), common::Error);
   NetworkDetectorOptions o;
   o.kind = ModelKind::kLaser;
   EXPECT_EQ(NetworkDetector(dir + "/unknown.nvw", o).kind(), ModelKind::kLaser);
@@ -303,7 +303,7 @@ TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   try {
     NetworkDetector bad(dir + "/map.nvw", o);
     FAIL() << "combined on a one-branch file";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("map.nvw"), std::string::npos) << e.what();
   }
   // A kind that contradicts the recorded one, or kUnknown, is refused.
@@ -311,14 +311,14 @@ TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   try {
     NetworkDetector bad(dir + "/map.nvw", o);
     FAIL() << "laser on a file recording map";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("holds the map model, not the laser one"),
               std::string::npos)
         << e.what();
   }
   o.kind = ModelKind::kUnknown;
-  EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw", o), sim::common::Error);
-  EXPECT_THROW(NetworkDetector(dir + "/missing.nvw"), sim::common::Error);
+  EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw", o), common::Error);
+  EXPECT_THROW(NetworkDetector(dir + "/missing.nvw"), common::Error);
 }
 
 }  // namespace

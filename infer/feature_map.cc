@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "infer/match.h"
-#include "sim/slam/local_map.h"
+#include "slam/local_map.h"
 
 namespace navfeat::infer {
 namespace {
@@ -28,7 +28,7 @@ ordered_json Point(const Eigen::Vector2d& p) {
 
 LocalAlignment LocalAlignmentOf(const RunResult& run) {
   std::vector<Pose2> slam, truth;
-  for (const sim::slam::TrajectoryPoint& t : run.trajectory) slam.push_back(t.pose);
+  for (const slam::TrajectoryPoint& t : run.trajectory) slam.push_back(t.pose);
   for (const Eigen::Vector3d& t : run.true_trajectory) truth.emplace_back(t);
   return LocalAlignment(std::move(slam), std::move(truth));
 }
@@ -40,7 +40,7 @@ std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run, Alignment alignme
   std::optional<LocalAlignment> local;
   if (alignment == Alignment::kLocal) local.emplace(LocalAlignmentOf(run));
   for (size_t i = 0; i < run.labels->features.size(); ++i) {
-    const sim::map::Feature& f = run.labels->features[i];
+    const common::map::Feature& f = run.labels->features[i];
     LabelPoint l;
     l.cls = f.cls;
     l.position_m =
@@ -144,7 +144,7 @@ ordered_json FeatureMapDocument(const RunResult& run, const std::vector<LabelPoi
       const TrackedFeature& f = fs[i];
       ordered_json o;
       o["id"] = f.id;
-      o["class"] = sim::map::ToString(f.cls);
+      o["class"] = common::map::ToString(f.cls);
       o["probability"] = {f.class_probability[0], f.class_probability[1], f.class_probability[2]};
       o["position_m"] = Point(f.position_m);
       if (run.world_from_map)
@@ -178,7 +178,7 @@ ordered_json FeatureMapDocument(const RunResult& run, const std::vector<LabelPoi
     ordered_json score;
     score["radius_m"] = 0.5;
     for (int c = 0; c < 3; ++c) {
-      score[sim::map::ToString(static_cast<FeatureClass>(c))] = {
+      score[common::map::ToString(static_cast<FeatureClass>(c))] = {
           {"tp", match->tp[c]}, {"fp", match->fp[c]}, {"fn", match->fn[c]}};
     }
     ordered_json missed = ordered_json::array();
@@ -194,8 +194,8 @@ ordered_json FeatureMapDocument(const RunResult& run, const std::vector<LabelPoi
 
 cv::Mat RenderRun(const RunResult& run, const std::vector<LabelPoint>* labels,
                   const FeatureMatch* match, int scale, double max_step_m) {
-  const sim::map::OccupancyGrid& map = run.slam_map;
-  cv::Mat grey = map.width() > 0 ? sim::slam::RenderMap(map) : cv::Mat(100, 100, CV_8UC1, 205);
+  const common::map::OccupancyGrid& map = run.slam_map;
+  cv::Mat grey = map.width() > 0 ? slam::RenderMap(map) : cv::Mat(100, 100, CV_8UC1, 205);
   cv::Mat img;
   cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
   cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);

@@ -61,9 +61,9 @@ TEST(MatchFeatures, GreedyByProbabilitySameClassWithinRadius) {
 
 RunResult SmallRun() {
   RunResult run;
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.5;
-  run.slam_map = sim::map::OccupancyGrid(20, 10, info, sim::map::kFree);
+  run.slam_map = common::map::OccupancyGrid(20, 10, info, common::map::kFree);
   run.features = {Feature(1, FeatureClass::kClosedRoom, 0.7, 2.25, 1.25),
                   Feature(2, FeatureClass::kCorridor, 0.6, 7.25, 3.75)};
   run.world_from_map = Pose2(1.0, 0.0, 0.0);

@@ -36,12 +36,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/map/labels.h"
+#include "common/map/labels.h"
 
 namespace navfeat::infer {
 
-using sim::map::FeatureClass;
-using sim::map::kNumClasses;
+using common::map::FeatureClass;
+using common::map::kNumClasses;
 
 struct ScoredPoint {
   FeatureClass cls = FeatureClass::kClosedRoom;

@@ -4,13 +4,13 @@
 #include <exception>
 #include <iostream>
 
+#include "common/map/commands.h"
 #include "dataset/commands.h"
 #include "infer/commands.h"
 #include "infer/eval/commands.h"
 #include "sim/gen/commands.h"
-#include "sim/map/commands.h"
 #include "sim/run/commands.h"
-#include "sim/slam/commands.h"
+#include "slam/commands.h"
 #include "train/commands.h"
 
 int main(int argc, char** argv) {
@@ -19,10 +19,10 @@ int main(int argc, char** argv) {
       "detectors of closed rooms, open rooms and corridor openings in occupancy-grid maps."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "navfeat 0.1.0");
-  navfeat::sim::map::RegisterCommands(app);
+  navfeat::common::map::RegisterCommands(app);
   navfeat::sim::gen::RegisterCommands(app);
   navfeat::sim::run::RegisterCommands(app);
-  navfeat::sim::slam::RegisterCommands(app);
+  navfeat::slam::RegisterCommands(app);
   navfeat::dataset::RegisterCommands(app);
   navfeat::train::RegisterCommands(app);
   navfeat::infer::RegisterCommands(app);

@@ -4,13 +4,13 @@
 
 #include <chrono>
 
+#include "common/error.h"
+#include "common/map/map_io.h"
 #include "dataset/frame_input.h"
-#include "sim/common/error.h"
-#include "sim/log/carmen.h"
-#include "sim/map/map_io.h"
 #include "sim/run/recorder.h"
 #include "sim/run/trajectory.h"
-#include "sim/slam/log_input.h"
+#include "slam/log/carmen.h"
+#include "slam/log_input.h"
 
 namespace navfeat::infer {
 namespace {
@@ -51,26 +51,26 @@ Pipeline::Pipeline(FeatureDetector& detector, const PipelineOptions& options)
 Pipeline::Pipeline(const std::vector<FeatureDetector*>& detectors, const PipelineOptions& options)
     : options_(options), slam_(options.slam) {
   if (!(options.detect_interval_s >= 0)) {
-    throw sim::common::Error("pipeline: detect_interval_s must be >= 0");
+    throw common::Error("pipeline: detect_interval_s must be >= 0");
   }
-  if (detectors.empty()) throw sim::common::Error("pipeline: no detector");
+  if (detectors.empty()) throw common::Error("pipeline: no detector");
   const std::vector<TrackerOptions>& own = options.detector_trackers;
   if (!own.empty() && own.size() != detectors.size()) {
-    throw sim::common::Error("pipeline: detector_trackers holds " + std::to_string(own.size()) +
-                             " tracker options, expected one per detector (" +
-                             std::to_string(detectors.size()) + ") or none");
+    throw common::Error("pipeline: detector_trackers holds " + std::to_string(own.size()) +
+                        " tracker options, expected one per detector (" +
+                        std::to_string(detectors.size()) + ") or none");
   }
   lanes_.reserve(detectors.size());
   for (size_t k = 0; k < detectors.size(); ++k) {
     FeatureDetector* d = detectors[k];
-    if (!d) throw sim::common::Error("pipeline: null detector");
+    if (!d) throw common::Error("pipeline: null detector");
     lanes_.emplace_back(d, own.empty() ? options.tracker : own[k], options.describe);
     lanes_.back().result.detector = d->Name();
     lanes_.back().result.tracker = lanes_.back().tracker.options();
   }
 }
 
-const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const dataset::LaserScan& laser,
+const PipelineFrame* Pipeline::AddScan(const slam::Scan& scan, const dataset::LaserScan& laser,
                                        const std::optional<Pose2>& true_pose) {
   PipelineStats& st = shared_;
   if (st.scans == 0) first_time_s_ = scan.time_s;
@@ -78,7 +78,7 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
   ++st.scans;
   const int index = scan_index_++;
   auto t0 = Clock::now();
-  const sim::slam::AddScanResult r = slam_.AddScan(scan);
+  const slam::AddScanResult r = slam_.AddScan(scan);
   st.slam_wall_s += SecondsSince(t0);
 
   // A graph optimisation moved the poses: move the stored detections with the latest
@@ -88,7 +88,7 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
     last_optimizations_ = slam_.stats().optimizations;
     if (!frames0.empty()) {
       const PipelineFrame& last = frames0.back();
-      const std::vector<sim::slam::TrajectoryPoint> traj = slam_.Trajectory();
+      const std::vector<slam::TrajectoryPoint> traj = slam_.Trajectory();
       const Pose2 now = traj[last.scan_index].pose;
       const Pose2 correction = now * last.slam_pose.Inverse();
       for (Lane& lane : lanes_) lane.tracker.ApplyCorrection(correction);
@@ -144,8 +144,8 @@ const PipelineFrame* Pipeline::AddScan(const sim::slam::Scan& scan, const datase
 }
 
 void Pipeline::RunExploredPass() {
-  const std::vector<sim::slam::TrajectoryPoint> traj = slam_.Trajectory();
-  const sim::map::OccupancyGrid& map = slam_.Map();
+  const std::vector<slam::TrajectoryPoint> traj = slam_.Trajectory();
+  const common::map::OccupancyGrid& map = slam_.Map();
   std::vector<Tracker> trackers;
   for (const Lane& lane : lanes_) trackers.emplace_back(lane.tracker.options());
   const std::vector<PipelineFrame>& frames0 = lanes_[0].result.frames;
@@ -179,7 +179,7 @@ void Pipeline::RunExploredPass() {
 // The lane's frames again, through a fresh tracker at their final SLAM poses (the detections
 // are in the robot frame, so only the poses change).
 std::vector<TrackedFeature> Pipeline::Retrack(
-    Lane& lane, const std::vector<sim::slam::TrajectoryPoint>& trajectory) {
+    Lane& lane, const std::vector<slam::TrajectoryPoint>& trajectory) {
   const auto t0 = Clock::now();
   Tracker tracker(lane.tracker.options());
   for (const PipelineFrame& f : lane.result.frames) {
@@ -195,7 +195,7 @@ std::vector<RunResult> Pipeline::FinishAll() {
   shared_.slam_wall_s += SecondsSince(t0);
   shared_.duration_s = last_time_s_ - first_time_s_;
   if (options_.explored) RunExploredPass();
-  const std::vector<sim::slam::TrajectoryPoint> trajectory = slam_.Trajectory();
+  const std::vector<slam::TrajectoryPoint> trajectory = slam_.Trajectory();
   std::vector<RunResult> out;
   out.reserve(lanes_.size());
   for (Lane& lane : lanes_) {
@@ -220,7 +220,7 @@ std::vector<RunResult> Pipeline::FinishAll() {
 
 RunResult Pipeline::Finish() {
   if (lanes_.size() != 1) {
-    throw sim::common::Error("pipeline: Finish() is for one detector, use FinishAll()");
+    throw common::Error("pipeline: Finish() is for one detector, use FinishAll()");
   }
   return std::move(FinishAll().front());
 }
@@ -238,16 +238,16 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
   const auto start = Clock::now();
   const double cpu_start_s = ThreadCpuSeconds();
   source.sim.Validate();
-  const sim::map::OccupancyGrid grid = sim::map::LoadMap(source.map_yaml);
-  sim::map::MapLabels labels;
-  if (!source.labels_path.empty()) labels = sim::map::LoadLabels(source.labels_path);
+  const common::map::OccupancyGrid grid = common::map::LoadMap(source.map_yaml);
+  common::map::MapLabels labels;
+  if (!source.labels_path.empty()) labels = common::map::LoadLabels(source.labels_path);
   sim::world::World world(grid, labels, source.world, source.seed);
   sim::run::RunOptions run_options;
   run_options.sim = source.sim;
   const sim::plan::PlannedPath path = sim::run::PlanTrajectory(
       world, source.trajectory, sim::run::EffectivePlanOptions(run_options), source.map_yaml,
       source.enter_rooms);
-  const sim::map::MapLabels run_labels = world.labels();
+  const common::map::MapLabels run_labels = world.labels();
   const Eigen::Vector3d mount = source.sim.lidar.mount_offset;
   sim::run::Simulator simulator(std::move(world), path.points_m, path.start_yaw_rad, source.sim,
                                 source.seed);
@@ -266,7 +266,7 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
     sim::run::Frame f;
     try {
       f = simulator.Step();
-    } catch (const sim::common::Error& e) {
+    } catch (const common::Error& e) {
       if (!options.end_on_sim_error) throw;
       ended_early = e.what();
       break;
@@ -275,7 +275,7 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
     if (f.index == 0) first_true = f.true_pose;
     if (options.max_time_s > 0 && f.time_s > options.max_time_s) break;
     true_trajectory.push_back(f.true_pose);
-    const sim::slam::Scan scan = dataset::SlamScanOf(f, mount);
+    const slam::Scan scan = dataset::SlamScanOf(f, mount);
     const Pose2 true_pose(f.true_pose);
     const PipelineFrame* frame =
         pipeline.AddScan(scan, dataset::LaserScanOf(scan, f.scan.max_range_m), true_pose);
@@ -317,18 +317,18 @@ RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
                  const PipelineOptions& options, const FrameCallback& callback) {
   const auto start = Clock::now();
   const double cpu_start_s = ThreadCpuSeconds();
-  const sim::log::CarmenLog log = sim::log::ReadCarmenLog(log_path);
-  const sim::slam::LogScans scans = sim::slam::ScansFromLog(log);
+  const slam::log::CarmenLog log = slam::log::ReadCarmenLog(log_path);
+  const slam::LogScans scans = slam::ScansFromLog(log);
   if (scans.scans.empty()) {
-    throw sim::common::FileError(log_path, "", "no FLASER or ROBOTLASER1 scans to replay");
+    throw common::FileError(log_path, "", "no FLASER or ROBOTLASER1 scans to replay");
   }
   // The sensor's no-return range, per scan, from the same records the scans came from.
-  const std::vector<const sim::log::LaserRecord*> lasers = log.Lasers(scans.laser_type);
+  const std::vector<const slam::log::LaserRecord*> lasers = log.Lasers(scans.laser_type);
   Pipeline pipeline(detector, options);
   pipeline.set_callback(callback);
   const double t_first = scans.scans.front().time_s;
   for (size_t i = 0; i < scans.scans.size(); ++i) {
-    const sim::slam::Scan& s = scans.scans[i];
+    const slam::Scan& s = scans.scans[i];
     if (options.max_time_s > 0 && s.time_s - t_first > options.max_time_s) break;
     const double max_range_m = i < lasers.size() ? lasers[i]->max_range_m : 81.91;
     pipeline.AddScan(s, dataset::LaserScanOf(s, max_range_m));
@@ -343,7 +343,7 @@ RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
 Anchor ParseAnchor(const std::string& text) {
   if (text == "final") return Anchor::kFinal;
   if (text == "online") return Anchor::kOnline;
-  throw sim::common::Error("anchor \"" + text + "\": expected final or online");
+  throw common::Error("anchor \"" + text + "\": expected final or online");
 }
 
 const char* AnchorName(Anchor anchor) { return anchor == Anchor::kFinal ? "final" : "online"; }

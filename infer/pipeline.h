@@ -1,7 +1,7 @@
 // The online runtime (paper: the network runs at every SLAM map update while the robot
 // drives; detections go to the tracking module, the tracked features to the describe
 // module): a scan source — the simulator driving a planned trajectory, or a CARMEN log
-// replayed — feeds the SLAM (sim/slam); at every SLAM map update, and at least every
+// replayed — feeds the SLAM (slam); at every SLAM map update, and at least every
 // detect_interval_s besides, a detector frame is built exactly as the dataset records one
 // (dataset/frame_input.h: the raw scan and the 16 x 16 m local map of the SLAM map around the
 // SLAM pose), the detector runs, the tracker (infer/tracker.h) stores the detections in the
@@ -26,7 +26,7 @@
 // detector's result is exactly what a run with that detector alone gives (tested).
 //
 // Frames: all tracked positions and poses are in the SLAM map frame (its origin is the
-// first odometry pose, sim/slam/slam.h). Simulated runs also give world_from_map, the
+// first odometry pose, slam/slam.h). Simulated runs also give world_from_map, the
 // transform to the world (labels') frame: p_world = world_from_map.Apply(p_map).
 #ifndef NAVFEAT_INFER_PIPELINE_H_
 #define NAVFEAT_INFER_PIPELINE_H_
@@ -37,15 +37,15 @@
 #include <string>
 #include <vector>
 
+#include "common/map/grid.h"
+#include "common/map/labels.h"
 #include "infer/describe.h"
 #include "infer/detector.h"
 #include "infer/seen_walls.h"
 #include "infer/tracker.h"
-#include "sim/map/grid.h"
-#include "sim/map/labels.h"
 #include "sim/run/simulator.h"
-#include "sim/slam/slam.h"
 #include "sim/world/world.h"
+#include "slam/slam.h"
 
 namespace navfeat::infer {
 
@@ -77,7 +77,7 @@ struct PipelineOptions {
   // every detector. The labels' field of view (RunResult::label_in_view) is `tracker.view`.
   std::vector<TrackerOptions> detector_trackers;
   DescribeOptions describe;
-  sim::slam::Options slam;
+  slam::Options slam;
 };
 
 // A simulated run: the map, its labels (may be empty: no doors, no scoring), the trajectory
@@ -125,17 +125,17 @@ struct PipelineStats {
 };
 
 struct RunResult {
-  std::vector<TrackedFeature> features;                // the run's map (PipelineOptions::anchor)
-  std::vector<TrackedFeature> online_features;         // the online tracker's Map() at the end
-  std::vector<TrackedFeature> explored_features;       // the explored pass (if asked)
-  bool explored_pass = false;                          // it ran (it may have found nothing)
-  std::vector<Sentence> sentences;                     // in order
-  std::vector<PipelineFrame> frames;                   // every detector frame
-  std::vector<sim::slam::TrajectoryPoint> trajectory;  // final SLAM trajectory (map frame)
-  std::vector<Eigen::Vector3d> true_trajectory;        // simulation: true poses, world frame
-  sim::map::OccupancyGrid slam_map;                    // the final SLAM map
-  std::optional<Pose2> world_from_map;                 // simulation only
-  std::optional<sim::map::MapLabels> labels;           // simulation with labels: the run's labels
+  std::vector<TrackedFeature> features;           // the run's map (PipelineOptions::anchor)
+  std::vector<TrackedFeature> online_features;    // the online tracker's Map() at the end
+  std::vector<TrackedFeature> explored_features;  // the explored pass (if asked)
+  bool explored_pass = false;                     // it ran (it may have found nothing)
+  std::vector<Sentence> sentences;                // in order
+  std::vector<PipelineFrame> frames;              // every detector frame
+  std::vector<slam::TrajectoryPoint> trajectory;  // final SLAM trajectory (map frame)
+  std::vector<Eigen::Vector3d> true_trajectory;   // simulation: true poses, world frame
+  common::map::OccupancyGrid slam_map;            // the final SLAM map
+  std::optional<Pose2> world_from_map;            // simulation only
+  std::optional<common::map::MapLabels> labels;   // simulation with labels: the run's labels
   // Per label feature: at some detector frame it was in the field of view (true pose) and
   // in sight (LabelInSight): a label behind a wall was not seen and is no miss.
   std::vector<bool> label_in_view;
@@ -162,7 +162,7 @@ class Pipeline {
 
   // One scan; `laser` is the same scan as the detector reads it (dataset::LaserScan).
   // Returns the first detector's frame if one was made at this scan.
-  const PipelineFrame* AddScan(const sim::slam::Scan& scan, const dataset::LaserScan& laser,
+  const PipelineFrame* AddScan(const slam::Scan& scan, const dataset::LaserScan& laser,
                                const std::optional<Pose2>& true_pose = std::nullopt);
   // Ends the run: flushes the SLAM, runs the explored pass if asked, fills the results
   // (one per detector, in the constructor's order). Call once.
@@ -170,7 +170,7 @@ class Pipeline {
   // FinishAll() of a one-detector pipeline.
   RunResult Finish();
 
-  sim::slam::Slam& slam() { return slam_; }
+  slam::Slam& slam() { return slam_; }
   const Tracker& tracker(size_t detector = 0) const { return lanes_.at(detector).tracker; }
   size_t num_detectors() const { return lanes_.size(); }
   // Called with the first detector's frames.
@@ -188,10 +188,10 @@ class Pipeline {
   };
   void RunExploredPass();
   std::vector<TrackedFeature> Retrack(Lane& lane,
-                                      const std::vector<sim::slam::TrajectoryPoint>& trajectory);
+                                      const std::vector<slam::TrajectoryPoint>& trajectory);
 
   PipelineOptions options_;
-  sim::slam::Slam slam_;
+  slam::Slam slam_;
   std::vector<Lane> lanes_;
   FrameCallback callback_;
   PipelineStats shared_;                         // the detector-independent counts and times
@@ -234,7 +234,7 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
                                      const PipelineOptions& options,
                                      const FrameCallback& callback = {});
 
-// Replays a CARMEN log (sim/slam/log_input.h: FLASER, else ROBOTLASER1) with the pipeline.
+// Replays a CARMEN log (slam/log_input.h: FLASER, else ROBOTLASER1) with the pipeline.
 RunResult RunLog(const std::string& log_path, FeatureDetector& detector,
                  const PipelineOptions& options, const FrameCallback& callback = {});
 

@@ -6,15 +6,15 @@
 #include <filesystem>
 #include <map>
 
+#include "common/error.h"
+#include "common/map/map_io.h"
+#include "common/random.h"
 #include "dataset/generate.h"
 #include "infer/feature_map.h"
 #include "infer/test_detectors.h"
-#include "sim/common/error.h"
-#include "sim/common/random.h"
-#include "sim/log/carmen.h"
-#include "sim/map/map_io.h"
 #include "sim/run/recorder.h"
 #include "sim/run/test_building.h"
+#include "slam/log/carmen.h"
 #include "train/network.h"
 #include "train/weights_file.h"
 
@@ -44,9 +44,9 @@ class AheadDetectorForTest : public FeatureDetector {
 };
 
 // The labels of the run (door classes follow the doors the world draws from the seed).
-sim::map::MapLabels RunLabels(const SimSource& src) {
-  return sim::world::World(sim::map::LoadMap(src.map_yaml), sim::map::LoadLabels(src.labels_path),
-                           src.world, src.seed)
+common::map::MapLabels RunLabels(const SimSource& src) {
+  return sim::world::World(common::map::LoadMap(src.map_yaml),
+                           common::map::LoadLabels(src.labels_path), src.world, src.seed)
       .labels();
 }
 
@@ -79,7 +79,7 @@ SimSource Office() {
 double NearestLabel(const RunResult& run, const TrackedFeature& f) {
   double best = INFINITY;
   const Eigen::Vector2d p = run.world_from_map->Apply(f.position_m);
-  for (const sim::map::Feature& l : run.labels->features) {
+  for (const common::map::Feature& l : run.labels->features) {
     if (l.cls == f.cls) best = std::min(best, (l.position_m - p).norm());
   }
   return best;
@@ -194,17 +194,17 @@ TEST(Pipeline, AnchorNames) {
   try {
     ParseAnchor("late");
     FAIL() << "no error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("expected final or online"), std::string::npos);
   }
 }
 
 // A 4 x 2 m room of 0.1 m cells with a wall at x = 2 m: what the sensor at (1, 1) sees.
 TEST(Pipeline, LabelsBehindAWallAreNotSeen) {
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  sim::map::OccupancyGrid grid(40, 20, info, sim::map::kFree);
-  for (int row = 0; row < 20; ++row) grid.at(20, row) = sim::map::kOccupied;
+  common::map::OccupancyGrid grid(40, 20, info, common::map::kFree);
+  for (int row = 0; row < 20; ++row) grid.at(20, row) = common::map::kOccupied;
   const sim::world::World world(grid, {}, {}, 1);
   const Pose2 sensor(1.0, 1.0, 0.0);
   EXPECT_TRUE(LabelInSight(world, sensor, {1.5, 1.5}));   // free line
@@ -257,7 +257,7 @@ TEST(Pipeline, DetectorInputsAreTheDatasetFramesOfTheSameDrive) {
   const std::vector<dataset::Frame> frames = dataset::GenerateRun(job, g, {});
   ASSERT_EQ(frames.size(), 40u);
   SimSource src = Office();
-  src.seed = sim::common::Rng::ForStream(g.seed, job.run_id).NextU64();  // GenerateRun's
+  src.seed = common::Rng::ForStream(g.seed, job.run_id).NextU64();  // GenerateRun's
   src.trajectory = g.trajectory;
   RecordingDetector rec;
   PipelineOptions o;
@@ -285,7 +285,7 @@ TEST(Pipeline, DetectionAtMapUpdatesOnly) {
   for (const PipelineFrame& f : run.frames) EXPECT_TRUE(f.map_update);
   EXPECT_LT(run.stats.detector_frames, 60);
   o.detect_interval_s = -1;
-  EXPECT_THROW(RunSimulation(src, oracle, o), sim::common::Error);
+  EXPECT_THROW(RunSimulation(src, oracle, o), common::Error);
 }
 
 // Everything a detector's result says about the run, timings aside, exactly (%.17g).
@@ -354,9 +354,9 @@ TEST(Pipeline, SharedRunEqualsSeparateRuns) {
   EXPECT_EQ(both[0].seen_wall, ra.seen_wall);
   EXPECT_EQ(both[1].seen_wall, ra.seen_wall);
   EXPECT_GT(both[0].stats.cpu_s, 0.0);
-  EXPECT_THROW(Pipeline(std::vector<FeatureDetector*>{}, o), sim::common::Error);
+  EXPECT_THROW(Pipeline(std::vector<FeatureDetector*>{}, o), common::Error);
   Pipeline two(std::vector<FeatureDetector*>{&shared_a, &shared_b}, o);
-  EXPECT_THROW(two.Finish(), sim::common::Error);  // two results: FinishAll()
+  EXPECT_THROW(two.Finish(), common::Error);  // two results: FinishAll()
 }
 
 // Each detector of a shared run may have its own tracker options: the paper's rule reports
@@ -386,7 +386,7 @@ TEST(Pipeline, DetectorsMayHaveTheirOwnTrackerOptions) {
   try {
     Pipeline p(std::vector<FeatureDetector*>{&a, &b}, o);
     FAIL() << "one tracker option for two detectors";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("expected one per detector (2) or none"),
               std::string::npos);
   }
@@ -399,7 +399,7 @@ TEST(Pipeline, SimulatorFailureEndsTheRunWhenAsked) {
   src.sim.max_time_s = 5.0;  // the route needs far longer
   OracleDetector oracle(RunLabels(src));
   PipelineOptions o;
-  EXPECT_THROW(RunSimulation(src, oracle, o), sim::common::Error);
+  EXPECT_THROW(RunSimulation(src, oracle, o), common::Error);
   o.end_on_sim_error = true;
   const RunResult run = RunSimulation(src, oracle, o);
   EXPECT_NE(run.ended_early.find("time limit"), std::string::npos) << run.ended_early;
@@ -426,9 +426,9 @@ TEST(Pipeline, LogReplayIsTimeShiftInvariant) {
   const std::string log_path = dir + "/run/" + sim::run::kLogFile;
 
   constexpr double kShiftS = 1134864645.0;
-  sim::log::CarmenLog log = sim::log::ReadCarmenLog(log_path);
-  sim::log::CarmenWriter shifted;
-  for (sim::log::Record& r : log.records) {
+  slam::log::CarmenLog log = slam::log::ReadCarmenLog(log_path);
+  slam::log::CarmenWriter shifted;
+  for (slam::log::Record& r : log.records) {
     std::visit(
         [&](auto& rec) {
           rec.stamp.ipc_timestamp_s += kShiftS;

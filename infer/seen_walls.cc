@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.h"
 #include "infer/pipeline.h"
-#include "sim/common/error.h"
 
 namespace navfeat::infer {
 namespace {
 
-using sim::map::OccupancyGrid;
+using common::map::OccupancyGrid;
 using sim::world::UnknownPolicy;
 
 constexpr int kAxisRadiusCells = 2;  // the 5 x 5 window of a cell's wall direction
@@ -22,7 +22,7 @@ bool FreeAt(const OccupancyGrid& g, int ix, int iy) {
 // An obstacle is what stops the laser (sim/world/raycast.h).
 uint8_t ExposedFaces(const OccupancyGrid& g, int ix, int iy, UnknownPolicy unknown) {
   const bool obstacle = g.IsOccupied(ix, iy) ||
-                        (unknown == UnknownPolicy::kHit && g.at(ix, iy) == sim::map::kUnknown);
+                        (unknown == UnknownPolicy::kHit && g.at(ix, iy) == common::map::kUnknown);
   if (!obstacle) return 0;
   return (FreeAt(g, ix + 1, iy) ? 1 : 0) | (FreeAt(g, ix - 1, iy) ? 2 : 0) |
          (FreeAt(g, ix, iy + 1) ? 4 : 0) | (FreeAt(g, ix, iy - 1) ? 8 : 0);
@@ -84,8 +84,8 @@ SeenWalls::SeenWalls(const sim::world::World& world, UnknownPolicy unknown, cons
                      double sight_tolerance_m)
     : world_(world), view_(view), sight_tolerance_m_(sight_tolerance_m) {
   if (!(sight_tolerance_m >= 0.0)) {
-    throw sim::common::Error("seen walls: sight_tolerance_m must be >= 0, got " +
-                             std::to_string(sight_tolerance_m));
+    throw common::Error("seen walls: sight_tolerance_m must be >= 0, got " +
+                        std::to_string(sight_tolerance_m));
   }
   Surface s = SurfaceOf(world.grid(), unknown);
   samples_ = std::move(s.samples);

@@ -31,7 +31,7 @@
 // (rows of a row-major list), a cell once seen is not tested again, and the face test comes
 // before the ray.
 //
-// Coordinates: world metres, the map frame of sim/map/grid.h; cells are that grid's.
+// Coordinates: world metres, the map frame of common/map/grid.h; cells are that grid's.
 #ifndef NAVFEAT_INFER_SEEN_WALLS_H_
 #define NAVFEAT_INFER_SEEN_WALLS_H_
 
@@ -39,10 +39,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/map/grid.h"
 #include "infer/tracker.h"
-#include "sim/map/grid.h"
-#include "sim/slam/pose2.h"
 #include "sim/world/world.h"
+#include "slam/pose2.h"
 
 namespace navfeat::infer {
 
@@ -55,9 +55,9 @@ struct WallSample {
 inline constexpr double kWallSightToleranceM = 0.1;
 
 // The wall surface of `grid` with each cell's length, in storage order (rows from the
-// bottom, sim/map/grid.h); `unknown` as the world's laser treats unknown cells.
+// bottom, common/map/grid.h); `unknown` as the world's laser treats unknown cells.
 std::vector<WallSample> WallSurface(
-    const sim::map::OccupancyGrid& grid,
+    const common::map::OccupancyGrid& grid,
     sim::world::UnknownPolicy unknown = sim::world::UnknownPolicy::kHit);
 
 // Marks the surface of world.grid() seen over a run's frames; `unknown`: the world's

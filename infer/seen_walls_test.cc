@@ -4,18 +4,18 @@
 
 #include <cmath>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 namespace {
 
-using sim::map::kFree;
-using sim::map::kOccupied;
-using sim::map::OccupancyGrid;
+using common::map::kFree;
+using common::map::kOccupied;
+using common::map::OccupancyGrid;
 constexpr auto kHit = sim::world::UnknownPolicy::kHit;
 
 OccupancyGrid FreeGrid(int w, int h) {
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
   return OccupancyGrid(w, h, info, kFree);
 }
@@ -73,7 +73,7 @@ TEST(WallSurface, LoneCellAndThinWall) {
 TEST(WallSurface, UnknownIsWallWhereTheLaserStopsAtIt) {
   OccupancyGrid g = FreeGrid(10, 10);
   for (int x = 0; x < 10; ++x) {
-    for (int y = 5; y < 10; ++y) g.at(x, y) = sim::map::kUnknown;
+    for (int y = 5; y < 10; ++y) g.at(x, y) = common::map::kUnknown;
   }
   const std::vector<WallSample> hit = WallSurface(g);
   ASSERT_EQ(hit.size(), 10u);
@@ -132,7 +132,7 @@ TEST(SeenWalls, OnlyInTheFieldOfView) {
   const Pose2 facing(3.02, 1.0, M_PI / 2);
   near.Mark(facing, facing);
   EXPECT_TRUE(near.Seen().empty());
-  EXPECT_THROW(SeenWalls(world, kHit, FieldOfView{}, -1.0), sim::common::Error);
+  EXPECT_THROW(SeenWalls(world, kHit, FieldOfView{}, -1.0), common::Error);
 }
 
 }  // namespace

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/map/labels.h"
 #include "infer/detector.h"
-#include "sim/map/labels.h"
 
 namespace navfeat::infer {
 
@@ -23,13 +23,13 @@ namespace navfeat::infer {
 // robot-frame detections of a perfect detector, whatever the frame's SLAM pose.
 class OracleDetector : public FeatureDetector {
  public:
-  explicit OracleDetector(sim::map::MapLabels labels, std::map<double, Pose2> true_pose = {})
+  explicit OracleDetector(common::map::MapLabels labels, std::map<double, Pose2> true_pose = {})
       : labels_(std::move(labels)), true_pose_(std::move(true_pose)) {}
   std::vector<Detection> Detect(const DetectorInput& in) override {
     ++calls;
     std::vector<dataset::Detection> found;
     const Pose2 seen_from = true_pose_.empty() ? in.robot_pose : true_pose_.at(in.time_s);
-    for (const sim::map::Feature& f : labels_.features) {
+    for (const common::map::Feature& f : labels_.features) {
       const Eigen::Vector2d p = seen_from.Inverse().Apply(f.position_m);
       if (std::abs(p.x()) >= 4 || std::abs(p.y()) >= 4) continue;
       dataset::Detection d;
@@ -49,7 +49,7 @@ class OracleDetector : public FeatureDetector {
   std::function<void(const DetectorInput&)> on_input;  // sees every frame (a test's checks)
 
  private:
-  sim::map::MapLabels labels_;
+  common::map::MapLabels labels_;
   std::map<double, Pose2> true_pose_;
 };
 

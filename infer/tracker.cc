@@ -9,11 +9,11 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 
-using sim::common::Error;
+using common::Error;
 
 bool InFieldOfView(const FieldOfView& view, const Pose2& robot, const Eigen::Vector2d& p_m) {
   const Eigen::Vector2d r = robot.Inverse().Apply(p_m);

@@ -44,7 +44,7 @@
 // (every track reported at once) is min_frames 1, min_support 0 (TrackSupport::Paper()).
 //
 // Frames: robot frame x forward, y left (REP 103); robot poses and all feature positions are
-// in the global map frame of sim/map/grid.h, Pose2 conventions (sim/slam/pose2.h).
+// in the global map frame of common/map/grid.h, Pose2 conventions (slam/pose2.h).
 #ifndef NAVFEAT_INFER_TRACKER_H_
 #define NAVFEAT_INFER_TRACKER_H_
 
@@ -56,14 +56,14 @@
 #include <string>
 #include <vector>
 
+#include "common/map/labels.h"
 #include "dataset/targets.h"
-#include "sim/map/labels.h"
-#include "sim/slam/pose2.h"
+#include "slam/pose2.h"
 
 namespace navfeat::infer {
 
-using sim::map::FeatureClass;
-using sim::slam::Pose2;
+using common::map::FeatureClass;
+using slam::Pose2;
 
 struct FieldOfView {
   double half_extent_m = dataset::kNetworkViewM / 2;  // the detector crop (GridOptions)

@@ -7,7 +7,7 @@
 #include <map>
 #include <numeric>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer {
 namespace {
@@ -146,7 +146,7 @@ TEST(TrackLinkTest, ModeSplitTextForms) {
   EXPECT_EQ(TrackLinkName(ParseTrackLink("closed-modes=0.3")), "closed-modes=0.3");
   for (const char* bad : {"corridor-modes=0", "corridor-modes=-1", "modes=0.4",
                           "corridor-modes=0.4+corridor-modes=0.5"}) {
-    EXPECT_THROW(ParseTrackLink(bad), sim::common::Error) << bad;
+    EXPECT_THROW(ParseTrackLink(bad), common::Error) << bad;
   }
 }
 
@@ -341,17 +341,17 @@ TEST(TrackerTest, GlobalFrameCorrectionMovesEverything) {
 TEST(TrackerTest, RejectsBadInput) {
   Tracker t;
   t.Update(5, kOrigin, {});
-  EXPECT_THROW(t.Update(4.9, kOrigin, {}), sim::common::Error);
-  EXPECT_THROW(t.Update(6, kOrigin, {Det(NAN, 0)}), sim::common::Error);
+  EXPECT_THROW(t.Update(4.9, kOrigin, {}), common::Error);
+  EXPECT_THROW(t.Update(6, kOrigin, {Det(NAN, 0)}), common::Error);
   TrackerOptions o;
   o.link.same_class_m[1] = 0;
-  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  EXPECT_THROW(Tracker{o}, common::Error);
   o = {};
   o.link.cross_class_m = 1.5;  // longer than the same-class links
-  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  EXPECT_THROW(Tracker{o}, common::Error);
   o = {};
   o.lifetime_s = -1;
-  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  EXPECT_THROW(Tracker{o}, common::Error);
 }
 
 // --- Class-aware linking. ---
@@ -481,7 +481,7 @@ TEST(TrackLinkTest, ParsesAndNamesLinks) {
     try {
       ParseTrackLink(bad);
       ADD_FAILURE() << "accepted \"" << bad << "\"";
-    } catch (const sim::common::Error& e) {
+    } catch (const common::Error& e) {
       EXPECT_NE(std::string(e.what()).find("track link \"" + std::string(bad) + "\""),
                 std::string::npos);
     }
@@ -665,19 +665,19 @@ TEST(TrackSupportTest, ParsesAndNamesRules) {
   for (const char* bad :
        {"", "Paper", "frames", "frames=", "frames=0", "frames=2.5", "frames=x", "support=-1",
         "support=nan", "frames=2+frames=3", "frames=2+", "depth=1"}) {
-    EXPECT_THROW(ParseTrackSupport(bad), sim::common::Error) << bad;
+    EXPECT_THROW(ParseTrackSupport(bad), common::Error) << bad;
   }
   try {
     ParseTrackSupport("frames=0");
     FAIL();
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("expected paper, frames=N"), std::string::npos);
   }
   TrackerOptions o;
   o.support.min_frames = 0;
-  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  EXPECT_THROW(Tracker{o}, common::Error);
   o.support = {1, -0.5};
-  EXPECT_THROW(Tracker{o}, sim::common::Error);
+  EXPECT_THROW(Tracker{o}, common::Error);
 }
 
 }  // namespace

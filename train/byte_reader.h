@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 
@@ -21,8 +21,8 @@ struct ByteReader {
 
   void Take(void* dst, size_t n, const std::string& where) {
     if (bytes.size() - pos < n) {
-      throw sim::common::FileError(path, where,
-                                   "file truncated (" + std::to_string(bytes.size()) + " bytes)");
+      throw common::FileError(path, where,
+                              "file truncated (" + std::to_string(bytes.size()) + " bytes)");
     }
     std::memcpy(dst, bytes.data() + pos, n);
     pos += n;
@@ -36,8 +36,8 @@ struct ByteReader {
   std::string Str(const std::string& where) {
     const uint32_t n = U32(where);
     if (n > bytes.size() - pos) {
-      throw sim::common::FileError(path, where,
-                                   "file truncated or corrupt (length " + std::to_string(n) + ")");
+      throw common::FileError(path, where,
+                              "file truncated or corrupt (length " + std::to_string(n) + ")");
     }
     std::string s(n, '\0');
     Take(s.data(), n, where);

@@ -24,11 +24,11 @@ TEST(ByteReader, TruncationNamesFileAndPlace) {
   try {
     r.Str("tensor 2 name");
     FAIL() << "no error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(std::string(e.what()), "f.bin: tensor 2 name: file truncated or corrupt (length 10)");
   }
   ByteReader short_read{"f.bin", std::string("xy")};
-  EXPECT_THROW(short_read.U32("magic"), sim::common::Error);
+  EXPECT_THROW(short_read.U32("magic"), common::Error);
 }
 
 }  // namespace

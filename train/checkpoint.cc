@@ -5,15 +5,15 @@
 #include <map>
 #include <sstream>
 
-#include "dataset/crc32.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/crc32.h"
+#include "common/error.h"
 #include "train/byte_reader.h"
 
 namespace navfeat::train {
 namespace {
 
-using sim::common::FileError;
+using common::FileError;
 
 void PutTensor(std::string& s, const std::string& name, const Tensor& t) {
   PutU32(s, static_cast<uint32_t>(name.size()));
@@ -85,13 +85,13 @@ void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network
   }
   if (info.best_epoch > 0)
     for (const auto& [name, t] : best.StateTensors()) PutTensor(s, "best/" + name, *t);
-  PutU32(s, dataset::Crc32(s.data(), s.size()));
-  sim::common::WriteFileAtomically(path, s);
+  PutU32(s, common::Crc32(s.data(), s.size()));
+  common::WriteFileAtomically(path, s);
 }
 
 CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Network& net,
                               Adadelta& opt, Network& best) {
-  const std::string bytes = sim::common::ReadFile(path);
+  const std::string bytes = common::ReadFile(path);
   ByteReader r{path, bytes};
   char magic[4];
   r.Take(magic, 4, "header");
@@ -107,7 +107,7 @@ CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Netwo
   if (bytes.size() < 12) throw FileError(path, "checksum", "file truncated");
   uint32_t crc;
   std::memcpy(&crc, bytes.data() + bytes.size() - 4, 4);
-  if (crc != dataset::Crc32(bytes.data(), bytes.size() - 4))
+  if (crc != common::Crc32(bytes.data(), bytes.size() - 4))
     throw FileError(path, "checksum", "checksum mismatch: file truncated or corrupt");
 
   const std::string meta = r.Str("meta");

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 namespace {
@@ -14,7 +14,7 @@ namespace {
 std::string ErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     return e.what();
   }
   return "(no error)";
@@ -44,7 +44,7 @@ class CheckpointTest : public ::testing::Test {
     info_.log = {r, r};
     info_.log[1].epoch = 2;
     SaveCheckpoint(path_, info_, net_, opt_, best_);
-    bytes_ = sim::common::ReadFile(path_);
+    bytes_ = common::ReadFile(path_);
   }
   void TearDown() override { std::filesystem::remove(path_); }
 
@@ -74,7 +74,7 @@ TEST_F(CheckpointTest, RoundTripIsExact) {
     for (int64_t k = 0; k < a[i].second->size(); ++k)
       ASSERT_EQ((*a[i].second)[k], (*b[i].second)[k]) << a[i].first;
   SaveCheckpoint(path_, got, net, opt, best);
-  EXPECT_EQ(sim::common::ReadFile(path_), bytes_);
+  EXPECT_EQ(common::ReadFile(path_), bytes_);
 }
 
 TEST_F(CheckpointTest, OtherSetupNamesTheKeyAndBothValues) {
@@ -112,15 +112,15 @@ TEST_F(CheckpointTest, CorruptAndTruncatedFilesFailTheChecksum) {
   Adadelta opt(net.Parameters());
   std::string b = bytes_;
   b[b.size() / 2] ^= 0x01;
-  sim::common::WriteFileAtomically(path_, b);
+  common::WriteFileAtomically(path_, b);
   EXPECT_EQ(ErrorOf([&] { LoadCheckpoint(path_, info_.setup, net, opt, best); }),
             path_ + ": checksum: checksum mismatch: file truncated or corrupt");
-  sim::common::WriteFileAtomically(path_, bytes_.substr(0, bytes_.size() - 10));
+  common::WriteFileAtomically(path_, bytes_.substr(0, bytes_.size() - 10));
   EXPECT_EQ(ErrorOf([&] { LoadCheckpoint(path_, info_.setup, net, opt, best); }),
             path_ + ": checksum: checksum mismatch: file truncated or corrupt");
   b = bytes_;
   b[0] = 'X';
-  sim::common::WriteFileAtomically(path_, b);
+  common::WriteFileAtomically(path_, b);
   EXPECT_EQ(ErrorOf([&] { LoadCheckpoint(path_, info_.setup, net, opt, best); }),
             path_ + ": header: not a navfeat checkpoint (magic NVCK expected)");
 }

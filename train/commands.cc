@@ -4,7 +4,7 @@
 #include <memory>
 #include <sstream>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/trainer.h"
 
 namespace navfeat::train {
@@ -31,8 +31,8 @@ std::vector<double> ParseList(const std::string& text, size_t n, const std::stri
     ok = ok && !f.empty() && *end == '\0';
   }
   if (!ok || v.size() != n) {
-    throw sim::common::Error(option + " \"" + text + "\": expected " + std::to_string(n) +
-                             " comma-separated numbers");
+    throw common::Error(option + " \"" + text + "\": expected " + std::to_string(n) +
+                        " comma-separated numbers");
   }
   return v;
 }
@@ -41,29 +41,27 @@ void Run(TrainArgs& a) {
   TrainOptions& o = a.options;
   const std::optional<ModelKind> kind = ParseModelKind(a.model);
   if (!kind || *kind == ModelKind::kUnknown)
-    throw sim::common::Error("--model \"" + a.model + "\": expected laser, map or combined");
+    throw common::Error("--model \"" + a.model + "\": expected laser, map or combined");
   o.model = *kind;
   o.progress = !a.no_progress;
   const std::vector<double> al = ParseList(a.alpha, 3, "--alpha");
   o.alpha = {static_cast<float>(al[0]), static_cast<float>(al[1]), static_cast<float>(al[2])};
   if (std::abs(al[0] + al[1] + al[2] - 1.0) > 1e-6) {
-    throw sim::common::Error("--alpha \"" + a.alpha +
-                             "\": the weights (ce, xy, conf) must sum to 1");
+    throw common::Error("--alpha \"" + a.alpha + "\": the weights (ce, xy, conf) must sum to 1");
   }
   if (!a.widths.empty()) {
     const std::vector<double> w = ParseList(a.widths, 5, "--widths");
     std::array<int, 5> iw;
     for (int k = 0; k < 5; ++k) {
       iw[k] = static_cast<int>(w[k]);
-      if (iw[k] != w[k])
-        throw sim::common::Error("--widths \"" + a.widths + "\": integers expected");
+      if (iw[k] != w[k]) throw common::Error("--widths \"" + a.widths + "\": integers expected");
     }
     o.widths = iw;
   }
   if (a.targets == "observable") {
     o.observable_targets = true;
   } else if (a.targets != "all") {
-    throw sim::common::Error("--targets: \"" + a.targets + "\", expected all or observable");
+    throw common::Error("--targets: \"" + a.targets + "\", expected all or observable");
   }
   const TrainResult r = Train(o);
   if (r.epochs_run == 0) {

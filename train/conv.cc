@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/conv_kernels.h"
 #include "train/conv_layout.h"
 #include "train/conv_small.h"
@@ -178,12 +178,11 @@ void CheckPart(ForwardKernel k, const ConvGeom& g, const Part& p) {
   if (k == ForwardKernel::kRows) ok = ok && p.c0 == 0 && p.c1 == cout;
   if (!ok) {
     const char* const names[] = {"row", "Winograd", "small-plane"};
-    throw sim::common::Error(std::string("conv::ForwardPart: rows [") + std::to_string(p.row0) +
-                             ", " + std::to_string(p.row1) + "), channels [" +
-                             std::to_string(p.c0) + ", " + std::to_string(p.c1) + ") of a " +
-                             std::to_string(ho) + "-row, " + std::to_string(cout) +
-                             "-channel output is not a part the " + names[static_cast<int>(k)] +
-                             " kernel computes alone");
+    throw common::Error(std::string("conv::ForwardPart: rows [") + std::to_string(p.row0) + ", " +
+                        std::to_string(p.row1) + "), channels [" + std::to_string(p.c0) + ", " +
+                        std::to_string(p.c1) + ") of a " + std::to_string(ho) + "-row, " +
+                        std::to_string(cout) + "-channel output is not a part the " +
+                        names[static_cast<int>(k)] + " kernel computes alone");
   }
 }
 
@@ -191,7 +190,7 @@ void ForwardPart(ForwardKernel k, const ConvGeom& g, const float* x, const float
                  const Epilogue& e, float* y, const Shortcut* sc, const Part& part, Scratch& s) {
   CheckPart(k, g, part);
   if (k == ForwardKernel::kWinograd) {
-    if (sc) throw sim::common::Error("conv::ForwardPart: no shortcut with Winograd");
+    if (sc) throw common::Error("conv::ForwardPart: no shortcut with Winograd");
     conv_winograd::ForwardPart(g, x, packed, e, y, part, s);
   } else if (k == ForwardKernel::kSmall) {
     conv_small::ForwardPart(g, x, packed, e, y, sc, part, s);
@@ -236,7 +235,7 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
     return a;
   };
   constexpr int kMaxStride = 8;
-  if (st > kMaxStride) throw sim::common::Error("conv::BackwardData: stride > 8 not supported");
+  if (st > kMaxStride) throw common::Error("conv::BackwardData: stride > 8 not supported");
   Axis ay[kMaxStride], ax[kMaxStride];
   int A = 0, need_h = 0, need_w = 0, umax = 0, vmax = 0;
   for (int ph = 0; ph < nph1; ++ph) {

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/conv_kernels.h"
 
 namespace navfeat::train::conv_small {
@@ -139,7 +139,7 @@ void RunBlock(const Call& c, int n, int p0, int mr, int v0, int v1, float* pslab
 
 void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* packed,
              const conv::Epilogue& e, float* y, conv::Scratch& s, const conv::Shortcut* sc) {
-  if (g.k > 8) throw sim::common::Error("conv_small::Forward: kernel larger than 8");
+  if (g.k > 8) throw common::Error("conv_small::Forward: kernel larger than 8");
   const Call c(g, x, packed, e, y, sc);
   const int nblocks = (c.npix + kPixels - 1) / kPixels;
   s.small.Resize({omp_get_max_threads(), 1, 1, static_cast<int>(c.per_thread)});
@@ -155,7 +155,7 @@ void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* pa
 void ForwardPart(const conv::ConvGeom& g, const float* x, const float* packed,
                  const conv::Epilogue& e, float* y, const conv::Shortcut* sc,
                  const conv::Part& part, conv::Scratch& s) {
-  if (g.k > 8) throw sim::common::Error("conv_small::ForwardPart: kernel larger than 8");
+  if (g.k > 8) throw common::Error("conv_small::ForwardPart: kernel larger than 8");
   const Call c(g, x, packed, e, y, sc);
   s.small.Resize({1, 1, 1, static_cast<int>(c.per_thread)});
   const int p1 = part.row1 * g.wo();

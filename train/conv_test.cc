@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/error.h"
-#include "sim/common/random.h"
+#include "common/error.h"
+#include "common/random.h"
 #include "train/conv_kernels.h"
 #include "train/test_random.h"
 
@@ -259,14 +259,14 @@ TEST(ConvPart, ChecksThePart) {
   EXPECT_NO_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{0, 4, 0, 48}));
   EXPECT_NO_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{4, 10, 8, 48}));
   EXPECT_NO_THROW(CheckPart(ForwardKernel::kRows, g, Part{0, 0, 0, 0}));  // empty
-  EXPECT_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{3, 10, 0, 48}), sim::common::Error);
-  EXPECT_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{0, 10, 0, 20}), sim::common::Error);
-  EXPECT_THROW(CheckPart(ForwardKernel::kSmall, g, Part{0, 10, 8, 48}), sim::common::Error);
-  EXPECT_THROW(CheckPart(ForwardKernel::kSmall, g, Part{0, 11, 0, 48}), sim::common::Error);
-  EXPECT_THROW(CheckPart(ForwardKernel::kRows, g, Part{0, 10, 0, 16}), sim::common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{3, 10, 0, 48}), common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kWinograd, g, Part{0, 10, 0, 20}), common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kSmall, g, Part{0, 10, 8, 48}), common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kSmall, g, Part{0, 11, 0, 48}), common::Error);
+  EXPECT_THROW(CheckPart(ForwardKernel::kRows, g, Part{0, 10, 0, 16}), common::Error);
   try {
     CheckPart(ForwardKernel::kRows, g, Part{0, 10, 0, 16});
-  } catch (const sim::common::Error& err) {
+  } catch (const common::Error& err) {
     EXPECT_STREQ(err.what(),
                  "conv::ForwardPart: rows [0, 10), channels [0, 16) of a 10-row, 48-channel "
                  "output is not a part the row kernel computes alone");

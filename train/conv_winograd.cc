@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/conv_kernels.h"
 
 namespace navfeat::train::conv_winograd {
@@ -116,7 +116,7 @@ void DeinterleaveGeneric(const float* xr, int w, int rowlen, float* e, float* o)
 }
 
 void Pack(const conv::ConvGeom& g, const float* w, Tensor* packed) {
-  if (!Applies(g)) throw sim::common::Error("conv_winograd::Pack: not a 3x3 stride-1 pad-1 layer");
+  if (!Applies(g)) throw common::Error("conv_winograd::Pack: not a 3x3 stride-1 pad-1 layer");
   const int ncob = (g.cout + 7) / 8;
   packed->Resize({kF, ncob, g.cin, 8});
   packed->SetZero();
@@ -231,8 +231,7 @@ void RunItem(const Plan& p, const conv::ConvGeom& g, const RowKernels& k, int n,
 
 void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* packed,
              const conv::Epilogue& e, float* y, conv::Scratch& s) {
-  if (!Applies(g))
-    throw sim::common::Error("conv_winograd::Forward: not a 3x3 stride-1 pad-1 layer");
+  if (!Applies(g)) throw common::Error("conv_winograd::Forward: not a 3x3 stride-1 pad-1 layer");
   const Plan p = MakePlan(g, batch);
   s.wino.Resize({omp_get_max_threads(), 1, 1, static_cast<int>(p.per_thread)});
   const RowKernels k = ChooseKernels();
@@ -251,7 +250,7 @@ void Forward(const conv::ConvGeom& g, int batch, const float* x, const float* pa
 void ForwardPart(const conv::ConvGeom& g, const float* x, const float* packed,
                  const conv::Epilogue& e, float* y, const conv::Part& part, conv::Scratch& s) {
   if (!Applies(g))
-    throw sim::common::Error("conv_winograd::ForwardPart: not a 3x3 stride-1 pad-1 layer");
+    throw common::Error("conv_winograd::ForwardPart: not a 3x3 stride-1 pad-1 layer");
   const Plan p = MakePlan(g, 1);
   s.wino.Resize({1, 1, 1, static_cast<int>(p.per_thread)});
   const RowKernels k = ChooseKernels();

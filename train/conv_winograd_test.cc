@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "train/conv_kernels.h"
 #include "train/test_random.h"
 

@@ -11,8 +11,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 namespace {
@@ -52,7 +52,7 @@ std::vector<EpochRecord> ParseLogCsv(const std::string& text, const std::string&
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line != kHeader)
-    throw sim::common::FileError(file, "line 1", std::string("expected the header ") + kHeader);
+    throw common::FileError(file, "line 1", std::string("expected the header ") + kHeader);
   std::vector<EpochRecord> log;
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
@@ -63,13 +63,12 @@ std::vector<EpochRecord> ParseLogCsv(const std::string& text, const std::string&
       char* end = nullptr;
       const double d = std::strtod(f.c_str(), &end);
       if (f.empty() || *end != '\0') {
-        throw sim::common::FileError(file, "line " + std::to_string(n),
-                                     "\"" + f + "\" is not a number");
+        throw common::FileError(file, "line " + std::to_string(n), "\"" + f + "\" is not a number");
       }
       v.push_back(d);
     }
     if (static_cast<int>(v.size()) != kColumns) {
-      throw sim::common::FileError(
+      throw common::FileError(
           file, "line " + std::to_string(n),
           std::to_string(v.size()) + " fields, expected " + std::to_string(kColumns));
     }
@@ -179,8 +178,8 @@ void PlotCurves(const std::string& path, const std::vector<EpochRecord>& log,
                 cv::LINE_AA);
   }
   std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) throw sim::common::Error(path + ": PNG encoding failed");
-  sim::common::WriteFileAtomically(
+  if (!cv::imencode(".png", img, png)) throw common::Error(path + ": PNG encoding failed");
+  common::WriteFileAtomically(
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 namespace {
@@ -49,17 +49,17 @@ TEST(LogCsv, ParsesWhatItWritesAndNamesBadLines) {
   try {
     ParseLogCsv(text + "3,30,1\n", "log.csv");
     FAIL();
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_STREQ(e.what(), "log.csv: line 4: 3 fields, expected 13");
   }
   try {
     ParseLogCsv("epoch,steps\n", "x.csv");
     FAIL();
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("x.csv: line 1: expected the header epoch,steps,"),
               std::string::npos);
   }
-  EXPECT_THROW(ParseLogCsv(text + "3,x,1,1,1,1,1,1,1,1,1,1,1\n", "log.csv"), sim::common::Error);
+  EXPECT_THROW(ParseLogCsv(text + "3,x,1,1,1,1,1,1,1,1,1,1,1\n", "log.csv"), common::Error);
 }
 
 TEST(LogCsv, BestEpochIsTheLowestValidationTotalEarliestOnTies) {

@@ -4,15 +4,15 @@
 #include <cstdio>
 #include <cstring>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 
-using sim::common::FileError;
+using common::FileError;
 
 Fixture Fixture::Load(const std::string& path) {
-  const std::string bytes = sim::common::ReadFile(path);
+  const std::string bytes = common::ReadFile(path);
   size_t pos = 0;
   auto take = [&](void* dst, size_t n, const std::string& where) {
     if (pos + n > bytes.size()) throw FileError(path, where, "file truncated");

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <functional>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/adadelta.h"
 #include "train/loss.h"
 #include "train/ops.h"
@@ -106,10 +106,10 @@ TEST(FixtureFile, BadFilesAreNamed) {
   try {
     Fixture::Load(path);
     FAIL() << "no error";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find(path + ": header"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(Ops().at("no.such.tensor"), sim::common::Error);
+  EXPECT_THROW(Ops().at("no.such.tensor"), common::Error);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <exception>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 
@@ -128,16 +128,15 @@ void InferenceEngine::RunOwnBranches(const std::vector<const Tensor*>& inputs,
 
 const Tensor& InferenceEngine::Run(const std::vector<const Tensor*>& inputs) {
   if (static_cast<int>(inputs.size()) != config_.branches) {
-    throw sim::common::Error("InferenceEngine::Run: " + std::to_string(inputs.size()) +
-                             " inputs for " + std::to_string(config_.branches) + " branches");
+    throw common::Error("InferenceEngine::Run: " + std::to_string(inputs.size()) + " inputs for " +
+                        std::to_string(config_.branches) + " branches");
   }
   const int n = inputs[0]->shape().n;
   const Shape want{n, 1, config_.input_size, config_.input_size};
   for (const Tensor* t : inputs) {
     if (!(t->shape() == want) || n > max_batch_) {
-      throw sim::common::Error("InferenceEngine::Run: input " + t->shape().ToString() +
-                               ", expected " + want.ToString() +
-                               " with n <= " + std::to_string(max_batch_));
+      throw common::Error("InferenceEngine::Run: input " + t->shape().ToString() + ", expected " +
+                          want.ToString() + " with n <= " + std::to_string(max_batch_));
     }
   }
   const int nb = config_.branches;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "train/fixture.h"
 #include "train/ops.h"
 
@@ -38,7 +38,7 @@ TEST(InferenceEngine, OneBranchMatchesTapeAndRepeats) {
     c.trunk_last_stride = last_stride;
     Network net(c);
     net.Init(5);
-    sim::common::Rng rng(6);
+    common::Rng rng(6);
     for (auto* b : {net.branch_blocks()[0][1].get(), net.trunk_blocks()[0].get()}) {
       for (int i = 0; i < b->cout; ++i) {
         b->bn2.state.running_mean[i] = static_cast<float>(rng.Uniform(-0.2, 0.2));
@@ -64,7 +64,7 @@ TEST(InferenceEngine, OneBranchMatchesTapeAndRepeats) {
 TEST(InferenceEngine, WinogradMatchesDirectAndIsThreadInvariant) {
   Network net(NetworkConfig::Reference(1));
   net.Init(7);
-  sim::common::Rng rng(8);
+  common::Rng rng(8);
   Tensor x(1, 1, 244, 244);
   for (int64_t i = 0; i < x.size(); ++i) x[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
   InferenceEngine direct(net, 1, /*winograd=*/false), wino(net, 1);
@@ -89,7 +89,7 @@ TEST(InferenceEngine, WinogradMatchesDirectAndIsThreadInvariant) {
 TEST(InferenceEngine, BranchesSideBySideSameBytes) {
   Network net(NetworkConfig::Shipped(2));
   net.Init(9);
-  sim::common::Rng rng(10);
+  common::Rng rng(10);
   const int s = net.config().input_size;
   Tensor a(1, 1, s, s), b(1, 1, s, s), a2(2, 1, s, s), b2(2, 1, s, s);
   for (int64_t i = 0; i < a.size(); ++i) {
@@ -112,7 +112,7 @@ TEST(InferenceEngine, BranchesSideBySideSameBytes) {
 
 // One batch-1 binary image (30 % ones) per branch.
 std::vector<Tensor> RandomImages(const NetworkConfig& c, uint64_t seed) {
-  sim::common::Rng rng(seed);
+  common::Rng rng(seed);
   std::vector<Tensor> x;
   for (int b = 0; b < c.branches; ++b) {
     x.emplace_back(1, 1, c.input_size, c.input_size);

@@ -1,17 +1,17 @@
 // Kaiming (He et al. 2015) normal initialisation for ReLU networks, fan-in mode:
 // w ~ N(0, 2 / fan_in), fan_in = in_channels * k * k (torch.nn.init.kaiming_normal_
-// with mode='fan_in', nonlinearity='relu'), drawn through sim/common/random.h so the
+// with mode='fan_in', nonlinearity='relu'), drawn through common/random.h so the
 // same seed gives the same bytes on every platform.
 #ifndef NAVFEAT_TRAIN_INIT_H_
 #define NAVFEAT_TRAIN_INIT_H_
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "train/tensor.h"
 
 namespace navfeat::train {
 
 // w is [cout, cin, k, k].
-void KaimingNormal(Tensor& w, sim::common::Rng& rng);
+void KaimingNormal(Tensor& w, common::Rng& rng);
 
 }  // namespace navfeat::train
 

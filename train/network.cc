@@ -1,6 +1,6 @@
 #include "train/network.h"
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/init.h"
 #include "train/ops.h"
 
@@ -99,7 +99,7 @@ std::unique_ptr<ResidualBlock> MakeResidualBlock(const std::string& name, int ci
 Network::Network(const NetworkConfig& config) : config_(config) {
   if (config.branches < 1 || config.branches > 2 || config.grid() < 1 ||
       (config.trunk_last_stride != 1 && config.trunk_last_stride != 2)) {
-    throw sim::common::Error("Network: unsupported architecture: " + config.Describe());
+    throw common::Error("Network: unsupported architecture: " + config.Describe());
   }
   const auto& bw = config.branch_widths;
   for (int b = 0; b < config.branches; ++b) {
@@ -125,7 +125,7 @@ void Network::Walk(const std::function<void(const std::string&, ResidualBlock&)>
 void Network::Init(uint64_t seed) {
   uint64_t stream = 0;
   auto kaiming = [&](Parameter& p) {
-    sim::common::Rng rng = sim::common::Rng::ForStream(seed, stream++);
+    common::Rng rng = common::Rng::ForStream(seed, stream++);
     KaimingNormal(p.value, rng);
   };
   auto bn = [](BatchNorm& b) {
@@ -162,8 +162,8 @@ Var ResidualForward(Tape& t, ResidualBlock& b, Var x, bool training) {
 
 Var Network::Forward(Tape& t, const std::vector<Var>& inputs, bool training) {
   if (static_cast<int>(inputs.size()) != config_.branches) {
-    throw sim::common::Error("Network::Forward: " + std::to_string(inputs.size()) + " inputs for " +
-                             std::to_string(config_.branches) + " branches");
+    throw common::Error("Network::Forward: " + std::to_string(inputs.size()) + " inputs for " +
+                        std::to_string(config_.branches) + " branches");
   }
   std::vector<Var> feats;
   for (int b = 0; b < config_.branches; ++b) {

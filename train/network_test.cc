@@ -9,7 +9,7 @@
 
 #include <cstring>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "train/adadelta.h"
 #include "train/fixture.h"
 #include "train/loss.h"
@@ -146,7 +146,7 @@ std::string StepBytes(int threads) {
   c.input_size = 64;
   Network net(c);
   net.Init(7);
-  sim::common::Rng rng(8);
+  common::Rng rng(8);
   const int n = 11;  // more samples than the weight-gradient groups
   Tensor x0(n, 1, 64, 64), x1(n, 1, 64, 64);
   for (int64_t i = 0; i < x0.size(); ++i) x0[i] = static_cast<float>(rng.Uniform());

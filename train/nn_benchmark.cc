@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "train/adadelta.h"
 #include "train/conv.h"
 #include "train/conv_kernels.h"
@@ -52,7 +52,7 @@ double ForwardMacs(Network& net) {
 }
 
 Tensor RandomInput(int n, int size, uint64_t seed) {
-  sim::common::Rng rng(seed);
+  common::Rng rng(seed);
   Tensor t(n, 1, size, size);
   for (int64_t i = 0; i < t.size(); ++i) t[i] = rng.Bernoulli(0.3) ? 1.0f : 0.0f;
   return t;
@@ -88,7 +88,7 @@ void BM_ConvLayer(benchmark::State& state) {
     state.SkipWithError("not a 3x3 stride-1 layer");
     return;
   }
-  sim::common::Rng rng(5);
+  common::Rng rng(5);
   Tensor x(batch, g.cin, g.h, g.w), w(g.cout, g.cin, g.k, g.k), y(batch, g.cout, g.ho(), g.wo());
   for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
   for (int64_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(rng.Uniform());
@@ -152,7 +152,7 @@ void RunTrainStep(benchmark::State& state, bool winograd) {
   const int s = net.config().input_size, g = net.config().grid();
   std::vector<Tensor> x;
   for (int b = 0; b < branches; ++b) x.push_back(RandomInput(batch, s, 10 + b));
-  sim::common::Rng rng(3);
+  common::Rng rng(3);
   DetectionTargets tg{Tensor(batch, 1, g, g), Tensor(batch, 2, g, g), Tensor(batch, 1, g, g)};
   for (int64_t i = 0; i < tg.conf.size(); ++i) tg.conf[i] = rng.Bernoulli(0.2) ? 1.0f : 0.0f;
   for (int64_t i = 0; i < tg.xy.size(); ++i) tg.xy[i] = static_cast<float>(rng.Uniform());
@@ -217,7 +217,7 @@ void BM_ShippedLayer(benchmark::State& state) {
     state.SkipWithError("not a 3x3 stride-1 layer");
     return;
   }
-  sim::common::Rng rng(5);
+  common::Rng rng(5);
   Tensor x(1, g.cin, g.h, g.w), w(g.cout, g.cin, g.k, g.k), y(1, g.cout, g.ho(), g.wo());
   Tensor bias(1, g.cout, 1, 1), packed;
   for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());
@@ -254,7 +254,7 @@ void BM_ShippedShortcut(benchmark::State& state) {
   const conv::ConvGeom g = convs[firsts[state.range(0)]], gs = convs[firsts[state.range(0)] + 2];
   const auto kernel =
       state.range(1) == 2 ? conv::ForwardKernel::kSmall : conv::ForwardKernel::kRows;
-  sim::common::Rng rng(5);
+  common::Rng rng(5);
   Tensor x(1, g.cin, g.h, g.w), w(g.cout, g.cin, 3, 3), ws(g.cout, g.cin, 1, 1);
   Tensor y(1, g.cout, g.ho(), g.wo()), ys(y.shape()), bias(1, g.cout, 1, 1), packed, packed_s;
   for (int64_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.Uniform());

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::train::ops {
 namespace {
 
-using sim::common::Error;
+using common::Error;
 
 constexpr int64_t kParallelMin = 1 << 15;  // smaller element-wise loops stay serial
 

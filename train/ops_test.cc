@@ -10,13 +10,13 @@
 #include <functional>
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 
 namespace navfeat::train::ops {
 namespace {
 
 Tensor RandomTensor(Shape s, uint64_t seed, double lo = -1.0, double hi = 1.0) {
-  sim::common::Rng rng(seed);
+  common::Rng rng(seed);
   Tensor t(s);
   for (int64_t i = 0; i < t.size(); ++i) {
     double u = rng.Uniform(lo, hi);
@@ -49,7 +49,7 @@ void CheckGradients(const char* name, std::vector<Tensor> inputs, const Builder&
   const double h = 1e-2;
   double max_err = 0.0;
   for (size_t k = 0; k < inputs.size(); ++k) {
-    sim::common::Rng pick(k + 7);
+    common::Rng pick(k + 7);
     const int64_t n = inputs[k].size();
     for (int trial = 0; trial < std::min<int64_t>(n, 30); ++trial) {
       const int64_t i = n <= 30 ? trial : static_cast<int64_t>(pick.UniformInt(n));

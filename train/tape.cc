@@ -1,11 +1,11 @@
 #include "train/tape.h"
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "train/ops.h"
 
 namespace navfeat::train {
 
-using sim::common::Error;
+using common::Error;
 
 void BatchNormState::Reset(int channels) {
   running_mean.Resize({1, channels, 1, 1});

@@ -5,13 +5,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "train/tensor.h"
 
 namespace navfeat::train {
 
 inline std::vector<float> RandomFloats(int64_t n, uint64_t seed) {
-  sim::common::Rng rng(seed);
+  common::Rng rng(seed);
   std::vector<float> v(n + Tensor::kSlackFloats, 0.0f);
   for (int64_t i = 0; i < n; ++i) v[i] = static_cast<float>(rng.Uniform(-1.0, 1.0));
   return v;

@@ -11,23 +11,23 @@
 #include <filesystem>
 #include <memory>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/labels.h"
+#include "common/random.h"
 #include "dataset/loader.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/common/random.h"
-#include "sim/map/labels.h"
 #include "train/checkpoint.h"
 
 namespace navfeat::train {
 namespace {
 
 namespace fs = std::filesystem;
+using common::Error;
+using common::FileError;
 using dataset::Batch;
 using dataset::BatchLoader;
 using dataset::Dataset;
 using dataset::LoaderOptions;
-using sim::common::Error;
-using sim::common::FileError;
 
 // The loader's seed is drawn from a stream of its own (Network::Init uses streams 0, 1, ...).
 constexpr uint64_t kLoaderStream = 0x4c4f41444552ull;
@@ -89,7 +89,8 @@ void WarnMissingClasses(const std::array<int64_t, 3>& positives, const std::stri
                  "navfeat train: warning: %s: no %s%s label in the %s: the loss cannot %s that "
                  "class\n",
                  data.c_str(), observable ? "observable " : "",
-                 sim::map::ToString(static_cast<sim::map::FeatureClass>(k)), where.c_str(), verb);
+                 common::map::ToString(static_cast<common::map::FeatureClass>(k)), where.c_str(),
+                 verb);
   }
 }
 
@@ -283,7 +284,7 @@ TrainResult Train(const TrainOptions& o) {
   LoaderOptions lo;
   lo.batch_size = o.batch;
   lo.threads = o.loader_threads;
-  lo.seed = sim::common::Rng::ForStream(o.seed, kLoaderStream).NextU64();
+  lo.seed = common::Rng::ForStream(o.seed, kLoaderStream).NextU64();
   lo.input.crop_m = dataset::kNetworkViewM;
   lo.input.size_px = config.input_size;
   lo.grid.cells = grid;
@@ -521,7 +522,7 @@ TrainResult Train(const TrainOptions& o) {
       SaveWeights((fs::path(o.out) / name).string(), net, o.model);
     }
     SaveCheckpoint(ckpt, info, net, opt, best);
-    sim::common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
+    common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
     PlotCurves(CurvesPath(o.out), info.log,
                std::string(ModelKindName(o.model)) + " model, " + config.Describe());
     progress.EpochDone(rec, improved, Seconds(t1, Clock::now()));
@@ -531,7 +532,7 @@ TrainResult Train(const TrainOptions& o) {
     // Nothing left to train: make sure the outputs exist and match the checkpoint.
     if (info.best_epoch > 0)
       SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
-    sim::common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
+    common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
     PlotCurves(CurvesPath(o.out), info.log,
                std::string(ModelKindName(o.model)) + " model, " + config.Describe());
   }

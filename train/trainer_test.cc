@@ -6,11 +6,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
 #include "dataset/loader.h"
 #include "dataset/manifest.h"
 #include "dataset/synthetic.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 #include "train/checkpoint.h"
 #include "train/inference.h"
 
@@ -18,7 +18,7 @@ namespace navfeat::train {
 namespace {
 
 namespace fs = std::filesystem;
-using sim::common::ReadFile;
+using common::ReadFile;
 
 std::string Dir(const std::string& name) {
   const fs::path p =
@@ -34,7 +34,7 @@ std::string MakeData(const std::string& name, int worlds,
   const std::string dir = Dir(name);
   std::vector<dataset::ShardInfo> shards;
   for (int w = 0; w < worlds; ++w) {
-    sim::common::Rng rng = sim::common::Rng::ForStream(42, w);
+    common::Rng rng = common::Rng::ForStream(42, w);
     const dataset::SyntheticWorld world = dataset::MakeCorridorWorld(rng, 24.0, 0.8);
     std::vector<dataset::Frame> frames;
     for (const Eigen::Vector3d& pose : world.trajectory) {
@@ -73,7 +73,7 @@ TrainOptions Tiny(const std::string& out, int epochs) {
 std::string ErrorOf(const TrainOptions& o) {
   try {
     Train(o);
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     return e.what();
   }
   return "(no error)";

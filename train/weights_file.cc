@@ -5,16 +5,16 @@
 #include <map>
 #include <sstream>
 
-#include "dataset/crc32.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/crc32.h"
+#include "common/error.h"
 #include "train/byte_reader.h"
 
 namespace navfeat::train {
 namespace {
 
-using sim::common::Error;
-using sim::common::FileError;
+using common::Error;
+using common::FileError;
 
 struct Parsed {
   std::string description;
@@ -58,7 +58,7 @@ void CheckThresholds(const std::string& path, const std::optional<ClassThreshold
 }
 
 Parsed Parse(const std::string& path) {
-  const std::string bytes = sim::common::ReadFile(path);
+  const std::string bytes = common::ReadFile(path);
   ByteReader r{path, bytes};
   char magic[4];
   r.Take(magic, 4, "header");
@@ -99,7 +99,7 @@ Parsed Parse(const std::string& path) {
   const size_t body = r.pos;
   const uint32_t crc = r.U32("checksum");
   if (r.pos != bytes.size()) throw FileError(path, "checksum", "trailing bytes after the checksum");
-  const uint32_t want = dataset::Crc32(bytes.data(), body);
+  const uint32_t want = common::Crc32(bytes.data(), body);
   if (crc != want) {
     char buf[80];
     std::snprintf(buf, sizeof buf, "checksum mismatch (stored %08x, computed %08x): file corrupt",
@@ -168,8 +168,8 @@ void SaveWeights(const std::string& path, Network& net, ModelKind model,
     s.append(reinterpret_cast<const char*>(d), sizeof d);
     s.append(reinterpret_cast<const char*>(t->data()), 4 * t->size());
   }
-  PutU32(s, dataset::Crc32(s.data(), s.size()));
-  sim::common::WriteFileAtomically(path, s);
+  PutU32(s, common::Crc32(s.data(), s.size()));
+  common::WriteFileAtomically(path, s);
 }
 
 void LoadWeights(const std::string& path, Network& net) {

@@ -33,7 +33,7 @@ namespace navfeat::train {
 inline constexpr uint32_t kWeightsVersion = 4;
 
 // Per-class detection thresholds on P(class) = P(class | object) * P(object), in the
-// class order of sim::map::FeatureClass (closed_room, open_room, corridor); chosen on
+// class order of common::map::FeatureClass (closed_room, open_room, corridor); chosen on
 // validation data by `navfeat eval thresholds` and kept with the weights they fit.
 using ClassThresholds = std::array<float, 3>;
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <fstream>
 
-#include "dataset/crc32.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/crc32.h"
+#include "common/error.h"
 
 namespace navfeat::train {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 std::string ErrorOf(const std::string& path, Network& net) {
   try {
     LoadWeights(path, net);
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     return e.what();
   }
   return "";
@@ -35,9 +35,9 @@ class WeightsFileTest : public ::testing::Test {
     net_.Init(3);
     net_.trunk_blocks()[0]->bn1.state.running_var[2] = 7.5f;
     SaveWeights(path_, net_);
-    bytes_ = sim::common::ReadFile(path_);
+    bytes_ = common::ReadFile(path_);
   }
-  void Write(const std::string& s) { sim::common::WriteFileAtomically(path_, s); }
+  void Write(const std::string& s) { common::WriteFileAtomically(path_, s); }
   std::string path_;
   Network net_{NetworkConfig::Tiny(2)};
   std::string bytes_;
@@ -48,7 +48,7 @@ TEST_F(WeightsFileTest, RoundTripIsExact) {
   other.Init(4);
   LoadWeights(path_, other);
   SaveWeights(path_, other);
-  EXPECT_EQ(sim::common::ReadFile(path_), bytes_);
+  EXPECT_EQ(common::ReadFile(path_), bytes_);
   EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
   EXPECT_EQ(ReadWeightsConfig(path_), NetworkConfig::Tiny(2));
 }
@@ -93,14 +93,14 @@ TEST_F(WeightsFileTest, ModelKindIsRecorded) {
   SaveWeights(path_, net_, ModelKind::kCombined);
   EXPECT_EQ(ReadWeightsModel(path_), ModelKind::kCombined);
   Network one(NetworkConfig::Tiny(1));
-  EXPECT_THROW(SaveWeights(path_, one, ModelKind::kCombined), sim::common::Error);
+  EXPECT_THROW(SaveWeights(path_, one, ModelKind::kCombined), common::Error);
   SaveWeights(path_, one, ModelKind::kMap);
   EXPECT_EQ(ReadWeightsModel(path_), ModelKind::kMap);
   EXPECT_EQ(ParseModelKind("laser"), ModelKind::kLaser);
   EXPECT_EQ(ParseModelKind("Laser"), std::nullopt);
   EXPECT_EQ(BranchesOf(ModelKind::kCombined), 2);
   // An unknown kind string is named.
-  std::string b = sim::common::ReadFile(path_);
+  std::string b = common::ReadFile(path_);
   const size_t at = b.find("map");
   b.replace(at, 3, "mop");
   Write(b);
@@ -117,21 +117,21 @@ TEST_F(WeightsFileTest, ThresholdsAreRecordedAndChecked) {
   LoadWeights(path_, other);  // the tensors are unchanged
   EXPECT_EQ(other.trunk_blocks()[0]->bn1.state.running_var[2], 7.5f);
   EXPECT_THROW(SaveWeights(path_, net_, ModelKind::kCombined, ClassThresholds{0.5f, 1.5f, 0.5f}),
-               sim::common::Error);
+               common::Error);
   EXPECT_EQ(ReadWeightsThresholds(path_), t);  // the failed save left the file alone
   // A stored value outside [0, 1] (checksum fixed) and a wrong count are named.
-  std::string b = sim::common::ReadFile(path_);
+  std::string b = common::ReadFile(path_);
   const size_t at = b.find("combined") + 8;  // the u32 count after the kind
   const float bad = 2.0f;
   std::memcpy(&b[at + 4], &bad, 4);
-  uint32_t crc = dataset::Crc32(b.data(), b.size() - 4);
+  uint32_t crc = common::Crc32(b.data(), b.size() - 4);
   std::memcpy(&b[b.size() - 4], &crc, 4);
   Write(b);
   EXPECT_TRUE(Has(ErrorOf(path_, net_), "thresholds: 2.000000, expected a probability in [0, 1]"))
       << ErrorOf(path_, net_);
   const float nan = std::nanf("");
   std::memcpy(&b[at + 4], &nan, 4);
-  std::memcpy(&b[b.size() - 4], &(crc = dataset::Crc32(b.data(), b.size() - 4)), 4);
+  std::memcpy(&b[b.size() - 4], &(crc = common::Crc32(b.data(), b.size() - 4)), 4);
   Write(b);
   EXPECT_TRUE(Has(ErrorOf(path_, net_), "expected a probability in [0, 1]"))
       << ErrorOf(path_, net_);
@@ -150,7 +150,7 @@ TEST_F(WeightsFileTest, FrameThresholdsAreKeptApartFromTrackedOnes) {
   EXPECT_EQ(ReadWeightsFrameThresholds(path_), std::nullopt);
   EXPECT_THROW(SaveWeights(path_, net_, ModelKind::kUnknown, std::nullopt, "",
                            ClassThresholds{0.2f, 1.5f, 0.3f}),
-               sim::common::Error);
+               common::Error);
 }
 
 TEST_F(WeightsFileTest, TrainingRecordRoundTrips) {
@@ -167,7 +167,7 @@ TEST_F(WeightsFileTest, Version3FilesStillLoad) {
   v3[4] = 3;
   const size_t desc_len = static_cast<unsigned char>(v3[8]);
   v3.erase(12 + desc_len + 4 + 7 + 4, 8);  // after "unknown" and the threshold count
-  const uint32_t crc = dataset::Crc32(v3.data(), v3.size());
+  const uint32_t crc = common::Crc32(v3.data(), v3.size());
   v3.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v3);
   Network other(NetworkConfig::Tiny(2));
@@ -182,7 +182,7 @@ TEST_F(WeightsFileTest, Version2FilesStillLoad) {
   v2[4] = 2;
   const size_t desc_len = static_cast<unsigned char>(v2[8]);
   v2.erase(12 + desc_len + 4 + 7, 12);  // after u32 length + "unknown"
-  const uint32_t crc = dataset::Crc32(v2.data(), v2.size());
+  const uint32_t crc = common::Crc32(v2.data(), v2.size());
   v2.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v2);
   Network other(NetworkConfig::Tiny(2));
@@ -197,7 +197,7 @@ TEST_F(WeightsFileTest, Version1FilesStillLoad) {
   v1[4] = 1;
   const size_t desc_len = static_cast<unsigned char>(v1[8]);
   v1.erase(12 + desc_len, 4 + 7 + 4 + 4 + 4);  // "unknown", both counts, record length
-  const uint32_t crc = dataset::Crc32(v1.data(), v1.size());
+  const uint32_t crc = common::Crc32(v1.data(), v1.size());
   v1.append(reinterpret_cast<const char*>(&crc), 4);
   Write(v1);
   Network other(NetworkConfig::Tiny(2));
@@ -232,7 +232,7 @@ TEST_F(WeightsFileTest, AcrossTheLastStrideByName) {
   try {
     LoadWeightsAcrossStride(path_, other);
     ADD_FAILURE() << "another width loaded";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_TRUE(Has(e.what(), path_ + ": architecture:")) << e.what();
     EXPECT_TRUE(Has(e.what(), "only the last trunk stride may differ")) << e.what();
   }
@@ -247,12 +247,12 @@ TEST(Description, ParsesWhatDescribeWrites) {
   const NetworkConfig fine = NetworkConfig::ShippedFine(2);
   EXPECT_EQ(fine.Describe(), NetworkConfig::Shipped(2).Describe() + " last-stride=1");
   EXPECT_EQ(ParseDescription(fine.Describe()), fine);
-  EXPECT_THROW(ParseDescription(fine.Describe() + "x"), sim::common::Error);
+  EXPECT_THROW(ParseDescription(fine.Describe() + "x"), common::Error);
   EXPECT_THROW(ParseDescription(NetworkConfig::Shipped(2).Describe() + " last-stride=3"),
-               sim::common::Error);  // a stride no network takes
+               common::Error);  // a stride no network takes
   EXPECT_THROW(ParseDescription(NetworkConfig::Shipped(2).Describe() + " last-stride=2"),
-               sim::common::Error);  // not the canonical text
-  EXPECT_THROW(ParseDescription("navfeat-rbnet branches=x"), sim::common::Error);
+               common::Error);  // not the canonical text
+  EXPECT_THROW(ParseDescription("navfeat-rbnet branches=x"), common::Error);
 }
 
 }  // namespace

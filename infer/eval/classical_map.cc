@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.h"
+#include "common/map/grid.h"
 #include "dataset/augment.h"
 #include "infer/eval/classical.h"
-#include "sim/common/error.h"
-#include "sim/map/grid.h"
 #include "sim/plan/corridor_graph.h"
 #include "sim/plan/free_space.h"
 
@@ -17,16 +17,16 @@ using sim::plan::CorridorGraph;
 
 // The image as an OccupancyGrid: cell (ix, iy) = pixel (r = H - 1 - iy, c = ix), so grid
 // world coordinates are X = u * res, Y = (H - v) * res with origin 0.
-sim::map::OccupancyGrid ToGrid(const OccupancyImage& image) {
-  sim::map::MapInfo info;
+common::map::OccupancyGrid ToGrid(const OccupancyImage& image) {
+  common::map::MapInfo info;
   info.resolution_m = image.resolution_m;
-  sim::map::OccupancyGrid grid(image.width_px, image.height_px, info);
+  common::map::OccupancyGrid grid(image.width_px, image.height_px, info);
   for (int r = 0; r < image.height_px; ++r) {
     for (int c = 0; c < image.width_px; ++c) {
       const Cell v = image.at(r, c);
-      grid.at(c, image.height_px - 1 - r) = v == Cell::kFree       ? sim::map::kFree
-                                            : v == Cell::kOccupied ? sim::map::kOccupied
-                                                                   : sim::map::kUnknown;
+      grid.at(c, image.height_px - 1 - r) = v == Cell::kFree       ? common::map::kFree
+                                            : v == Cell::kOccupied ? common::map::kOccupied
+                                                                   : common::map::kUnknown;
     }
   }
   return grid;
@@ -62,7 +62,7 @@ struct Branch {
   Eigen::Vector2d dir{1, 0};
 };
 
-float ClearanceAt(const std::vector<float>& clearance, const sim::map::OccupancyGrid& grid,
+float ClearanceAt(const std::vector<float>& clearance, const common::map::OccupancyGrid& grid,
                   const Eigen::Vector2d& w) {
   const Eigen::Vector2i c = grid.WorldToCell(w);
   if (!grid.Contains(c.x(), c.y())) return 0.0f;
@@ -70,7 +70,7 @@ float ClearanceAt(const std::vector<float>& clearance, const sim::map::Occupancy
 }
 
 Branch MakeBranch(std::vector<Eigen::Vector2d> pts, double from_m, const CorridorOptions& o,
-                  const std::vector<float>& clearance, const sim::map::OccupancyGrid& grid) {
+                  const std::vector<float>& clearance, const common::map::OccupancyGrid& grid) {
   Branch b;
   b.pts = std::move(pts);
   b.length_m = ArcLength(b.pts);
@@ -121,7 +121,7 @@ OccupancyImage FuseInputs(const DetectorInput& input, bool use_laser, bool use_m
   out.width_px = g.width_px;
   out.resolution_m = g.resolution_m;
   out.cells.assign(static_cast<size_t>(g.height_px) * g.width_px, Cell::kUnknown);
-  if (g.height_px != g.width_px) throw sim::common::Error("classical: local map must be square");
+  if (g.height_px != g.width_px) throw common::Error("classical: local map must be square");
   std::vector<float> laser;
   if (use_laser && g.width_px > 0) {
     dataset::InputOptions in;
@@ -149,14 +149,14 @@ OccupancyImage FuseInputs(const DetectorInput& input, bool use_laser, bool use_m
 std::vector<ClassicalHit> DetectCorridorMouths(const OccupancyImage& image,
                                                const CorridorOptions& o) {
   std::vector<ClassicalHit> out;
-  const sim::map::OccupancyGrid grid = ToGrid(image);
+  const common::map::OccupancyGrid grid = ToGrid(image);
   const std::vector<float> clearance = sim::plan::ClearanceM(grid);
   CorridorGraph graph;
   try {
     const sim::plan::CellMask free = sim::plan::Traversable(grid, clearance, o.footprint_radius_m);
     graph =
         sim::plan::GraphFromSkeleton(sim::plan::Skeletonize(free), grid, clearance, o.min_spur_m);
-  } catch (const sim::common::Error&) {
+  } catch (const common::Error&) {
     return out;  // no free space a robot fits in: nothing to find
   }
   const std::vector<std::vector<int>> incidence = graph.Incidence();

@@ -7,6 +7,9 @@
 #include <memory>
 #include <sstream>
 
+#include "common/atomic_file.h"
+#include "common/cli_util.h"
+#include "common/error.h"
 #include "dataset/loader.h"
 #include "dataset/show.h"
 #include "infer/eval/classical.h"
@@ -17,16 +20,13 @@
 #include "infer/eval/report.h"
 #include "infer/eval/tables.h"
 #include "infer/eval/threshold_views.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/cli_util.h"
-#include "sim/common/error.h"
 #include "train/network.h"
 #include "train/weights_file.h"
 
 namespace navfeat::infer::eval {
 namespace {
 
-using sim::common::Error;
+using common::Error;
 
 struct DetectorArgs {
   std::string weights;
@@ -191,9 +191,9 @@ const char kAlignHelp[] =
     "the nearest scan's SLAM and true poses: SLAM drift is not scored as detection error) "
     "or global (one world_from_map for the run, the SLAM origin's)";
 
-std::optional<sim::map::Split> ParseSplit(const std::string& s) {
+std::optional<common::map::Split> ParseSplit(const std::string& s) {
   if (s == "all") return std::nullopt;
-  const std::optional<sim::map::Split> v = sim::map::SplitFromString(s);
+  const std::optional<common::map::Split> v = common::map::SplitFromString(s);
   if (!v) throw Error("--split " + s + ": expected train, val, test or all");
   return v;
 }
@@ -226,7 +226,7 @@ void AddFramesOptions(CLI::App* c, FramesArgs& a) {
 std::vector<size_t> SplitFrames(const dataset::Dataset& data, const std::string& split_name) {
   const std::vector<size_t> frames = dataset::FramesOfSplit(data, ParseSplit(split_name));
   if (frames.empty()) {
-    throw sim::common::FileError(data.dir(), "split " + split_name, "no frames in this split");
+    throw common::FileError(data.dir(), "split " + split_name, "no frames in this split");
   }
   return frames;
 }
@@ -249,7 +249,7 @@ FrameEvaluation EvaluateSplit(const std::string& data_dir, const std::string& sp
 std::string ThresholdsText(const train::ClassThresholds& t) {
   std::string s;
   for (int k = 0; k < kNumClasses; ++k) {
-    s += std::string(k ? ", " : "") + sim::map::ToString(static_cast<FeatureClass>(k)) + " " +
+    s += std::string(k ? ", " : "") + common::map::ToString(static_cast<FeatureClass>(k)) + " " +
          FormatMetric(t[k]);
   }
   return s;
@@ -266,7 +266,7 @@ void RunFrames(const FramesArgs& a) {
   nlohmann::json classes, curves, thresholds, observable_classes;
   for (int k = 0; k < kNumClasses; ++k) {
     const FeatureClass c = static_cast<FeatureClass>(k);
-    const char* cname = sim::map::ToString(c);
+    const char* cname = common::map::ToString(c);
     at[k] = e.matches.At(c, op[k]);
     at_observable[k] = e.observable_matches.At(c, op[k]);
     ignored[k] = e.observable_matches.IgnoredAt(c, op[k]);
@@ -311,7 +311,7 @@ void RunFrames(const FramesArgs& a) {
         {"radius_m", o.observability.rule.radius_m},
         {"min_known_fraction", o.observability.rule.min_known_fraction},
         {"classes", observable_classes}}}};
-  sim::common::WriteFileAtomically(a.out + "/frames.json", out.dump(1) + "\n");
+  common::WriteFileAtomically(a.out + "/frames.json", out.dump(1) + "\n");
   const std::string table =
       MetricsTable(at) + "\nAll labels in view vs observable labels (dataset/observability.h, " +
       dataset::ObservedInName(o.observability.observed_in) + " input, " +
@@ -319,10 +319,10 @@ void RunFrames(const FramesArgs& a) {
       " px; the observable score drops unobservable labels and the detections that match only "
       "them):\n\n" +
       AllVsObservableTable(at, at_observable, e.unobservable, ignored);
-  sim::common::WriteFileAtomically(a.out + "/frames.md",
-                                   "Experiment One, " + name + ", split " + a.split + ", " +
-                                       std::to_string(e.frames) + " frames, thresholds " +
-                                       ThresholdsText(op) + "\n\n" + table);
+  common::WriteFileAtomically(a.out + "/frames.md", "Experiment One, " + name + ", split " +
+                                                        a.split + ", " + std::to_string(e.frames) +
+                                                        " frames, thresholds " +
+                                                        ThresholdsText(op) + "\n\n" + table);
   std::cout << table;
 }
 
@@ -361,16 +361,16 @@ void RunDiagnose(const DiagnoseArgs& a) {
              std::to_string(d.frames) + " frames, thresholds " + ThresholdsText(o.thresholds) +
              ", observability: " + dataset::ObservedInName(o.observability.observed_in) +
              " input at " + std::to_string(o.observability.input.size_px) + " px");
-  sim::common::WriteFileAtomically(a.out + "/diagnose.md", md);
+  common::WriteFileAtomically(a.out + "/diagnose.md", md);
   nlohmann::json j = DiagnosisJson(d, worst);
   j["detector"] = name;
   j["data"] = a.data;
   j["split"] = a.split;
   for (int k = 0; k < kNumClasses; ++k) {
-    j["threshold"][sim::map::ToString(static_cast<FeatureClass>(k))] = o.thresholds[k];
+    j["threshold"][common::map::ToString(static_cast<FeatureClass>(k))] = o.thresholds[k];
   }
   j["observed_in"] = dataset::ObservedInName(o.observability.observed_in);
-  sim::common::WriteFileAtomically(a.out + "/diagnose.json", j.dump(1) + "\n");
+  common::WriteFileAtomically(a.out + "/diagnose.json", j.dump(1) + "\n");
   dataset::WriteFramePng(a.out + "/gallery.png", RenderGallery(data, worst, *detector, o));
   std::cout << md;
 }
@@ -429,7 +429,7 @@ std::vector<float> ParseGrid(const std::string& text) {
 float ChooseThreshold(const std::vector<PrPoint>& curve, FeatureClass c, double lo, double hi) {
   const double t = BestF1Threshold(curve, lo, hi, std::nan(""));
   if (!std::isnan(t)) return static_cast<float>(t);
-  std::cerr << "eval thresholds: warning: " << sim::map::ToString(c)
+  std::cerr << "eval thresholds: warning: " << common::map::ToString(c)
             << ": no threshold tried gives a true positive; kept 0.5 (not calibrated)\n";
   return kDefaultThreshold;
 }
@@ -582,10 +582,10 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
   nlohmann::json j = ExperimentJson(r, o, name);
   if (thresholds) {
     for (int k = 0; k < kNumClasses; ++k) {
-      j["thresholds"][sim::map::ToString(static_cast<FeatureClass>(k))] = (*thresholds)[k];
+      j["thresholds"][common::map::ToString(static_cast<FeatureClass>(k))] = (*thresholds)[k];
     }
   }
-  sim::common::WriteFileAtomically(dir + "/map.json", j.dump(1) + "\n");
+  common::WriteFileAtomically(dir + "/map.json", j.dump(1) + "\n");
   std::string md =
       "Map-level (tracked), " + name +
       (thresholds ? " (thresholds " + ThresholdsText(*thresholds) + ")" : "") + ", track support " +
@@ -604,7 +604,7 @@ void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o,
     md += "\nExplored:\n\n" + SummaryTable(r.explored_summary) + "\n" +
           PlainWallLine(r.explored_walls) + "\n";
   }
-  sim::common::WriteFileAtomically(dir + "/map.md", md);
+  common::WriteFileAtomically(dir + "/map.md", md);
   std::cout << md;
 }
 
@@ -716,7 +716,7 @@ void RunMap(const MapArgs& a) {
 
 void RegisterCommands(CLI::App& app) {
   RegisterDetectCommand(app);  // first: `navfeat --help` lists it right after `run`
-  CLI::App* group = sim::common::GetOrAddGroup(
+  CLI::App* group = common::GetOrAddGroup(
       app, "eval", "Evaluate detectors: the paper's experiments (docs/benchmarks.md)");
 
   auto fa = std::make_shared<FramesArgs>();
@@ -861,7 +861,7 @@ void RegisterCommands(CLI::App& app) {
     if (out->empty()) {
       std::cout << md;
     } else {
-      sim::common::WriteFileAtomically(*out, md);
+      common::WriteFileAtomically(*out, md);
     }
   });
 }

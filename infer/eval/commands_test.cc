@@ -7,10 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/error.h"
+#include "common/map/map_io.h"
 #include "dataset/manifest.h"
 #include "dataset/shard.h"
-#include "sim/common/error.h"
-#include "sim/map/map_io.h"
 #include "train/network.h"
 #include "train/weights_file.h"
 
@@ -18,8 +18,8 @@ namespace navfeat::infer::eval {
 namespace {
 
 namespace fs = std::filesystem;
-using sim::map::FeatureClass;
-using sim::map::kNumClasses;
+using common::map::FeatureClass;
+using common::map::kNumClasses;
 
 // `navfeat eval ARGS...` as the executable parses it.
 void Eval(std::vector<std::string> args) {
@@ -131,7 +131,7 @@ TEST_F(EvalCommandsTest, TrackedThresholdsComeFromTheGrid) {
   auto error_of = [](const std::vector<std::string>& args) {
     try {
       Eval(args);
-    } catch (const sim::common::Error& e) {
+    } catch (const common::Error& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -181,7 +181,7 @@ TEST_F(EvalCommandsTest, MapRunsEveryTrackSupportRuleOnTheSameRuns) {
   try {
     run({"--track-support", "frames=1,paper", "--out", path("dup")});
     FAIL() << "a rule given twice";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("--track-support: paper given twice"), std::string::npos);
   }
 }
@@ -220,22 +220,23 @@ TEST_F(EvalCommandsTest, ThresholdsRefusesWhatItCannotDo) {
     Eval({"thresholds", "--data", path("data"), "--weights", path("missing.nvw"), "--out",
           path("x.nvw")});
     FAIL() << "a missing weights file";
-  } catch (const sim::common::Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_NE(std::string(e.what()).find("missing.nvw"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(path("x.nvw")));
   EXPECT_THROW(Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"), "--split",
                      "test", "--out", path("x.nvw")}),
-               sim::common::Error);  // no test frames
+               common::Error);  // no test frames
   EXPECT_FALSE(fs::exists(path("x.nvw")));
 }
 
 // eval diagnose end to end on the fixture's four frames and an empty 8 x 8 m map "m".
 TEST_F(EvalCommandsTest, DiagnoseWritesTablesJsonAndGallery) {
   fs::create_directories(dir_ / "maps");
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.origin = {-4.0, -4.0, 0.0};
-  sim::map::SaveMap(sim::map::OccupancyGrid(160, 160, info, sim::map::kFree), path("maps/m.yaml"));
+  common::map::SaveMap(common::map::OccupancyGrid(160, 160, info, common::map::kFree),
+                       path("maps/m.yaml"));
   Eval({"diagnose", "--data", path("data"), "--split", "all", "--weights", path("map.nvw"),
         "--threshold", "0.0", "--maps", path("maps"), "--gallery", "2", "--out", path("diag")});
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(path("diag/diagnose.json")));

@@ -7,22 +7,22 @@
 #include <optional>
 #include <sstream>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/map_io.h"
+#include "common/map/render.h"
 #include "infer/detect.h"
 #include "infer/eval/experiment.h"
 #include "infer/eval/map_score.h"
 #include "infer/eval/report.h"
 #include "infer/feature_map.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/map/map_io.h"
-#include "sim/map/render.h"
 
 namespace navfeat::infer::eval {
 namespace {
 
 namespace fs = std::filesystem;
-using sim::common::Error;
-using sim::common::FileError;
+using common::Error;
+using common::FileError;
 
 struct DetectArgs {
   std::string map_path, weights_path, model, labels_path, out_dir;
@@ -47,16 +47,16 @@ std::string RelativeTo(const std::string& to, const std::string& dir) {
 std::string ThresholdsLine(const train::ClassThresholds& t) {
   std::ostringstream s;
   for (int c = 0; c < kNumClasses; ++c) {
-    s << (c ? ", " : "") << sim::map::ToString(static_cast<FeatureClass>(c)) << " " << t[c];
+    s << (c ? ", " : "") << common::map::ToString(static_cast<FeatureClass>(c)) << " " << t[c];
   }
   return s.str();
 }
 
 // The comments above the labels draft: what it is and how it becomes labels.
 std::string LabelsHeader(const DetectArgs& a, const NetworkDetector& detector,
-                         const std::string& labels_file, const sim::map::MapLabels& labels) {
+                         const std::string& labels_file, const common::map::MapLabels& labels) {
   int doors = 0, doors_without = 0;
-  for (const sim::map::Feature& f : labels.features) {
+  for (const common::map::Feature& f : labels.features) {
     if (f.cls == FeatureClass::kCorridor) continue;
     ++doors;
     doors_without += !f.door.has_value();
@@ -89,15 +89,15 @@ void RunDetect(const DetectArgs& a) {
   if (a.threads < 1) throw Error("navfeat detect: --threads must be >= 1");
   if (!(a.step_m > 0)) throw Error("navfeat detect: --step must be > 0");
   // Every input is read and checked before anything is computed or written.
-  const sim::map::OccupancyGrid map = sim::map::LoadMap(a.map_path);
+  const common::map::OccupancyGrid map = common::map::LoadMap(a.map_path);
   NetworkDetectorOptions dopt;
   dopt.threshold = a.threshold;
   dopt.threads = 1;  // the workers are the parallelism
   if (!a.model.empty()) dopt.kind = ParseKnownModelKind(a.model);
   CheckDetectMap(map, a.map_path, dopt.crop_m);
-  std::optional<sim::map::MapLabels> labels;
+  std::optional<common::map::MapLabels> labels;
   if (!a.labels_path.empty()) {
-    labels = sim::map::LoadLabels(a.labels_path);
+    labels = common::map::LoadLabels(a.labels_path);
     const std::string named = MapOfLabels(a.labels_path);
     std::error_code ec;
     if (!fs::equivalent(named, a.map_path, ec)) {
@@ -138,7 +138,7 @@ void RunDetect(const DetectArgs& a) {
     score = ScoreMap(TrackedToWorld(run.features, Pose2()), *labels, seen);
     match = ToFeatureMatch(score, run.features.size(), labels->features.size());
     for (size_t i = 0; i < labels->features.size(); ++i) {
-      const sim::map::Feature& f = labels->features[i];
+      const common::map::Feature& f = labels->features[i];
       points.push_back({f.cls, f.position_m, seen[i], f.id});
     }
   }
@@ -172,28 +172,27 @@ void RunDetect(const DetectArgs& a) {
       {"parts", d.walk.parts},
       {"walked_parts", d.walk.walked_parts}};
   for (int c = 0; c < kNumClasses; ++c) {
-    j["thresholds"][sim::map::ToString(static_cast<FeatureClass>(c))] = detector.thresholds()[c];
+    j["thresholds"][common::map::ToString(static_cast<FeatureClass>(c))] = detector.thresholds()[c];
   }
   if (labels) {
     j["score"]["rule"] =
         "Experiment Three (infer/eval/map_score.h): 0.5 m, one-to-one, greedy by P, same "
         "class; misses among the labels some pose saw";
     for (int c = 0; c < kNumClasses; ++c) {
-      const char* name = sim::map::ToString(static_cast<FeatureClass>(c));
+      const char* name = common::map::ToString(static_cast<FeatureClass>(c));
       j["score"][name] = CountsJson(score.counts[c]);
     }
   }
   const std::string labels_file = (fs::path(a.out_dir) / "labels.yaml").string();
-  const sim::map::MapLabels draft = DetectedLabels(d, RelativeTo(a.map_path, a.out_dir));
+  const common::map::MapLabels draft = DetectedLabels(d, RelativeTo(a.map_path, a.out_dir));
   const std::string labels_text =
-      LabelsHeader(a, detector, labels_file, draft) + sim::map::LabelsText(draft, labels_file);
+      LabelsHeader(a, detector, labels_file, draft) + common::map::LabelsText(draft, labels_file);
 
   // Consecutive poses of one graph part are at most 1.5 steps apart (planner.h Resample).
-  sim::map::WritePng(RenderRun(run, lp, mp, 2, 2.0 * w.step_m),
-                     (fs::path(a.out_dir) / "map.png").string());
-  sim::common::WriteFileAtomically((fs::path(a.out_dir) / "features.json").string(),
-                                   j.dump(1) + "\n");
-  sim::common::WriteFileAtomically(labels_file, labels_text);
+  common::map::WritePng(RenderRun(run, lp, mp, 2, 2.0 * w.step_m),
+                        (fs::path(a.out_dir) / "map.png").string());
+  common::WriteFileAtomically((fs::path(a.out_dir) / "features.json").string(), j.dump(1) + "\n");
+  common::WriteFileAtomically(labels_file, labels_text);
 
   if (a.quiet) return;
   const double wall_s =

@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/labels.h"
+#include "common/map/map_io.h"
 #include "infer/tracker.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/map/labels.h"
-#include "sim/map/map_io.h"
 #include "sim/run/test_building.h"
 #include "train/network.h"
 #include "train/weights_file.h"
@@ -46,12 +46,12 @@ class DetectCommandTest : public testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string Read(const std::string& name) const { return sim::common::ReadFile(path(name)); }
+  std::string Read(const std::string& name) const { return common::ReadFile(path(name)); }
   // The error of a detect command, "no error" if none.
   std::string ErrorOf(const std::vector<std::string>& args) {
     try {
       Detect(args);
-    } catch (const sim::common::Error& e) {
+    } catch (const common::Error& e) {
       return e.what();
     }
     return "no error";
@@ -88,7 +88,7 @@ TEST_F(DetectCommandTest, WritesTheFeatureMapALabelsDraftAndThePicture) {
   EXPECT_EQ(closed["tp"].get<int>() + closed["fn"].get<int>(), 1);
   EXPECT_TRUE(j["score"]["open_room"].contains("f1"));
   // The labels draft loads, names this map from its folder, and has a feature per track.
-  const sim::map::MapLabels draft = sim::map::LoadLabels(path("out/labels.yaml"));
+  const common::map::MapLabels draft = common::map::LoadLabels(path("out/labels.yaml"));
   EXPECT_EQ(draft.map, "../maps/building.yaml");
   EXPECT_EQ(draft.features.size(), j["features"].size());
   EXPECT_EQ(Read("out/labels.yaml").rfind("# A DRAFT written by `navfeat detect", 0), 0u);
@@ -114,23 +114,23 @@ TEST_F(DetectCommandTest, SameBytesWhateverTheThreads) {
 }
 
 TEST_F(DetectCommandTest, BadMapsAreClearErrorsAndNothingIsWritten) {
-  auto save = [&](const std::string& name, const sim::map::OccupancyGrid& g) {
-    sim::map::SaveMap(g, path(name));
+  auto save = [&](const std::string& name, const common::map::OccupancyGrid& g) {
+    common::map::SaveMap(g, path(name));
     return path(name);
   };
   auto run = [&](const std::string& map) {
     return ErrorOf({map, "--weights", path("map.nvw"), "--out", path("bad"), "--quiet"});
   };
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.25;
-  const std::string coarse = save("coarse.yaml", sim::map::OccupancyGrid(40, 40, info, 0));
+  const std::string coarse = save("coarse.yaml", common::map::OccupancyGrid(40, 40, info, 0));
   EXPECT_EQ(run(coarse).rfind(coarse + ": key 'resolution': resolution 0.25 m/px is outside", 0),
             0u)
       << run(coarse);
   info.resolution_m = 0.05;
-  const std::string small = save("small.yaml", sim::map::OccupancyGrid(100, 200, info, 0));
+  const std::string small = save("small.yaml", common::map::OccupancyGrid(100, 200, info, 0));
   EXPECT_EQ(run(small), small + ": the map is 5 x 10 m, smaller than the detector's 8 x 8 m crop");
-  const std::string walls = save("walls.yaml", sim::map::OccupancyGrid(200, 200, info, 100));
+  const std::string walls = save("walls.yaml", common::map::OccupancyGrid(200, 200, info, 100));
   EXPECT_EQ(run(walls), walls + ": the map has no free space (no cell below free_thresh)");
   // An image that is neither PGM nor PNG.
   std::ofstream(path("odd.yaml")) << "image: odd.bmp\nresolution: 0.05\norigin: [0, 0, 0]\n"
@@ -139,8 +139,8 @@ TEST_F(DetectCommandTest, BadMapsAreClearErrorsAndNothingIsWritten) {
   EXPECT_NE(run(path("odd.yaml")).find("odd.yaml"), std::string::npos) << run(path("odd.yaml"));
   EXPECT_NE(run(path("odd.yaml")).find("unsupported image"), std::string::npos);
   // Labels of another map.
-  sim::map::MapLabels other = sim::run::TestBuildingLabels("../small.yaml");
-  sim::map::SaveLabels(other, path("maps/other.yaml"));
+  common::map::MapLabels other = sim::run::TestBuildingLabels("../small.yaml");
+  common::map::SaveLabels(other, path("maps/other.yaml"));
   const std::string e = ErrorOf({map_, "--weights", path("map.nvw"), "--labels",
                                  path("maps/other.yaml"), "--out", path("bad"), "--quiet"});
   EXPECT_EQ(e.rfind(path("maps/other.yaml") + ": key 'map': names ", 0), 0u) << e;

@@ -8,12 +8,12 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "common/error.h"
+#include "common/map/labels.h"
+#include "common/map/map_io.h"
 #include "dataset/show.h"
 #include "infer/eval/report.h"
 #include "infer/feature_map.h"
-#include "sim/common/error.h"
-#include "sim/map/labels.h"
-#include "sim/map/map_io.h"
 
 namespace navfeat::infer::eval {
 
@@ -26,7 +26,7 @@ const char* CategoryName(Category c) {
 
 namespace {
 
-using sim::map::OccupancyGrid;
+using common::map::OccupancyGrid;
 
 bool Occupied(const OccupancyGrid& map, int ix, int iy) {
   return map.Contains(ix, iy) && map.IsOccupied(ix, iy);
@@ -356,24 +356,24 @@ std::string MapCatalog::MapPath(const std::string& name) const {
   if (!maps_dir_.empty()) {
     const fs::path p = fs::path(maps_dir_) / (name + ".yaml");
     if (!fs::exists(p)) {
-      throw sim::common::FileError(p.string(), "map " + name,
-                                   "no such map YAML in --maps (the frame's map name + .yaml)");
+      throw common::FileError(p.string(), "map " + name,
+                              "no such map YAML in --maps (the frame's map name + .yaml)");
     }
     return p.string();
   }
   const fs::path labels = fs::path(labels_dir_) / (name + ".yaml");
   if (!fs::exists(labels)) {
-    throw sim::common::FileError(labels.string(), "map " + name,
-                                 "no labels file of this map (give --labels DIR or --maps DIR)");
+    throw common::FileError(labels.string(), "map " + name,
+                            "no labels file of this map (give --labels DIR or --maps DIR)");
   }
-  return (labels.parent_path() / sim::map::LoadLabels(labels.string()).map).string();
+  return (labels.parent_path() / common::map::LoadLabels(labels.string()).map).string();
 }
 
 const OccupancyGrid& MapCatalog::Get(const std::string& name) {
   for (const auto& [n, grid] : loaded_) {
     if (n == name) return grid;
   }
-  loaded_.emplace_back(name, sim::map::LoadMap(MapPath(name)));
+  loaded_.emplace_back(name, common::map::LoadMap(MapPath(name)));
   return loaded_.back().second;
 }
 
@@ -420,7 +420,7 @@ std::string Share(int64_t n, int64_t total) {
   return buf;
 }
 
-const char* ClassName(int k) { return sim::map::ToString(static_cast<FeatureClass>(k)); }
+const char* ClassName(int k) { return common::map::ToString(static_cast<FeatureClass>(k)); }
 
 std::string CategoryTable(const CategoryCounts& counts) {
   std::string text = "| class | total", sep = "|---|---:";
@@ -443,7 +443,7 @@ std::string Ratio(int64_t a, int64_t b) { return std::to_string(a) + " / " + std
 
 nlohmann::json CaseJson(const DiagnosedCase& c) {
   nlohmann::json j = {{"kind", c.false_positive ? "fp" : "fn"},
-                      {"class", sim::map::ToString(c.cls)},
+                      {"class", common::map::ToString(c.cls)},
                       {"probability", c.probability},
                       {"distance_m", c.distance_m},
                       {"category", CategoryName(c.what.category)},
@@ -451,7 +451,7 @@ nlohmann::json CaseJson(const DiagnosedCase& c) {
                       {"map", c.map},
                       {"x_m", c.position_robot_m.x()},
                       {"y_m", c.position_robot_m.y()}};
-  if (c.what.label_class) j["label_class"] = sim::map::ToString(*c.what.label_class);
+  if (c.what.label_class) j["label_class"] = common::map::ToString(*c.what.label_class);
   if (!c.false_positive) j["observable"] = c.observable;
   return j;
 }
@@ -589,11 +589,11 @@ void DrawTile(cv::Mat& canvas, cv::Point origin, const DiagnosedCase& c,
   }
   char line1[160], line2[160];
   std::snprintf(line1, sizeof(line1), "%s %s p=%.2f %.1f m%s", c.false_positive ? "FP" : "FN",
-                sim::map::ToString(c.cls), c.probability, c.distance_m,
+                common::map::ToString(c.cls), c.probability, c.distance_m,
                 c.false_positive ? "" : (c.observable ? " observable" : " unobservable"));
   std::snprintf(line2, sizeof(line2), "%s%s%s | %s #%zu", CategoryName(c.what.category),
                 c.what.label_class ? ": " : "",
-                c.what.label_class ? sim::map::ToString(*c.what.label_class) : "", c.map.c_str(),
+                c.what.label_class ? common::map::ToString(*c.what.label_class) : "", c.map.c_str(),
                 c.frame);
   const cv::Scalar text(30, 30, 30);
   cv::putText(canvas, line1, origin + cv::Point(2, kPanelPx + 15), cv::FONT_HERSHEY_SIMPLEX, 0.45,

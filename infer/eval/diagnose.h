@@ -51,12 +51,12 @@
 #include <string>
 #include <vector>
 
+#include "common/map/grid.h"
 #include "dataset/frame.h"
 #include "dataset/manifest.h"
 #include "infer/detector.h"
 #include "infer/eval/frames.h"
 #include "infer/match.h"
-#include "sim/map/grid.h"
 #include "train/weights_file.h"
 
 namespace navfeat::infer::eval {
@@ -104,11 +104,11 @@ struct Categorised {
 };
 
 // Rule 2 alone: what the map grid shows at a world point.
-Category MapCategory(const sim::map::OccupancyGrid& map, const Eigen::Vector2d& p_world_m,
+Category MapCategory(const common::map::OccupancyGrid& map, const Eigen::Vector2d& p_world_m,
                      const CategoryOptions& options = {});
 
 // Rules 1 and 2 for an item of class `cls` at p_world_m; `labels` without the item itself.
-Categorised Categorise(const sim::map::OccupancyGrid& map, const Eigen::Vector2d& p_world_m,
+Categorised Categorise(const common::map::OccupancyGrid& map, const Eigen::Vector2d& p_world_m,
                        FeatureClass cls, const std::vector<PlacedLabel>& labels,
                        const CategoryOptions& options = {});
 
@@ -158,11 +158,11 @@ struct Diagnosis {
 // `map` the frame's map.
 void DiagnoseFrame(const dataset::Frame& frame, size_t index,
                    const std::vector<Detection>& detections, const std::vector<float>* cells,
-                   const sim::map::OccupancyGrid& map, const DiagnoseOptions& options,
+                   const common::map::OccupancyGrid& map, const DiagnoseOptions& options,
                    Diagnosis& out);
 
 // The map of a frame, by its map name.
-using MapLookup = std::function<const sim::map::OccupancyGrid&(const std::string& map_name)>;
+using MapLookup = std::function<const common::map::OccupancyGrid&(const std::string& map_name)>;
 
 // Maps found from their names: <maps_dir>/<name>.yaml when maps_dir is given, else the map
 // that <labels_dir>/<name>.yaml names. Loaded once each. Throws common::Error naming the
@@ -170,13 +170,13 @@ using MapLookup = std::function<const sim::map::OccupancyGrid&(const std::string
 class MapCatalog {
  public:
   MapCatalog(std::string labels_dir, std::string maps_dir);
-  const sim::map::OccupancyGrid& Get(const std::string& map_name);
+  const common::map::OccupancyGrid& Get(const std::string& map_name);
   // The map YAML of a name (no loading).
   std::string MapPath(const std::string& map_name) const;
 
  private:
   std::string labels_dir_, maps_dir_;
-  std::vector<std::pair<std::string, sim::map::OccupancyGrid>> loaded_;
+  std::vector<std::pair<std::string, common::map::OccupancyGrid>> loaded_;
 };
 
 // Runs the detector (at threshold 0) on the chosen frames and diagnoses each (a network

@@ -12,14 +12,14 @@ namespace {
 using test_points::D;
 using test_points::F;
 
-using sim::map::OccupancyGrid;
+using common::map::OccupancyGrid;
 constexpr FeatureClass kClosed = FeatureClass::kClosedRoom;
 constexpr FeatureClass kOpen = FeatureClass::kOpenRoom;
 constexpr FeatureClass kCorridor = FeatureClass::kCorridor;
 
 // 5 x 5 m at 0.05 m per cell, origin (0, 0): cell (ix, iy) covers world
 // [0.05 ix, 0.05 (ix + 1)) x [0.05 iy, 0.05 (iy + 1)).
-OccupancyGrid Grid(int8_t fill = sim::map::kFree) { return OccupancyGrid(100, 100, {}, fill); }
+OccupancyGrid Grid(int8_t fill = common::map::kFree) { return OccupancyGrid(100, 100, {}, fill); }
 
 void Fill(OccupancyGrid& g, int x0, int x1, int y0, int y1, int8_t v) {  // inclusive cells
   for (int iy = y0; iy <= y1; ++iy) {
@@ -30,14 +30,14 @@ void Fill(OccupancyGrid& g, int x0, int x1, int y0, int y1, int8_t v) {  // incl
 // Free below y = 2 m, a wall 0.15 m thick (rows 40..42) along x, unknown behind it.
 OccupancyGrid WallMap(int wall_x0 = 0, int wall_x1 = 99) {
   OccupancyGrid g = Grid();
-  Fill(g, 0, 99, 43, 99, sim::map::kUnknown);
-  Fill(g, wall_x0, wall_x1, 40, 42, sim::map::kOccupied);
+  Fill(g, 0, 99, 43, 99, common::map::kUnknown);
+  Fill(g, wall_x0, wall_x1, 40, 42, common::map::kOccupied);
   return g;
 }
 
 TEST(MapCategoryTest, OpenSpaceWhenNothingOccupiedWithinHalfAMetre) {
   OccupancyGrid g = Grid();
-  Fill(g, 60, 67, 60, 67, sim::map::kOccupied);  // a blob whose nearest cell is 0.55 m away
+  Fill(g, 60, 67, 60, 67, common::map::kOccupied);  // a blob whose nearest cell is 0.55 m away
   EXPECT_EQ(MapCategory(g, {3.2, 2.45}), Category::kOpenSpace);
   EXPECT_EQ(MapCategory(g, {3.2, 2.55}), Category::kClutter);
 }
@@ -50,23 +50,23 @@ TEST(MapCategoryTest, PlainWallInFrontOfAndOnAStraightWall) {
 
 TEST(MapCategoryTest, RecessIsADoorWideSetBack) {
   OccupancyGrid g = WallMap();
-  Fill(g, 40, 59, 40, 41, sim::map::kFree);  // 1.0 m wide, 0.1 m deep, x in [2, 3) m
+  Fill(g, 40, 59, 40, 41, common::map::kFree);  // 1.0 m wide, 0.1 m deep, x in [2, 3) m
   EXPECT_EQ(MapCategory(g, {2.5, 1.8}), Category::kRecess);
   EXPECT_EQ(MapCategory(g, {1.8, 1.8}), Category::kRecess);     // 0.2 m beside it along the wall
   EXPECT_EQ(MapCategory(g, {0.8, 1.8}), Category::kPlainWall);  // 1.2 m away along the wall
   // A set-back 2 m wide is no door-wide recess: most of the profile lies on it, so it is
   // the face, and in its middle the wall is plain.
   OccupancyGrid wide = WallMap();
-  Fill(wide, 30, 69, 40, 41, sim::map::kFree);
+  Fill(wide, 30, 69, 40, 41, common::map::kFree);
   EXPECT_EQ(MapCategory(wide, {2.5, 1.8}), Category::kPlainWall);
 }
 
 TEST(MapCategoryTest, ClutterIsASmallBlobAndAWallEndIsOther) {
   OccupancyGrid g = Grid();
-  Fill(g, 60, 67, 60, 67, sim::map::kOccupied);  // 0.4 x 0.4 m
+  Fill(g, 60, 67, 60, 67, common::map::kOccupied);  // 0.4 x 0.4 m
   EXPECT_EQ(MapCategory(g, {3.2, 2.8}), Category::kClutter);
   // A free-standing wall 2.5 m long is not clutter.
-  Fill(g, 0, 49, 20, 22, sim::map::kOccupied);
+  Fill(g, 0, 49, 20, 22, common::map::kOccupied);
   EXPECT_EQ(MapCategory(g, {1.2, 0.8}), Category::kPlainWall);
   // Its end: beyond it the depth rays find nothing.
   EXPECT_EQ(MapCategory(g, {2.6, 0.9}), Category::kOtherWall);

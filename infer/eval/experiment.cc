@@ -7,15 +7,15 @@
 #include <filesystem>
 #include <mutex>
 
+#include "common/error.h"
 #include "infer/feature_map.h"
-#include "sim/common/error.h"
 
 namespace navfeat::infer::eval {
 
 std::string MapOfLabels(const std::string& labels_path) {
-  const sim::map::MapLabels l = sim::map::LoadLabels(labels_path);
+  const common::map::MapLabels l = common::map::LoadLabels(labels_path);
   if (l.map.empty()) {
-    throw sim::common::FileError(labels_path, "map", "the labels name no map");
+    throw common::FileError(labels_path, "map", "the labels name no map");
   }
   return (std::filesystem::path(labels_path).parent_path() / l.map).lexically_normal().string();
 }
@@ -24,8 +24,8 @@ std::vector<std::string> MapsWithSplit(const std::vector<std::string>& labels_fi
                                        const MapScoreOptions& score) {
   std::vector<std::string> out;
   for (const std::string& f : labels_files) {
-    const sim::map::MapLabels l = sim::map::LoadLabels(f);
-    for (const sim::map::Feature& x : l.features) {
+    const common::map::MapLabels l = common::map::LoadLabels(f);
+    for (const common::map::Feature& x : l.features) {
       if (!score.split || l.SplitAt(x.position_m) == score.split) {
         out.push_back(f);
         break;
@@ -37,7 +37,7 @@ std::vector<std::string> MapsWithSplit(const std::vector<std::string>& labels_fi
 
 void ScoreRun(const RunResult& run, const MapScoreOptions& score, MapRunRecord& record) {
   if (!run.labels || !run.world_from_map) {
-    throw sim::common::Error(run.source + ": the run has no labels or no world frame to score");
+    throw common::Error(run.source + ": the run has no labels or no world frame to score");
   }
   std::function<Pose2(const Eigen::Vector2d&)> world_from_map_at =
       [w = *run.world_from_map](const Eigen::Vector2d&) { return w; };
@@ -71,13 +71,13 @@ std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string
                                                    const MapExperimentOptions& options,
                                                    const ExperimentProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (sets.empty() || sets[0].empty()) throw sim::common::Error("eval map: no detector");
+  if (sets.empty() || sets[0].empty()) throw common::Error("eval map: no detector");
   const size_t num_det = sets[0].size();
   for (const std::vector<FeatureDetector*>& set : sets) {
-    if (set.size() != num_det) throw sim::common::Error("eval map: unequal detector sets");
+    if (set.size() != num_det) throw common::Error("eval map: unequal detector sets");
   }
   const std::vector<std::string> maps = MapsWithSplit(labels_files, options.score);
-  if (maps.empty()) throw sim::common::Error("eval map: no labels file has labels in the split");
+  if (maps.empty()) throw common::Error("eval map: no labels file has labels in the split");
   PipelineOptions po = options.pipeline;
   po.explored = options.explored;
   // A robot stuck in one run must not throw away the others: that run is scored on what
@@ -123,9 +123,8 @@ std::vector<MapExperimentResult> RunMapExperiments(const std::vector<std::string
   }
   for (int j = 0; j < total; ++j) {
     if (!errors[j].empty()) {
-      throw sim::common::Error("eval map: " + maps[j % num_maps] + " seed " +
-                               std::to_string(options.first_seed + j / num_maps) + ": " +
-                               errors[j]);
+      throw common::Error("eval map: " + maps[j % num_maps] + " seed " +
+                          std::to_string(options.first_seed + j / num_maps) + ": " + errors[j]);
     }
   }
   std::vector<std::string> names;
@@ -179,7 +178,7 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
   for (const MapRunRecord& x : r.runs) {
     nlohmann::json u, e;
     for (int c = 0; c < kNumClasses; ++c) {
-      const char* name = sim::map::ToString(static_cast<FeatureClass>(c));
+      const char* name = common::map::ToString(static_cast<FeatureClass>(c));
       u[name] = CountsJson(x.unexplored[c]);
       e[name] = CountsJson(x.explored[c]);
     }
@@ -206,7 +205,7 @@ nlohmann::json ExperimentJson(const MapExperimentResult& r, const MapExperimentO
           {"runs", o.runs},
           {"first_seed", o.first_seed},
           {"trajectory", o.trajectory},
-          {"split", o.score.split ? sim::map::ToString(*o.score.split) : "all"},
+          {"split", o.score.split ? common::map::ToString(*o.score.split) : "all"},
           {"match_radius_m", o.score.match.radius_m},
           {"only_final", o.score.only_final},
           {"alignment", ToString(o.score.alignment)},

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -21,7 +21,7 @@ TEST(ExperimentTest, MapOfLabelsAndSplitFilter) {
   }
   std::sort(all.begin(), all.end());
   MapScoreOptions test;
-  test.split = sim::map::Split::kTest;
+  test.split = common::map::Split::kTest;
   // The shipped set (docs/generator.md): 2 train-only maps, 1 test-only, 5 with both.
   EXPECT_EQ(MapsWithSplit(all, test).size(), 6u);
   EXPECT_EQ(MapsWithSplit(all, {}).size(), all.size());
@@ -37,8 +37,8 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
         ScoreRun(run, {}, r);
       },
       std::exception);
-  sim::map::MapLabels l;
-  sim::map::Feature f;
+  common::map::MapLabels l;
+  common::map::Feature f;
   f.cls = FeatureClass::kOpenRoom;
   f.position_m = {5, 5};
   l.features = {f};
@@ -87,8 +87,8 @@ TEST(ExperimentTest, ScoreRunBothPasses) {
 TEST(ExperimentTest, ScoreRunLocalAlignmentForgivesSlamDrift) {
   RunResult run;
   run.source = "hand-made";
-  sim::map::MapLabels l;
-  sim::map::Feature f;
+  common::map::MapLabels l;
+  common::map::Feature f;
   f.cls = FeatureClass::kClosedRoom;
   f.position_m = {10, 1};
   l.features = {f};
@@ -214,8 +214,8 @@ TEST(ExperimentTest, SharedRunsOnTwoWorkersEqualSeparateExperiments) {
   EXPECT_EQ(jb, WithoutTimings(ExperimentJson(rb, o, "b")).dump());
   EXPECT_NE(ja, jb);
   EXPECT_GT(both[0].cpu_s, 0.0);
-  EXPECT_THROW(RunMapExperiments(maps, {{&a1, &b1}, {&a2}}, o), sim::common::Error);
-  EXPECT_THROW(RunMapExperiments(maps, {}, o), sim::common::Error);
+  EXPECT_THROW(RunMapExperiments(maps, {{&a1, &b1}, {&a2}}, o), common::Error);
+  EXPECT_THROW(RunMapExperiments(maps, {}, o), common::Error);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "infer/eval/map_score.h"
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::infer::eval {
 
@@ -22,19 +22,19 @@ std::vector<ScoredPoint> TrackedToWorld(
   return out;
 }
 
-MapScore ScoreMap(const std::vector<ScoredPoint>& features_world, const sim::map::MapLabels& labels,
-                  const std::vector<bool>& label_in_view, const MapScoreOptions& options) {
+MapScore ScoreMap(const std::vector<ScoredPoint>& features_world,
+                  const common::map::MapLabels& labels, const std::vector<bool>& label_in_view,
+                  const MapScoreOptions& options) {
   if (!label_in_view.empty() && label_in_view.size() != labels.features.size()) {
-    throw sim::common::Error("ScoreMap: " + std::to_string(label_in_view.size()) +
-                             " in-view flags for " + std::to_string(labels.features.size()) +
-                             " labels");
+    throw common::Error("ScoreMap: " + std::to_string(label_in_view.size()) +
+                        " in-view flags for " + std::to_string(labels.features.size()) + " labels");
   }
   MapScore s;
   auto in_split = [&](const Eigen::Vector2d& p) {
     return !options.split || labels.SplitAt(p) == options.split;
   };
   for (size_t i = 0; i < labels.features.size(); ++i) {
-    const sim::map::Feature& f = labels.features[i];
+    const common::map::Feature& f = labels.features[i];
     if (!label_in_view.empty() && !label_in_view[i]) continue;
     if (!in_split(f.position_m)) continue;
     s.labels.push_back({f.cls, 1.0f, f.position_m});
@@ -59,8 +59,7 @@ FeatureMatch ToFeatureMatch(const MapScore& score, size_t num_features, size_t n
     if (l < 0) continue;
     const int f = score.feature_index.at(d), label = score.label_index.at(l);
     if (f >= static_cast<int>(num_features) || label >= static_cast<int>(num_labels)) {
-      throw sim::common::Error(
-          "ToFeatureMatch: the score holds more features or labels than given");
+      throw common::Error("ToFeatureMatch: the score holds more features or labels than given");
     }
     m.label_of_feature[f] = label;
     m.feature_of_label[label] = f;

@@ -15,7 +15,7 @@
 // frame, by default with the local alignment of infer/alignment.h (the nearest scan's
 // world_from_map, so that SLAM drift is not scored as detection error), or with
 // Alignment::kGlobal by the one world_from_map of the SLAM origin, p_world =
-// world_from_map.Apply(p_map) (sim/slam/pose2.h).
+// world_from_map.Apply(p_map) (slam/pose2.h).
 #ifndef NAVFEAT_INFER_EVAL_MAP_SCORE_H_
 #define NAVFEAT_INFER_EVAL_MAP_SCORE_H_
 
@@ -23,18 +23,18 @@
 #include <optional>
 #include <vector>
 
+#include "common/map/labels.h"
 #include "infer/alignment.h"
-#include "infer/match.h"
 #include "infer/feature_map.h"
+#include "infer/match.h"
 #include "infer/tracker.h"
-#include "sim/map/labels.h"
-#include "sim/slam/pose2.h"
+#include "slam/pose2.h"
 
 namespace navfeat::infer::eval {
 
 struct MapScoreOptions {
   MatchOptions match;
-  std::optional<sim::map::Split> split;  // none: every label / feature
+  std::optional<common::map::Split> split;  // none: every label / feature
   bool only_final = false;  // true: only features that left the view (Experiment Two strict)
   Alignment alignment = Alignment::kLocal;  // how features reach the world frame
   // Closed rooms on plain walls (wall_score.h): wall and features this far from every label.
@@ -61,8 +61,9 @@ struct MapScore {
 };
 
 // `label_in_view[i]` for labels.features[i] (empty: every label counts).
-MapScore ScoreMap(const std::vector<ScoredPoint>& features_world, const sim::map::MapLabels& labels,
-                  const std::vector<bool>& label_in_view, const MapScoreOptions& options = {});
+MapScore ScoreMap(const std::vector<ScoredPoint>& features_world,
+                  const common::map::MapLabels& labels, const std::vector<bool>& label_in_view,
+                  const MapScoreOptions& options = {});
 
 // The score in the form infer/feature_map.h's writers draw and list (features.json's
 // `score`, × and ○ in the PNG): per feature of features_world its matched label's index in

@@ -2,16 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "infer/eval/report.h"
-#include "sim/common/error.h"
 
 namespace navfeat::infer::eval {
 namespace {
 
-sim::map::MapLabels Labels() {
-  sim::map::MapLabels l;
+common::map::MapLabels Labels() {
+  common::map::MapLabels l;
   auto add = [&](FeatureClass c, double x, double y) {
-    sim::map::Feature f;
+    common::map::Feature f;
     f.cls = c;
     f.position_m = {x, y};
     l.features.push_back(f);
@@ -20,10 +20,10 @@ sim::map::MapLabels Labels() {
   add(FeatureClass::kOpenRoom, 3, 1);     // 1: test region
   add(FeatureClass::kCorridor, 5, 1);     // 2: test region, never in view
   add(FeatureClass::kClosedRoom, 15, 1);  // 3: train region
-  sim::map::SplitRegion test, train;
-  test.split = sim::map::Split::kTest;
+  common::map::SplitRegion test, train;
+  test.split = common::map::Split::kTest;
   test.polygon_m = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
-  train.split = sim::map::Split::kTrain;
+  train.split = common::map::Split::kTrain;
   train.polygon_m = {{10, 0}, {20, 0}, {20, 10}, {10, 10}};
   l.regions = {test, train};
   return l;
@@ -59,7 +59,7 @@ TEST(ScoreMapTest, SplitAndViewFilters) {
       {FeatureClass::kCorridor, 0.6f, {5.2, 1.0}},     // FP: its label was never in view
   };
   MapScoreOptions o;
-  o.split = sim::map::Split::kTest;
+  o.split = common::map::Split::kTest;
   const MapScore s = ScoreMap(feats, Labels(), {true, true, false, true}, o);
   EXPECT_EQ(s.labels.size(), 2u);
   EXPECT_EQ(s.features.size(), 3u);
@@ -80,7 +80,7 @@ TEST(ScoreMapTest, FeatureMatchIndexesTheInputLists) {
       {FeatureClass::kClosedRoom, 0.9f, {1.3, 1.0}},   // 2: TP, label 0
   };
   MapScoreOptions o;
-  o.split = sim::map::Split::kTest;
+  o.split = common::map::Split::kTest;
   const MapScore s = ScoreMap(feats, Labels(), {true, true, false, true}, o);
   EXPECT_EQ(s.feature_index, (std::vector<int>{1, 2}));
   EXPECT_EQ(s.label_index, (std::vector<int>{0, 1}));
@@ -90,12 +90,12 @@ TEST(ScoreMapTest, FeatureMatchIndexesTheInputLists) {
   EXPECT_EQ(m.tp, (std::array<int, 3>{1, 0, 0}));
   EXPECT_EQ(m.fp, (std::array<int, 3>{0, 0, 1}));
   EXPECT_EQ(m.fn, (std::array<int, 3>{0, 1, 0}));
-  EXPECT_THROW(ToFeatureMatch(s, 2, 4), sim::common::Error);  // feature 2 is not in a list of 2
+  EXPECT_THROW(ToFeatureMatch(s, 2, 4), common::Error);  // feature 2 is not in a list of 2
 }
 
 TEST(ScoreMapTest, RunsAggregateToMeanAndStd) {
   // Three runs of the same map: 1, 2 and 0 of two closed rooms found, no false positives.
-  const sim::map::MapLabels l = Labels();
+  const common::map::MapLabels l = Labels();
   std::vector<ClassCounts> runs;
   for (const std::vector<ScoredPoint>& f : std::vector<std::vector<ScoredPoint>>{
            {{FeatureClass::kClosedRoom, 0.9f, {1, 1}}},

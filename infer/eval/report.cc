@@ -6,8 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::infer::eval {
 
@@ -61,9 +61,9 @@ std::string MetricsTable(const ClassCounts& counts) {
     << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (int k = 0; k < kNumClasses; ++k) {
     const Counts& c = counts[k];
-    s << "| " << sim::map::ToString(static_cast<FeatureClass>(k)) << " | " << c.tp + c.fn << " | "
-      << c.tp << " | " << c.fp << " | " << c.fn << " | " << FormatMetric(c.precision()) << " | "
-      << FormatMetric(c.recall()) << " | " << FormatMetric(c.f1()) << " |\n";
+    s << "| " << common::map::ToString(static_cast<FeatureClass>(k)) << " | " << c.tp + c.fn
+      << " | " << c.tp << " | " << c.fp << " | " << c.fn << " | " << FormatMetric(c.precision())
+      << " | " << FormatMetric(c.recall()) << " | " << FormatMetric(c.f1()) << " |\n";
   }
   return s.str();
 }
@@ -76,7 +76,7 @@ std::string AllVsObservableTable(const ClassCounts& all, const ClassCounts& obse
        "labels | ignored detections |\n"
     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (int k = 0; k < kNumClasses; ++k) {
-    s << "| " << sim::map::ToString(static_cast<FeatureClass>(k));
+    s << "| " << common::map::ToString(static_cast<FeatureClass>(k));
     for (const Counts& c : {all[k], observable[k]}) {
       s << " | " << c.tp + c.fn << " | " << FormatMetric(c.precision()) << " | "
         << FormatMetric(c.recall()) << " | " << FormatMetric(c.f1());
@@ -135,9 +135,9 @@ void WritePrCurvePng(const std::string& path, const std::vector<PrPoint>& curve,
   }
   std::vector<uchar> png;
   if (!cv::imencode(".png", img, png)) {
-    throw sim::common::FileError(path, "", "cannot encode the PNG");
+    throw common::FileError(path, "", "cannot encode the PNG");
   }
-  sim::common::WriteFileAtomically(
+  common::WriteFileAtomically(
       path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
@@ -187,10 +187,10 @@ nlohmann::json SummaryJson(const std::array<ClassSummary, kNumClasses>& s) {
     return nlohmann::json{{"mean", Number(m.mean)}, {"std", Number(m.std)}, {"runs", m.n}};
   };
   for (int k = 0; k < kNumClasses; ++k) {
-    j[sim::map::ToString(static_cast<FeatureClass>(k))] = {{"precision", ms(s[k].precision)},
-                                                           {"recall", ms(s[k].recall)},
-                                                           {"f1", ms(s[k].f1)},
-                                                           {"total", CountsJson(s[k].total)}};
+    j[common::map::ToString(static_cast<FeatureClass>(k))] = {{"precision", ms(s[k].precision)},
+                                                              {"recall", ms(s[k].recall)},
+                                                              {"f1", ms(s[k].f1)},
+                                                              {"total", CountsJson(s[k].total)}};
   }
   return j;
 }
@@ -200,7 +200,7 @@ std::string SummaryTable(const std::array<ClassSummary, kNumClasses>& s) {
   o << "| class | precision | recall | F1 | TP | FP | FN |\n"
     << "|---|---:|---:|---:|---:|---:|---:|\n";
   for (int k = 0; k < kNumClasses; ++k) {
-    o << "| " << sim::map::ToString(static_cast<FeatureClass>(k)) << " | "
+    o << "| " << common::map::ToString(static_cast<FeatureClass>(k)) << " | "
       << FormatMeanStd(s[k].precision) << " | " << FormatMeanStd(s[k].recall) << " | "
       << FormatMeanStd(s[k].f1) << " | " << s[k].total.tp << " | " << s[k].total.fp << " | "
       << s[k].total.fn << " |\n";

@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/atomic_file.h"
+#include "common/error.h"
 #include "infer/eval/report.h"
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
 
 namespace navfeat::infer::eval {
 
@@ -43,9 +43,9 @@ const std::array<std::pair<const char*, const char*>, 4> kDetectors = {
 std::optional<nlohmann::json> ReadJson(const std::string& path) {
   if (!std::filesystem::exists(path)) return std::nullopt;
   try {
-    return nlohmann::json::parse(sim::common::ReadFile(path));
+    return nlohmann::json::parse(common::ReadFile(path));
   } catch (const nlohmann::json::exception& e) {
-    throw sim::common::FileError(path, "", std::string("not valid JSON: ") + e.what());
+    throw common::FileError(path, "", std::string("not valid JSON: ") + e.what());
   }
 }
 

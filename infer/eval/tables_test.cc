@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "sim/common/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -23,12 +23,12 @@ TEST(ComparisonTablesTest, OursBesideThePapers) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("navfeat_tables_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  sim::common::WriteFileAtomically(
+  common::WriteFileAtomically(
       (dir / "frames/laser/val/frames.json").string(),
       R"({"classes": {"closed_room": {"recall": 0.5, "precision": 0.25, "f1": null},
                       "open_room": {"recall": 1, "precision": 1, "f1": 1},
                       "corridor": {"recall": 0, "precision": 0, "f1": 0}}})");
-  sim::common::WriteFileAtomically(
+  common::WriteFileAtomically(
       (dir / "map/classical/map.json").string(),
       R"({"unexplored": {"closed_room": {"recall": {"mean": 0.5, "std": 0.1, "runs": 3}}}})");
   const std::string md = ComparisonTables(dir.string());
@@ -38,7 +38,7 @@ TEST(ComparisonTablesTest, OursBesideThePapers) {
   EXPECT_NE(md.find("| classical baseline | 0.50 ± 0.10 | – | – |"), std::string::npos) << md;
   EXPECT_NE(md.find("(not run)"), std::string::npos);  // test split, explored of others, V
   std::filesystem::remove_all(dir);
-  sim::common::WriteFileAtomically((dir / "real/map/map.json").string(), "{broken");
+  common::WriteFileAtomically((dir / "real/map/map.json").string(), "{broken");
   EXPECT_THROW(ComparisonTables(dir.string()), std::exception);
   std::filesystem::remove_all(dir);
 }

@@ -5,7 +5,7 @@
 namespace navfeat::infer::eval {
 namespace {
 
-using sim::map::FeatureClass;
+using common::map::FeatureClass;
 
 // Returns the same three detections (one per class, P 0.2 / 0.5 / 0.8) and counts calls.
 class Fixed : public FeatureDetector {

@@ -9,10 +9,10 @@ namespace navfeat::infer::eval {
 namespace {
 
 // Farther than margin_m from every label (strictly: a point at the margin is near).
-bool AwayFromLabels(const Eigen::Vector2d& p_m, const sim::map::MapLabels& labels,
+bool AwayFromLabels(const Eigen::Vector2d& p_m, const common::map::MapLabels& labels,
                     double margin_m) {
   const double margin2 = margin_m * margin_m;
-  for (const sim::map::Feature& f : labels.features) {
+  for (const common::map::Feature& f : labels.features) {
     if ((f.position_m - p_m).squaredNorm() <= margin2) return false;
   }
   return true;
@@ -31,7 +31,7 @@ std::string PlainWallLine(const PlainWallCount& c) {
          " per 20 m)";
 }
 
-double PlainWallM(const std::vector<WallSample>& seen_wall, const sim::map::MapLabels& labels,
+double PlainWallM(const std::vector<WallSample>& seen_wall, const common::map::MapLabels& labels,
                   const MapScoreOptions& options) {
   double m = 0.0;
   for (const WallSample& w : seen_wall) {
@@ -42,7 +42,8 @@ double PlainWallM(const std::vector<WallSample>& seen_wall, const sim::map::MapL
 }
 
 PlainWallCount ScorePlainWalls(const std::vector<WallSample>& seen_wall, const MapScore& score,
-                               const sim::map::MapLabels& labels, const MapScoreOptions& options) {
+                               const common::map::MapLabels& labels,
+                               const MapScoreOptions& options) {
   PlainWallCount c;
   c.plain_wall_m = PlainWallM(seen_wall, labels, options);
   // score.features are those of the split's region already.

@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "common/map/labels.h"
 #include "infer/eval/map_score.h"
 #include "infer/seen_walls.h"
-#include "sim/map/labels.h"
 
 namespace navfeat::infer::eval {
 
@@ -41,7 +41,7 @@ struct PlainWallCount {
 };
 
 // The plain wall of `seen_wall` (rule above; options: split and plain_wall_margin_m).
-double PlainWallM(const std::vector<WallSample>& seen_wall, const sim::map::MapLabels& labels,
+double PlainWallM(const std::vector<WallSample>& seen_wall, const common::map::MapLabels& labels,
                   const MapScoreOptions& options);
 
 // "closed rooms on plain walls: N over M m seen (R per 20 m)" (map.md).
@@ -50,7 +50,8 @@ std::string PlainWallLine(const PlainWallCount& c);
 // Both figures of one scored pass: `score` is ScoreMap's result for the run's labels with
 // the same options.
 PlainWallCount ScorePlainWalls(const std::vector<WallSample>& seen_wall, const MapScore& score,
-                               const sim::map::MapLabels& labels, const MapScoreOptions& options);
+                               const common::map::MapLabels& labels,
+                               const MapScoreOptions& options);
 
 }  // namespace navfeat::infer::eval
 

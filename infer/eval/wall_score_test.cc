@@ -7,8 +7,8 @@
 namespace navfeat::infer::eval {
 namespace {
 
-using sim::map::kFree;
-using sim::map::kOccupied;
+using common::map::kFree;
+using common::map::kOccupied;
 constexpr auto kHit = sim::world::UnknownPolicy::kHit;
 
 // A corridor 10 m long and 2 m wide (0.1 m cells; y = 0.1 .. 2.1 m) between a south wall
@@ -16,28 +16,28 @@ constexpr auto kHit = sim::world::UnknownPolicy::kHit;
 // x = 4.5 .. 5.5 m (label at (5, 2.2)), and a room behind it (y = 2.3 .. 4.1 m, north wall
 // row 41). Both ends open onto unknown.
 struct Corridor {
-  sim::map::MapLabels labels;
+  common::map::MapLabels labels;
   sim::world::World world;
 };
 
 Corridor MakeCorridor() {
-  sim::map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  sim::map::OccupancyGrid g(100, 42, info, kFree);
+  common::map::OccupancyGrid g(100, 42, info, kFree);
   for (int x = 0; x < 100; ++x) {
     g.at(x, 0) = g.at(x, 41) = kOccupied;
     if (x < 45 || x > 54) g.at(x, 21) = g.at(x, 22) = kOccupied;
   }
-  sim::map::MapLabels l;
-  sim::map::Feature door;
+  common::map::MapLabels l;
+  common::map::Feature door;
   door.id = "door";
   door.cls = FeatureClass::kClosedRoom;
   door.position_m = {5.0, 2.2};
-  sim::map::Doorway d;
+  common::map::Doorway d;
   d.jamb_a_m = {4.5, 2.2};
   d.jamb_b_m = {5.5, 2.2};
-  d.room = sim::map::Side::kLeft;  // north of a -> b
-  d.swing = sim::map::Side::kLeft;
+  d.room = common::map::Side::kLeft;  // north of a -> b
+  d.swing = common::map::Side::kLeft;
   d.room_mapped = false;  // the door keeps its label's state: closed
   door.door = d;
   l.features = {door};
@@ -55,7 +55,7 @@ std::vector<WallSample> SeenFromTheCorridor(const sim::world::World& world) {
   return seen.Seen();
 }
 
-MapScore Scored(const sim::map::MapLabels& labels, const MapScoreOptions& o) {
+MapScore Scored(const common::map::MapLabels& labels, const MapScoreOptions& o) {
   const std::vector<ScoredPoint> features = {
       {FeatureClass::kClosedRoom, 0.9f, {5.0, 2.15}},  // on its door: matched
       {FeatureClass::kClosedRoom, 0.8f, {2.0, 0.15}},  // south wall: on a plain wall
@@ -101,12 +101,12 @@ TEST(WallScore, MarginIsAnOption) {
 TEST(WallScore, SplitRegion) {
   Corridor c = MakeCorridor();
   const std::vector<WallSample> seen = SeenFromTheCorridor(c.world);
-  sim::map::SplitRegion test;
-  test.split = sim::map::Split::kTest;
+  common::map::SplitRegion test;
+  test.split = common::map::Split::kTest;
   test.polygon_m = {{-1, -1}, {4.8, -1}, {4.8, 5}, {-1, 5}};
   c.labels.regions = {test};
   MapScoreOptions o;
-  o.split = sim::map::Split::kTest;
+  o.split = common::map::Split::kTest;
   const PlainWallCount p = ScorePlainWalls(seen, Scored(c.labels, o), c.labels, o);
   EXPECT_EQ(p.closed_rooms, 1);
   EXPECT_NEAR(p.plain_wall_m, 8.8, 1e-9);

@@ -1,1 +1,1 @@
-navfeat_module(NAME navfeat_sim_gen DEPS navfeat_sim_map opencv_core opencv_imgproc opencv_imgcodecs)
+navfeat_module(NAME navfeat_sim_gen DEPS navfeat_common_map opencv_core opencv_imgproc opencv_imgcodecs)

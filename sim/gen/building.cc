@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/common/error.h"
-#include "sim/common/random.h"
+#include "common/error.h"
+#include "common/random.h"
 #include "sim/gen/canvas.h"
 #include "sim/gen/details.h"
 #include "sim/gen/noise.h"
@@ -102,11 +102,11 @@ SkeletonParams SkeletonFor(Style style, const Vec2& size) {
 }
 
 // The cropped copy of g: everything known plus a margin.
-map::OccupancyGrid Crop(const map::OccupancyGrid& g, double margin_m) {
+common::map::OccupancyGrid Crop(const common::map::OccupancyGrid& g, double margin_m) {
   int x0 = g.width(), y0 = g.height(), x1 = -1, y1 = -1;
   for (int iy = 0; iy < g.height(); ++iy) {
     for (int ix = 0; ix < g.width(); ++ix) {
-      if (g.at(ix, iy) == map::kUnknown) continue;
+      if (g.at(ix, iy) == common::map::kUnknown) continue;
       x0 = std::min(x0, ix), x1 = std::max(x1, ix), y0 = std::min(y0, iy), y1 = std::max(y1, iy);
     }
   }
@@ -114,26 +114,27 @@ map::OccupancyGrid Crop(const map::OccupancyGrid& g, double margin_m) {
   const int m = static_cast<int>(std::ceil(margin_m / g.resolution_m()));
   x0 = std::max(0, x0 - m), y0 = std::max(0, y0 - m);
   x1 = std::min(g.width() - 1, x1 + m), y1 = std::min(g.height() - 1, y1 + m);
-  map::MapInfo info = g.info();
+  common::map::MapInfo info = g.info();
   info.origin.x() = Round(info.origin.x() + x0 * g.resolution_m(), 1e-6);
   info.origin.y() = Round(info.origin.y() + y0 * g.resolution_m(), 1e-6);
-  map::OccupancyGrid out(x1 - x0 + 1, y1 - y0 + 1, info);
+  common::map::OccupancyGrid out(x1 - x0 + 1, y1 - y0 + 1, info);
   for (int iy = y0; iy <= y1; ++iy) {
     for (int ix = x0; ix <= x1; ++ix) out.at(ix - x0, iy - y0) = g.at(ix, iy);
   }
   return out;
 }
 
-void AddSplit(SplitMode mode, const map::OccupancyGrid& g, Rng& rng, map::MapLabels* labels) {
-  if (mode == SplitMode::kTrain) labels->whole_map = map::Split::kTrain;
-  if (mode == SplitMode::kTest) labels->whole_map = map::Split::kTest;
+void AddSplit(SplitMode mode, const common::map::OccupancyGrid& g, Rng& rng,
+              common::map::MapLabels* labels) {
+  if (mode == SplitMode::kTrain) labels->whole_map = common::map::Split::kTrain;
+  if (mode == SplitMode::kTest) labels->whole_map = common::map::Split::kTest;
   if (mode != SplitMode::kRegions) return;
   // Cut the map across its longer side so that about a third of the labels test.
   const Vec2 lo = g.info().origin.head<2>();
   const Vec2 hi = lo + Vec2(g.width_m(), g.height_m());
   const int axis = g.width_m() >= g.height_m() ? 0 : 1;
   std::vector<double> coords;
-  for (const map::Feature& f : labels->features) coords.push_back(f.position_m[axis]);
+  for (const common::map::Feature& f : labels->features) coords.push_back(f.position_m[axis]);
   std::sort(coords.begin(), coords.end());
   const bool train_low = rng.Bernoulli(0.5);
   double cut = 0.5 * (lo[axis] + hi[axis]);
@@ -162,8 +163,8 @@ void AddSplit(SplitMode mode, const map::OccupancyGrid& g, Rng& rng, map::MapLab
     return r;
   };
   const double l = Round(lo[axis], 1e-3), h = Round(hi[axis], 1e-3);
-  labels->regions.push_back({map::Split::kTrain, train_low ? rect(l, cut) : rect(cut, h)});
-  labels->regions.push_back({map::Split::kTest, train_low ? rect(cut, h) : rect(l, cut)});
+  labels->regions.push_back({common::map::Split::kTrain, train_low ? rect(l, cut) : rect(cut, h)});
+  labels->regions.push_back({common::map::Split::kTest, train_low ? rect(cut, h) : rect(l, cut)});
 }
 
 }  // namespace
@@ -257,24 +258,25 @@ GeneratedMap Generate(const GenOptions& o) {
   out.grid = Crop(canvas.grid(), 1.0);
 
   // Labels, in the map frame, to 0.1 mm.
-  map::MapLabels& labels = out.labels;
+  common::map::MapLabels& labels = out.labels;
   for (const DoorPlan& d : plan.doors) {
-    map::Feature f;
-    map::Doorway w;
+    common::map::Feature f;
+    common::map::Doorway w;
     w.jamb_a_m = Round(T.Apply(d.jamb_a), 1e-4);
     w.jamb_b_m = Round(T.Apply(d.jamb_b), 1e-4);
     const Vec2 ab = w.jamb_b_m - w.jamb_a_m;
     const Vec2 rn_w = T.ApplyDir(d.room_normal);
     auto side = [&](const Vec2& v) {
-      return Cross(ab, v) > 0 ? map::Side::kLeft : map::Side::kRight;
+      return Cross(ab, v) > 0 ? common::map::Side::kLeft : common::map::Side::kRight;
     };
-    w.hinge = d.hinge_a ? map::Jamb::kA : map::Jamb::kB;
+    w.hinge = d.hinge_a ? common::map::Jamb::kA : common::map::Jamb::kB;
     w.room = side(rn_w);
     w.swing = side(d.swing_into_room ? rn_w : Vec2(-rn_w));
     w.room_mapped = true;
     w.panel_in_map = d.panel;
     w.panel_angle_deg = Round(d.angle_deg, 0.1);
-    f.cls = d.Closed() ? map::FeatureClass::kClosedRoom : map::FeatureClass::kOpenRoom;
+    f.cls =
+        d.Closed() ? common::map::FeatureClass::kClosedRoom : common::map::FeatureClass::kOpenRoom;
     f.position_m = Round(0.5 * (w.jamb_a_m + w.jamb_b_m), 1e-4);
     f.door = w;
     f.id = Id("d", static_cast<int>(labels.features.size()) + 1);
@@ -289,8 +291,8 @@ GeneratedMap Generate(const GenOptions& o) {
   int nc = 0;
   for (const Junction& j : junctions) {
     for (const Vec2& m : j.mouths) {
-      map::Feature f;
-      f.cls = map::FeatureClass::kCorridor;
+      common::map::Feature f;
+      f.cls = common::map::FeatureClass::kCorridor;
       f.position_m = Round(T.Apply(m), 1e-4);
       f.intersection = j.id;
       f.id = Id("c", ++nc);

@@ -6,7 +6,7 @@
 //
 // The building is drawn in its own frame and placed in the map frame by a rotation
 // (buildings at any angle, like real maps); labels are in the map frame (metres) of
-// sim/map/grid.h, positions as defined in sim/map/labels.h.
+// common/map/grid.h, positions as defined in common/map/labels.h.
 #ifndef NAVFEAT_SIM_GEN_BUILDING_H_
 #define NAVFEAT_SIM_GEN_BUILDING_H_
 
@@ -14,10 +14,10 @@
 #include <optional>
 #include <string>
 
+#include "common/map/grid.h"
+#include "common/map/labels.h"
 #include "sim/gen/geometry.h"
 #include "sim/gen/skeleton.h"
-#include "sim/map/grid.h"
-#include "sim/map/labels.h"
 
 namespace navfeat::sim::gen {
 
@@ -51,8 +51,8 @@ struct GenStats {
 };
 
 struct GeneratedMap {
-  map::OccupancyGrid grid;
-  map::MapLabels labels;  // `map` left empty: the writer knows where the map goes
+  common::map::OccupancyGrid grid;
+  common::map::MapLabels labels;  // `map` left empty: the writer knows where the map goes
   GenStats stats;
   // Wall thickness of interior walls (doors are cut through these).
   double wall_t_m = 0.2;

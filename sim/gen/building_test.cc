@@ -6,13 +6,13 @@
 #include <map>
 #include <set>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::gen {
 namespace {
 
-using map::FeatureClass;
-using map::OccupancyGrid;
+using common::map::FeatureClass;
+using common::map::OccupancyGrid;
 
 int8_t At(const OccupancyGrid& g, const Vec2& p) {
   const Eigen::Vector2i c = g.WorldToCell(p);
@@ -36,7 +36,7 @@ std::pair<bool, bool> ReachSides(const OccupancyGrid& g, const Vec2& c, const Ve
     for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
                                      Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
       const Eigen::Vector2i n = q + d;
-      if (!g.Contains(n.x(), n.y()) || g.at(n.x(), n.y()) != map::kFree) continue;
+      if (!g.Contains(n.x(), n.y()) || g.at(n.x(), n.y()) != common::map::kFree) continue;
       if ((g.CellCenterWorld(n.x(), n.y()) - c).norm() > radius_m) continue;
       if (seen.insert({n.x(), n.y()}).second) todo.push_back(n);
     }
@@ -72,12 +72,12 @@ TEST(GenerateTest, EveryLabelConsistentWithTheMap) {
     const Vec2 hi = lo + Vec2(g.grid.width_m(), g.grid.height_m());
     std::set<std::string> ids;
     std::map<std::string, int> per_intersection;
-    for (const map::Feature& f : g.labels.features) {
+    for (const common::map::Feature& f : g.labels.features) {
       SCOPED_TRACE(f.id);
       EXPECT_TRUE(ids.insert(f.id).second);
       EXPECT_TRUE((f.position_m.array() > lo.array() + 0.5).all() &&
                   (f.position_m.array() < hi.array() - 0.5).all());
-      EXPECT_EQ(At(g.grid, f.position_m), map::kFree) << "a label on a wall";
+      EXPECT_EQ(At(g.grid, f.position_m), common::map::kFree) << "a label on a wall";
       if (f.cls == FeatureClass::kCorridor) {
         ASSERT_FALSE(f.door.has_value());
         ++per_intersection[f.intersection];
@@ -85,12 +85,12 @@ TEST(GenerateTest, EveryLabelConsistentWithTheMap) {
         // corridor, less a cell) to the nearest wall in every direction.
         for (int k = 0; k < 16; ++k) {
           const Vec2 q = f.position_m + 0.55 * Dir(k * M_PI / 8);
-          EXPECT_NE(At(g.grid, q), map::kOccupied) << "wall near corridor label, dir " << k;
+          EXPECT_NE(At(g.grid, q), common::map::kOccupied) << "wall near corridor label, dir " << k;
         }
         continue;
       }
       ASSERT_TRUE(f.door.has_value());
-      const map::Doorway& d = *f.door;
+      const common::map::Doorway& d = *f.door;
       EXPECT_NEAR((f.position_m - 0.5 * (d.jamb_a_m + d.jamb_b_m)).norm(), 0, 1e-4);  // 0.1 mm
       EXPECT_GE(d.width_m(), 0.8 - 1e-3);
       EXPECT_LE(d.width_m(), 1.2 + 1e-3);
@@ -98,16 +98,16 @@ TEST(GenerateTest, EveryLabelConsistentWithTheMap) {
       EXPECT_EQ(f.cls == FeatureClass::kClosedRoom, d.panel_in_map && d.panel_angle_deg == 0);
       const Vec2 u = (d.jamb_b_m - d.jamb_a_m).normalized();
       // The jambs are wall ends: wall just outside the opening, free just inside.
-      EXPECT_EQ(At(g.grid, d.jamb_a_m - 0.1 * u), map::kOccupied);
-      EXPECT_EQ(At(g.grid, d.jamb_b_m + 0.1 * u), map::kOccupied);
-      EXPECT_EQ(At(g.grid, d.jamb_a_m + 0.1 * u), map::kFree);
-      EXPECT_EQ(At(g.grid, d.jamb_b_m - 0.1 * u), map::kFree);
+      EXPECT_EQ(At(g.grid, d.jamb_a_m - 0.1 * u), common::map::kOccupied);
+      EXPECT_EQ(At(g.grid, d.jamb_b_m + 0.1 * u), common::map::kOccupied);
+      EXPECT_EQ(At(g.grid, d.jamb_a_m + 0.1 * u), common::map::kFree);
+      EXPECT_EQ(At(g.grid, d.jamb_b_m - 0.1 * u), common::map::kFree);
       for (double s = 0.1; s <= d.width_m() - 0.1; s += 0.05) {
-        EXPECT_EQ(At(g.grid, d.jamb_a_m + s * u), map::kFree) << "doorway blocked at " << s;
+        EXPECT_EQ(At(g.grid, d.jamb_a_m + s * u), common::map::kFree) << "doorway blocked at " << s;
       }
       const Vec2 left = Left(u);
-      const Vec2 room_n = d.room == map::Side::kLeft ? left : Vec2(-left);
-      const Vec2 swing_n = d.swing == map::Side::kLeft ? left : Vec2(-left);
+      const Vec2 room_n = d.room == common::map::Side::kLeft ? left : Vec2(-left);
+      const Vec2 swing_n = d.swing == common::map::Side::kLeft ? left : Vec2(-left);
       // An open doorway lets you through; a closed one seals it, the panel on the swing side.
       const auto [to_swing, to_other] = ReachSides(g.grid, f.position_m, swing_n, 1.3, 0.5);
       if (f.cls == FeatureClass::kOpenRoom) {
@@ -164,18 +164,18 @@ TEST(GenerateTest, RequestedFeaturesPresentOverSeeds) {
 TEST(GenerateTest, SplitModes) {
   GenOptions o = Opts(5);
   o.split = SplitMode::kTrain;
-  EXPECT_EQ(Generate(o).labels.whole_map, map::Split::kTrain);
+  EXPECT_EQ(Generate(o).labels.whole_map, common::map::Split::kTrain);
   o.split = SplitMode::kTest;
-  EXPECT_EQ(Generate(o).labels.whole_map, map::Split::kTest);
+  EXPECT_EQ(Generate(o).labels.whole_map, common::map::Split::kTest);
   o.split = SplitMode::kRegions;
   const GeneratedMap g = Generate(o);
   EXPECT_FALSE(g.labels.whole_map.has_value());
   ASSERT_EQ(g.labels.regions.size(), 2u);
   int train = 0, test = 0;
-  for (const map::Feature& f : g.labels.features) {
+  for (const common::map::Feature& f : g.labels.features) {
     const auto s = g.labels.SplitAt(f.position_m);
     ASSERT_TRUE(s.has_value()) << f.id << " in no region";
-    (*s == map::Split::kTrain ? train : test)++;
+    (*s == common::map::Split::kTrain ? train : test)++;
   }
   EXPECT_GT(train, 0);
   EXPECT_GT(test, 0);

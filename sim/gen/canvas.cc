@@ -5,10 +5,10 @@ namespace navfeat::sim::gen {
 Canvas::Canvas(int width, int height, double resolution_m, const Vec2& origin_m,
                const Rigid2& world_from_building)
     : world_from_building_(world_from_building), owner_(static_cast<size_t>(width) * height, 0) {
-  map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = resolution_m;
   info.origin = Eigen::Vector3d(origin_m.x(), origin_m.y(), 0.0);
-  grid_ = map::OccupancyGrid(width, height, info, map::kUnknown);
+  grid_ = common::map::OccupancyGrid(width, height, info, common::map::kUnknown);
 }
 
 Vec2 Canvas::CellCenterBuilding(int ix, int iy) const {
@@ -52,7 +52,7 @@ bool Canvas::IsClear(const Shape& shape, double gap_m, std::initializer_list<int
 void Canvas::Claim(const Shape& shape, int id) {
   ForEachCell(shape, 0.0, [&](int ix, int iy, double sd) {
     if (sd >= 0) return;
-    grid_.at(ix, iy) = map::kFree;
+    grid_.at(ix, iy) = common::map::kFree;
     if (owner(ix, iy) == 0) owner(ix, iy) = id;
   });
 }

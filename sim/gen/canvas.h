@@ -14,8 +14,8 @@
 #include <initializer_list>
 #include <vector>
 
+#include "common/map/grid.h"
 #include "sim/gen/geometry.h"
-#include "sim/map/grid.h"
 
 namespace navfeat::sim::gen {
 
@@ -26,8 +26,8 @@ class Canvas {
   Canvas(int width, int height, double resolution_m, const Vec2& origin_m,
          const Rigid2& world_from_building);
 
-  map::OccupancyGrid& grid() { return grid_; }
-  const map::OccupancyGrid& grid() const { return grid_; }
+  common::map::OccupancyGrid& grid() { return grid_; }
+  const common::map::OccupancyGrid& grid() const { return grid_; }
   const Rigid2& world_from_building() const { return world_from_building_; }
   int width() const { return grid_.width(); }
   int height() const { return grid_.height(); }
@@ -54,7 +54,7 @@ class Canvas {
   void Paint(const Shape& shape, int8_t value);
 
  private:
-  map::OccupancyGrid grid_;
+  common::map::OccupancyGrid grid_;
   Rigid2 world_from_building_;
   std::vector<int> owner_;
 };

@@ -10,7 +10,7 @@ Canvas Small() { return Canvas(10, 10, 1.0, Vec2(0, 0), Rigid2{}); }
 
 int CountFree(const Canvas& c) {
   int n = 0;
-  for (int8_t v : c.grid().cells()) n += v == map::kFree;
+  for (int8_t v : c.grid().cells()) n += v == common::map::kFree;
   return n;
 }
 
@@ -21,7 +21,7 @@ TEST(CanvasTest, ClaimFreesTheCellsWhoseCentresAreInside) {
   EXPECT_EQ(c.owner(1, 1), 7);
   EXPECT_EQ(c.owner(2, 2), 7);
   EXPECT_EQ(c.owner(3, 3), 0);
-  EXPECT_EQ(c.grid().at(0, 0), map::kUnknown);
+  EXPECT_EQ(c.grid().at(0, 0), common::map::kUnknown);
   // A second claim keeps the first owner but frees its own cells.
   c.Claim(Shape::Box(Vec2(3, 2), 0, 1.0, 1.0), 8);
   EXPECT_EQ(c.owner(2, 2), 7);
@@ -57,7 +57,7 @@ TEST(CanvasTest, RotatedBuildingFrame) {
   EXPECT_EQ(iy, 8);  // map y = 3 -> cell 8
   EXPECT_EQ(CountFree(c), 4);
   EXPECT_EQ(c.owner(5, 7), 1);
-  c.Paint(box, map::kOccupied);
+  c.Paint(box, common::map::kOccupied);
   EXPECT_EQ(CountFree(c), 0);
 }
 

@@ -4,8 +4,8 @@
 #include <iostream>
 #include <memory>
 
-#include "sim/common/cli_util.h"
-#include "sim/common/error.h"
+#include "common/cli_util.h"
+#include "common/error.h"
 #include "sim/gen/building.h"
 #include "sim/gen/preview.h"
 #include "sim/gen/writer.h"

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::gen {
 namespace {

@@ -13,7 +13,7 @@ void DrawWalls(const Plan& plan, double thickness_m, Canvas* canvas) {
   for (const auto* list : {&plan.doorways, &plan.alcoves, &plan.recesses}) {
     spaces.insert(spaces.end(), list->begin(), list->end());
   }
-  map::OccupancyGrid& g = canvas->grid();
+  common::map::OccupancyGrid& g = canvas->grid();
   for (const Shape& s : spaces) {
     const bool box = s.kind() == Shape::Kind::kBox;
     const Shape grown = box ? Shape::Box(s.center(), std::atan2(s.axis().y(), s.axis().x()),
@@ -21,7 +21,8 @@ void DrawWalls(const Plan& plan, double thickness_m, Canvas* canvas) {
                             : s;
     const double margin = box ? 0.0 : thickness_m;
     canvas->ForEachCell(grown, margin, [&](int ix, int iy, double sd) {
-      if (sd < margin && g.at(ix, iy) == map::kUnknown) g.at(ix, iy) = map::kOccupied;
+      if (sd < margin && g.at(ix, iy) == common::map::kUnknown)
+        g.at(ix, iy) = common::map::kOccupied;
     });
   }
 }
@@ -46,7 +47,7 @@ void DrawPillars(const std::vector<Vec2>& keep_clear, Plan* plan, Canvas* canvas
         const Shape p = rng.Bernoulli(0.5)
                             ? Shape::Disc(c, r)
                             : Shape::Box(c, std::atan2(part.axis().y(), part.axis().x()), r, r);
-        canvas->Paint(p, map::kOccupied);
+        canvas->Paint(p, common::map::kOccupied);
         plan->pillars.push_back(p);
       }
     }
@@ -114,7 +115,8 @@ void DrawClutter(double density, const Plan& plan, Canvas* canvas, common::Rng& 
       const double rim = 1.5 * canvas->resolution_m();
       canvas->ForEachCell(item, 0.0, [&](int ix, int iy, double sd) {
         if (sd >= 0) return;
-        canvas->grid().at(ix, iy) = (!outline || sd > -rim) ? map::kOccupied : map::kUnknown;
+        canvas->grid().at(ix, iy) =
+            (!outline || sd > -rim) ? common::map::kOccupied : common::map::kUnknown;
       });
     }
   }
@@ -249,12 +251,12 @@ int DrawFurnitureGroups(double density, const std::vector<Vec2>& keep_clear, con
       if (!ok) continue;
       ++placed;
       ++drawn;
-      for (const auto& [p, r] : g.dots) canvas->Paint(Shape::Disc(p, r), map::kOccupied);
+      for (const auto& [p, r] : g.dots) canvas->Paint(Shape::Disc(p, r), common::map::kOccupied);
       // Outlines: a scan sees the faces; the inside stays as it was.
       const double rim = 1.5 * res;
       for (const Shape& b : g.boxes) {
         canvas->ForEachCell(b, 0.0, [&](int ix, int iy, double sd) {
-          if (sd < 0 && sd > -rim) canvas->grid().at(ix, iy) = map::kOccupied;
+          if (sd < 0 && sd > -rim) canvas->grid().at(ix, iy) = common::map::kOccupied;
         });
       }
     }
@@ -268,7 +270,7 @@ void DrawPanels(const Plan& plan, Canvas* canvas) {
     if (!d.panel) continue;
     Vec2 hinge, end;
     d.PanelSegment(&hinge, &end);
-    canvas->Paint(Shape::Segment(hinge, end, h), map::kOccupied);
+    canvas->Paint(Shape::Segment(hinge, end, h), common::map::kOccupied);
   }
 }
 

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "sim/gen/canvas.h"
 #include "sim/gen/plan.h"
 

@@ -5,7 +5,7 @@
 namespace navfeat::sim::gen {
 namespace {
 
-int Count(const map::OccupancyGrid& g, int8_t v) {
+int Count(const common::map::OccupancyGrid& g, int8_t v) {
   int n = 0;
   for (int8_t c : g.cells()) n += c == v;
   return n;
@@ -19,10 +19,10 @@ TEST(DrawWallsTest, SquareRingOfTheGivenThickness) {
   c.Claim(plan.rooms[0].box, 1);
   DrawWalls(plan, 0.2, &c);
   // Grown to [0.3, 1.7]^2: cells 3..16, a 14 x 14 block less the room.
-  EXPECT_EQ(Count(c.grid(), map::kFree), 100);
-  EXPECT_EQ(Count(c.grid(), map::kOccupied), 14 * 14 - 100);
-  EXPECT_EQ(c.grid().at(3, 3), map::kOccupied);  // square corner, not rounded
-  EXPECT_EQ(c.grid().at(2, 5), map::kUnknown);
+  EXPECT_EQ(Count(c.grid(), common::map::kFree), 100);
+  EXPECT_EQ(Count(c.grid(), common::map::kOccupied), 14 * 14 - 100);
+  EXPECT_EQ(c.grid().at(3, 3), common::map::kOccupied);  // square corner, not rounded
+  EXPECT_EQ(c.grid().at(2, 5), common::map::kUnknown);
 }
 
 TEST(DrawPanelsTest, ClosedPanelSealsTheDoorwayAndSparesTheCentreline) {
@@ -41,11 +41,12 @@ TEST(DrawPanelsTest, ClosedPanelSealsTheDoorwayAndSparesTheCentreline) {
   // the centreline row (y = 1) stays free.
   for (int ix = 20; ix < 40; ++ix) {
     bool blocked = false;
-    for (int iy = 0; iy < 40; ++iy) blocked = blocked || c.grid().at(ix, iy) == map::kOccupied;
+    for (int iy = 0; iy < 40; ++iy)
+      blocked = blocked || c.grid().at(ix, iy) == common::map::kOccupied;
     EXPECT_TRUE(blocked) << ix;
-    EXPECT_EQ(c.grid().at(ix, 20), map::kFree) << ix;
+    EXPECT_EQ(c.grid().at(ix, 20), common::map::kFree) << ix;
   }
-  EXPECT_EQ(c.grid().at(30, 22), map::kOccupied);  // centre y 1.125: 0.015 from the panel
+  EXPECT_EQ(c.grid().at(30, 22), common::map::kOccupied);  // centre y 1.125: 0.015 from the panel
   EXPECT_NEAR(PanelHalfThickness(0.05), 0.036, 1e-12);
 }
 
@@ -64,7 +65,7 @@ TEST(DrawClutterTest, FurnitureStaysInsideRoomsAndClearOfDoors) {
   for (int iy = 0; iy < 200; ++iy) {
     for (int ix = 0; ix < 200; ++ix) {
       const Vec2 p = c.CellCenterBuilding(ix, iy);
-      if (c.grid().at(ix, iy) == map::kOccupied) {
+      if (c.grid().at(ix, iy) == common::map::kOccupied) {
         EXPECT_LT(plan.rooms[0].box.SignedDistance(p), 0);
         EXPECT_GT((p - Vec2(5, 2.4)).norm(), 1.3);
         ++occupied_in_room;
@@ -94,7 +95,7 @@ TEST(DrawFurnitureGroupsTest, NoneAtDensityZeroAndGroupsClearOfEdgesLabelsAndDoo
     make(&c, &plan);
     common::Rng rng(5), fresh(5);
     EXPECT_EQ(DrawFurnitureGroups(0.0, keep_clear, plan, &c, rng), 0);
-    EXPECT_EQ(Count(c.grid(), map::kOccupied), 0);
+    EXPECT_EQ(Count(c.grid(), common::map::kOccupied), 0);
     EXPECT_EQ(rng.NextU64(), fresh.NextU64());  // no number drawn: old maps keep their bytes
   }
   Canvas c(240, 240, 0.05, Vec2(0, 0), Rigid2{}), again(240, 240, 0.05, Vec2(0, 0), Rigid2{});
@@ -109,7 +110,7 @@ TEST(DrawFurnitureGroupsTest, NoneAtDensityZeroAndGroupsClearOfEdgesLabelsAndDoo
   int occupied = 0;
   for (int iy = 0; iy < 240; ++iy) {
     for (int ix = 0; ix < 240; ++ix) {
-      if (c.grid().at(ix, iy) != map::kOccupied) continue;
+      if (c.grid().at(ix, iy) != common::map::kOccupied) continue;
       ++occupied;
       const Vec2 p = c.CellCenterBuilding(ix, iy);
       EXPECT_LT(plan.skeleton.halls[0].parts[0].SignedDistance(p), -1.0) << ix << " " << iy;

@@ -4,7 +4,7 @@
 //
 // Coordinates: metres. Shapes live in the BUILDING frame (x right, y up, the frame the
 // layout is drawn in); Rigid2 maps building-frame points to the map (world) frame of
-// sim/map/grid.h. Angles in radians, counter-clockwise from +x.
+// common/map/grid.h. Angles in radians, counter-clockwise from +x.
 #ifndef NAVFEAT_SIM_GEN_GEOMETRY_H_
 #define NAVFEAT_SIM_GEN_GEOMETRY_H_
 

@@ -6,13 +6,13 @@
 namespace navfeat::sim::gen {
 namespace {
 
-using map::kFree;
-using map::kOccupied;
-using map::kUnknown;
+using common::map::kFree;
+using common::map::kOccupied;
+using common::map::kUnknown;
 
 class Noiser {
  public:
-  Noiser(const std::vector<Vec2>& protect, double protect_m, map::OccupancyGrid* g,
+  Noiser(const std::vector<Vec2>& protect, double protect_m, common::map::OccupancyGrid* g,
          common::Rng& rng)
       : g_(*g), rng_(rng), guard_(static_cast<size_t>(g->width()) * g->height(), 0) {
     const int r = static_cast<int>(std::ceil(protect_m / g_.resolution_m()));
@@ -60,7 +60,7 @@ class Noiser {
   }
 
   void Ragged(double p) {
-    const map::OccupancyGrid src = g_;
+    const common::map::OccupancyGrid src = g_;
     for (int iy = 1; iy + 1 < g_.height(); ++iy) {
       for (int ix = 1; ix + 1 < g_.width(); ++ix) {
         if (Guarded(ix, iy) || !rng_.Bernoulli(p)) continue;
@@ -89,7 +89,7 @@ class Noiser {
       dx = static_cast<int>(rng_.UniformInt(-3, 3));
       dy = static_cast<int>(rng_.UniformInt(-3, 3));
     }
-    const map::OccupancyGrid src = g_;
+    const common::map::OccupancyGrid src = g_;
     for (int y = cy - half; y <= cy + half; ++y) {
       for (int x = cx - half; x <= cx + half; ++x) {
         if (!src.Contains(x, y) || src.at(x, y) != kOccupied) continue;
@@ -179,7 +179,7 @@ class Noiser {
     }
   }
 
-  map::OccupancyGrid& g_;
+  common::map::OccupancyGrid& g_;
   common::Rng& rng_;
   std::vector<uint8_t> guard_;
 };
@@ -187,7 +187,7 @@ class Noiser {
 }  // namespace
 
 void AddImperfections(double level, const std::vector<Vec2>& protect_world_m, double protect_m,
-                      map::OccupancyGrid* grid, common::Rng& rng) {
+                      common::map::OccupancyGrid* grid, common::Rng& rng) {
   if (level <= 0) return;
   Noiser(protect_world_m, protect_m, grid, rng).Run(level);
 }

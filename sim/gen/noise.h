@@ -11,15 +11,15 @@
 
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/map/grid.h"
+#include "common/random.h"
 #include "sim/gen/geometry.h"
-#include "sim/map/grid.h"
 
 namespace navfeat::sim::gen {
 
 // level 0 = clean, 1 = a rough SLAM map.
 void AddImperfections(double level, const std::vector<Vec2>& protect_world_m, double protect_m,
-                      map::OccupancyGrid* grid, common::Rng& rng);
+                      common::map::OccupancyGrid* grid, common::Rng& rng);
 
 }  // namespace navfeat::sim::gen
 

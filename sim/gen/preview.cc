@@ -3,12 +3,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::sim::gen {
 
-cv::Mat RenderPreview(const map::OccupancyGrid& grid, const map::MapLabels& labels, int scale) {
+cv::Mat RenderPreview(const common::map::OccupancyGrid& grid, const common::map::MapLabels& labels,
+                      int scale) {
   scale = std::max(1, scale);
   cv::Mat img(grid.height() * scale, grid.width() * scale, CV_8UC3);
   for (int iy = 0; iy < grid.height(); ++iy) {
@@ -25,31 +26,31 @@ cv::Mat RenderPreview(const map::OccupancyGrid& grid, const map::MapLabels& labe
                      static_cast<int>((grid.height() - q.y()) * scale));
   };
   const int r = std::max(3, 4 * scale);
-  for (const map::Feature& f : labels.features) {
-    cv::Scalar color = f.cls == map::FeatureClass::kClosedRoom ? cv::Scalar(0, 170, 0)
-                       : f.cls == map::FeatureClass::kOpenRoom ? cv::Scalar(230, 90, 0)
-                                                               : cv::Scalar(200, 0, 160);
+  for (const common::map::Feature& f : labels.features) {
+    cv::Scalar color = f.cls == common::map::FeatureClass::kClosedRoom ? cv::Scalar(0, 170, 0)
+                       : f.cls == common::map::FeatureClass::kOpenRoom ? cv::Scalar(230, 90, 0)
+                                                                       : cv::Scalar(200, 0, 160);
     if (f.door)
       cv::line(img, px(f.door->jamb_a_m), px(f.door->jamb_b_m), color, std::max(1, scale / 2));
-    if (f.cls == map::FeatureClass::kCorridor) {
+    if (f.cls == common::map::FeatureClass::kCorridor) {
       const cv::Point c = px(f.position_m);
       cv::rectangle(img, c - cv::Point(r, r), c + cv::Point(r, r), color, std::max(1, scale / 2));
     } else {
       cv::circle(img, px(f.position_m), r, color, std::max(1, scale / 2));
     }
   }
-  for (const map::SplitRegion& reg : labels.regions) {
+  for (const common::map::SplitRegion& reg : labels.regions) {
     std::vector<cv::Point> pts;
     for (const auto& p : reg.polygon_m) pts.push_back(px(p));
     const cv::Scalar c =
-        reg.split == map::Split::kTest ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 160, 255);
+        reg.split == common::map::Split::kTest ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 160, 255);
     cv::polylines(img, pts, true, c, std::max(1, scale));
   }
   return img;
 }
 
-void WritePreview(const map::OccupancyGrid& grid, const map::MapLabels& labels, int scale,
-                  const std::string& png_path, const std::vector<double>& window_m) {
+void WritePreview(const common::map::OccupancyGrid& grid, const common::map::MapLabels& labels,
+                  int scale, const std::string& png_path, const std::vector<double>& window_m) {
   cv::Mat img = RenderPreview(grid, labels, scale);
   if (window_m.size() == 4) {
     const Eigen::Vector2d a = grid.WorldToGrid({window_m[0], window_m[1]});

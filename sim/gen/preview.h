@@ -10,16 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "sim/map/grid.h"
-#include "sim/map/labels.h"
+#include "common/map/grid.h"
+#include "common/map/labels.h"
 
 namespace navfeat::sim::gen {
 
 // BGR image, `scale` pixels per cell (>= 1).
-cv::Mat RenderPreview(const map::OccupancyGrid& grid, const map::MapLabels& labels, int scale);
+cv::Mat RenderPreview(const common::map::OccupancyGrid& grid, const common::map::MapLabels& labels,
+                      int scale);
 // window_m: empty, or x0, y0, x1, y1 in metres (map frame) to crop the picture to.
-void WritePreview(const map::OccupancyGrid& grid, const map::MapLabels& labels, int scale,
-                  const std::string& png_path, const std::vector<double>& window_m = {});
+void WritePreview(const common::map::OccupancyGrid& grid, const common::map::MapLabels& labels,
+                  int scale, const std::string& png_path, const std::vector<double>& window_m = {});
 
 }  // namespace navfeat::sim::gen
 

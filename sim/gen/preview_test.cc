@@ -8,12 +8,12 @@ namespace navfeat::sim::gen {
 namespace {
 
 TEST(PreviewTest, DrawsCellsTopDownAndLabelsInTheirColours) {
-  map::OccupancyGrid g(40, 20, map::MapInfo{}, map::kFree);
-  g.at(0, 0) = map::kOccupied;   // bottom-left cell -> last image row
-  g.at(39, 19) = map::kUnknown;  // top-right -> first row
-  map::MapLabels labels;
-  map::Feature f;
-  f.cls = map::FeatureClass::kCorridor;
+  common::map::OccupancyGrid g(40, 20, common::map::MapInfo{}, common::map::kFree);
+  g.at(0, 0) = common::map::kOccupied;   // bottom-left cell -> last image row
+  g.at(39, 19) = common::map::kUnknown;  // top-right -> first row
+  common::map::MapLabels labels;
+  common::map::Feature f;
+  f.cls = common::map::FeatureClass::kCorridor;
   f.position_m = Eigen::Vector2d(1.0, 0.5);  // cell (20, 10)
   labels.features.push_back(f);
   const cv::Mat img = RenderPreview(g, labels, 2);

@@ -214,7 +214,7 @@ class Placer {
       }
       if (plan_.doors.size() == doors_before) {
         // A room nobody can enter is no room: give it back as unknown solid block.
-        canvas_.Paint(box, map::kUnknown);
+        canvas_.Paint(box, common::map::kUnknown);
         canvas_.ForEachCell(box, 0.0, [&](int ix, int iy, double sd) {
           if (sd < 0 && canvas_.owner(ix, iy) == id) canvas_.owner(ix, iy) = 0;
         });

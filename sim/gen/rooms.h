@@ -9,7 +9,7 @@
 #ifndef NAVFEAT_SIM_GEN_ROOMS_H_
 #define NAVFEAT_SIM_GEN_ROOMS_H_
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "sim/gen/canvas.h"
 #include "sim/gen/plan.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "sim/gen/geometry.h"
 
 namespace navfeat::sim::gen {

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sim/map/map_io.h"
+#include "common/map/map_io.h"
 
 namespace navfeat::sim::gen {
 
@@ -17,11 +17,11 @@ WrittenFiles WriteGenerated(GeneratedMap generated, const std::string& name,
   fs::create_directories(map_dir);
   const fs::path label_folder = fs::path(out.labels_yaml).parent_path();
   if (!label_folder.empty()) fs::create_directories(label_folder);
-  map::SaveMap(generated.grid, out.map_yaml);
+  common::map::SaveMap(generated.grid, out.map_yaml);
   generated.labels.map = fs::relative(fs::absolute(out.map_yaml),
                                       fs::absolute(label_folder.empty() ? "." : label_folder))
                              .generic_string();
-  map::SaveLabels(generated.labels, out.labels_yaml);
+  common::map::SaveLabels(generated.labels, out.labels_yaml);
   return out;
 }
 

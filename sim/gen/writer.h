@@ -1,5 +1,5 @@
-// Writing a generated map: <map_dir>/<name>.yaml + .pgm through map::SaveMap (ROS
-// map_server format) and its labels through map::SaveLabels, at
+// Writing a generated map: <map_dir>/<name>.yaml + .pgm through common::map::SaveMap (ROS
+// map_server format) and its labels through common::map::SaveLabels, at
 // <labels_dir>/<name>.yaml (or <map_dir>/<name>.labels.yaml without a labels folder),
 // with `map:` the map's YAML relative to the labels file's folder. The shipped default
 // maps (scripts/make-default-maps) are listed here too.

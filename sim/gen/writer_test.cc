@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
-#include "sim/common/atomic_file.h"
-#include "sim/map/labels.h"
-#include "sim/map/map_io.h"
+#include "common/atomic_file.h"
+#include "common/map/labels.h"
+#include "common/map/map_io.h"
 
 namespace navfeat::sim::gen {
 namespace {
@@ -27,13 +27,13 @@ TEST(WriteGeneratedTest, WritesMapAndLabelsWithARelativeMapPath) {
   const std::string root = Tmp("rel");
   const WrittenFiles f = WriteGenerated(g, "m", root + "/maps", root + "/labels");
   EXPECT_EQ(f.labels_yaml, root + "/labels/m.yaml");
-  const map::MapLabels l = map::LoadLabels(f.labels_yaml);
+  const common::map::MapLabels l = common::map::LoadLabels(f.labels_yaml);
   EXPECT_EQ(l.map, "../maps/m.yaml");
   EXPECT_EQ(l.features.size(), g.labels.features.size());
-  EXPECT_TRUE(map::LoadMap(f.map_yaml) == g.grid);
+  EXPECT_TRUE(common::map::LoadMap(f.map_yaml) == g.grid);
   // Without a labels folder the labels go beside the map.
   const WrittenFiles f2 = WriteGenerated(g, "m", root + "/flat", "");
-  EXPECT_EQ(map::LoadLabels(f2.labels_yaml).map, "m.yaml");
+  EXPECT_EQ(common::map::LoadLabels(f2.labels_yaml).map, "m.yaml");
 }
 
 TEST(DefaultMapsTest, SplitLikeThePaper) {
@@ -56,7 +56,7 @@ TEST(DefaultMapsTest, CommittedFilesEqualAFreshRegeneration) {
   for (const DefaultMap& m : DefaultMaps()) {
     SCOPED_TRACE(m.name);
     const GeneratedMap g = Generate(m.options);
-    for (const map::Feature& f : g.labels.features) ++counts[static_cast<int>(f.cls)];
+    for (const common::map::Feature& f : g.labels.features) ++counts[static_cast<int>(f.cls)];
     WriteGenerated(g, m.name, root + "/maps", root + "/labels");
     for (const std::string& rel :
          {"maps/" + m.name + ".yaml", "maps/" + m.name + ".pgm", "labels/" + m.name + ".yaml"}) {

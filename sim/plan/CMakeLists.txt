@@ -1,1 +1,1 @@
-navfeat_module(NAME navfeat_sim_plan DEPS navfeat_sim_map)
+navfeat_module(NAME navfeat_sim_plan DEPS navfeat_common_map)

@@ -3,7 +3,7 @@
 // sqrt(2) cells, optionally raised near walls so paths keep to the middle of corridors;
 // octile-distance heuristic (admissible, so the path is optimal for the cost used).
 //
-// Cells are grid cells (sim/map/grid.h: (ix, iy), rows from the bottom).
+// Cells are grid cells (common/map/grid.h: (ix, iy), rows from the bottom).
 #ifndef NAVFEAT_SIM_PLAN_ASTAR_H_
 #define NAVFEAT_SIM_PLAN_ASTAR_H_
 

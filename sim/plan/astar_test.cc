@@ -9,7 +9,7 @@
 namespace navfeat::sim::plan {
 namespace {
 
-CellMask FreeCells(const map::OccupancyGrid& grid) {
+CellMask FreeCells(const common::map::OccupancyGrid& grid) {
   CellMask m(grid.width(), grid.height());
   for (int iy = 0; iy < grid.height(); ++iy) {
     for (int ix = 0; ix < grid.width(); ++ix) m.set(ix, iy, grid.IsFree(ix, iy));

@@ -34,9 +34,9 @@ std::vector<int> ComponentIds(const CorridorGraph& graph, int* count) {
   return id;
 }
 
-BridgeReport BridgeComponents(const map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
-                              double passage_radius_m, const AStarOptions& cost,
-                              CorridorGraph* graph, double min_part_m) {
+BridgeReport BridgeComponents(const common::map::OccupancyGrid& grid,
+                              const std::vector<float>& clearance_m, double passage_radius_m,
+                              const AStarOptions& cost, CorridorGraph* graph, double min_part_m) {
   BridgeReport report;
   std::vector<int> comp = ComponentIds(*graph, &report.components_before);
   report.components_after = report.components_before;

@@ -12,14 +12,14 @@
 // cells (8-connected, no corner cutting) raised near walls like AStar's, so a bridge
 // keeps to the middle of the passage. Ties break by cell index: deterministic.
 //
-// Cells are grid cells (sim/map/grid.h: (ix, iy), rows from the bottom); points and
+// Cells are grid cells (common/map/grid.h: (ix, iy), rows from the bottom); points and
 // lengths are world metres in the map frame.
 #ifndef NAVFEAT_SIM_PLAN_BRIDGES_H_
 #define NAVFEAT_SIM_PLAN_BRIDGES_H_
 
 #include <vector>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 #include "sim/plan/astar.h"
 #include "sim/plan/corridor_graph.h"
 
@@ -39,9 +39,10 @@ struct BridgeReport {
 // `min_part_m`: a scrap of corridor behind clutter, where the robot would squeeze
 // through the passage only to turn round in a tight corner and get stuck (seen in
 // gen_hall_a: a speck 0.2 m off a dead end's centreline).
-BridgeReport BridgeComponents(const map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
-                              double passage_radius_m, const AStarOptions& cost,
-                              CorridorGraph* graph, double min_part_m = 0.0);
+BridgeReport BridgeComponents(const common::map::OccupancyGrid& grid,
+                              const std::vector<float>& clearance_m, double passage_radius_m,
+                              const AStarOptions& cost, CorridorGraph* graph,
+                              double min_part_m = 0.0);
 
 // Component id per node (0, 1, ... in order of their first node).
 std::vector<int> ComponentIds(const CorridorGraph& graph, int* count = nullptr);

@@ -9,7 +9,7 @@ namespace navfeat::sim::plan {
 namespace {
 
 // Graph at 0.65 m (too wide for the 1 m corridor), bridged at 0.435 m.
-BridgeReport Bridge(const map::OccupancyGrid& grid, CorridorGraph* graph) {
+BridgeReport Bridge(const common::map::OccupancyGrid& grid, CorridorGraph* graph) {
   *graph = BuildCorridorGraph(grid, {0.65, 0.5});
   return BridgeComponents(grid, ClearanceM(grid), 0.435, {}, graph);
 }

@@ -156,7 +156,7 @@ CellMask Skeletonize(const CellMask& mask) {
   return s;
 }
 
-CorridorGraph GraphFromSkeleton(const CellMask& skel, const map::OccupancyGrid& grid,
+CorridorGraph GraphFromSkeleton(const CellMask& skel, const common::map::OccupancyGrid& grid,
                                 const std::vector<float>& clearance_m, double min_spur_m) {
   const int w = skel.width, h = skel.height;
   const auto index = [w](const Eigen::Vector2i& c) {
@@ -298,7 +298,8 @@ CorridorGraph GraphFromSkeleton(const CellMask& skel, const map::OccupancyGrid& 
   return g;
 }
 
-CorridorGraph BuildCorridorGraph(const map::OccupancyGrid& grid, const GraphOptions& options) {
+CorridorGraph BuildCorridorGraph(const common::map::OccupancyGrid& grid,
+                                 const GraphOptions& options) {
   const std::vector<float> clearance = ClearanceM(grid);
   const CellMask free = Traversable(grid, clearance, options.footprint_radius_m);
   return GraphFromSkeleton(Skeletonize(free), grid, clearance, options.min_spur_m);

@@ -6,7 +6,7 @@
 // 2-neighbour pixels are edges. Short dead-end spurs (thinning noise at corridor ends
 // and room corners) are pruned, then degree-2 nodes are merged away.
 //
-// Positions are world metres in the map frame (sim/map/grid.h); skeleton cells are
+// Positions are world metres in the map frame (common/map/grid.h); skeleton cells are
 // grid cells (ix, iy), rows from the bottom.
 #ifndef NAVFEAT_SIM_PLAN_CORRIDOR_GRAPH_H_
 #define NAVFEAT_SIM_PLAN_CORRIDOR_GRAPH_H_
@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 #include "sim/plan/free_space.h"
 
 namespace navfeat::sim::plan {
@@ -56,12 +56,13 @@ struct GraphOptions {
 CellMask Skeletonize(const CellMask& mask);
 
 // The graph of a skeleton (as Skeletonize returns), pruned as described above.
-CorridorGraph GraphFromSkeleton(const CellMask& skeleton, const map::OccupancyGrid& grid,
+CorridorGraph GraphFromSkeleton(const CellMask& skeleton, const common::map::OccupancyGrid& grid,
                                 const std::vector<float>& clearance_m, double min_spur_m);
 
 // Traversable() + Skeletonize() + GraphFromSkeleton(). Throws common::Error when the
 // map has no free space for the footprint.
-CorridorGraph BuildCorridorGraph(const map::OccupancyGrid& grid, const GraphOptions& options = {});
+CorridorGraph BuildCorridorGraph(const common::map::OccupancyGrid& grid,
+                                 const GraphOptions& options = {});
 
 }  // namespace navfeat::sim::plan
 

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/test_util.h"
 
 namespace navfeat::sim::plan {
@@ -68,13 +68,13 @@ TEST(CorridorGraphTest, PlusHasOneJunctionAndFourDeadEnds) {
 
 TEST(CorridorGraphTest, RingWithoutJunctionsIsOneLoop) {
   // A square ring corridor 5 cells wide around a 10 x 10 block.
-  map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  map::OccupancyGrid grid(22, 22, info, map::kOccupied);
+  common::map::OccupancyGrid grid(22, 22, info, common::map::kOccupied);
   for (int iy = 1; iy < 21; ++iy) {
     for (int ix = 1; ix < 21; ++ix) {
       const bool block = ix >= 6 && ix < 16 && iy >= 6 && iy < 16;
-      if (!block) grid.at(ix, iy) = map::kFree;
+      if (!block) grid.at(ix, iy) = common::map::kFree;
     }
   }
   const CorridorGraph g = BuildCorridorGraph(grid, {0.1, 0.5});

@@ -4,7 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::plan {
 
@@ -12,7 +12,7 @@ int CellMask::Count() const {
   return static_cast<int>(std::count_if(cells.begin(), cells.end(), [](uint8_t c) { return c; }));
 }
 
-std::vector<float> ClearanceM(const map::OccupancyGrid& grid) {
+std::vector<float> ClearanceM(const common::map::OccupancyGrid& grid) {
   const int w = grid.width(), h = grid.height();
   std::vector<float> out(static_cast<size_t>(w) * h, 0.0f);
   if (w == 0 || h == 0) return out;
@@ -35,11 +35,11 @@ std::vector<float> ClearanceM(const map::OccupancyGrid& grid) {
   return out;
 }
 
-CellMask Traversable(const map::OccupancyGrid& grid, double radius_m) {
+CellMask Traversable(const common::map::OccupancyGrid& grid, double radius_m) {
   return Traversable(grid, ClearanceM(grid), radius_m);
 }
 
-CellMask Traversable(const map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
+CellMask Traversable(const common::map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
                      double radius_m) {
   CellMask mask(grid.width(), grid.height());
   bool any_free = false;

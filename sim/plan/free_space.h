@@ -2,7 +2,7 @@
 // transform, Felzenszwalb–Huttenlocher via OpenCV's DIST_MASK_PRECISE) and the cells a
 // robot of a given footprint radius may occupy with its centre.
 //
-// Coordinates are the grid's (sim/map/grid.h): cell (ix, iy), rows from the bottom,
+// Coordinates are the grid's (common/map/grid.h): cell (ix, iy), rows from the bottom,
 // index = iy * width + ix. Unknown cells and everything outside the grid count as
 // obstacles, so a plan never leaves the mapped free space.
 #ifndef NAVFEAT_SIM_PLAN_FREE_SPACE_H_
@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 
 namespace navfeat::sim::plan {
 
@@ -36,12 +36,12 @@ struct CellMask {
 // Distance in metres from each cell's centre to the nearest obstacle cell (occupied,
 // unknown, or outside the grid), measured to that cell's near edge: the centre-to-centre
 // distance minus half a cell, which is exact along the axes. Obstacle cells get 0.
-std::vector<float> ClearanceM(const map::OccupancyGrid& grid);
+std::vector<float> ClearanceM(const common::map::OccupancyGrid& grid);
 
 // Cells whose clearance is at least `radius_m`: where a disc of that radius fits.
 // Throws common::Error if the grid has no free cell, or none with enough clearance.
-CellMask Traversable(const map::OccupancyGrid& grid, double radius_m);
-CellMask Traversable(const map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
+CellMask Traversable(const common::map::OccupancyGrid& grid, double radius_m);
+CellMask Traversable(const common::map::OccupancyGrid& grid, const std::vector<float>& clearance_m,
                      double radius_m);
 
 }  // namespace navfeat::sim::plan

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/test_util.h"
 
 namespace navfeat::sim::plan {

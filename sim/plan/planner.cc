@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/astar.h"
 #include "sim/plan/bridges.h"
 #include "sim/plan/corridor_graph.h"
@@ -32,7 +32,7 @@ void Finish(PlannedPath* path, std::optional<double> yaw) {
 
 // The 4-connected part of the grid's free cells that holds `seed` (4-connected, so a
 // doorway blocked by a one-cell line does not leak diagonally).
-CellMask FreeRegion(const map::OccupancyGrid& grid, const Eigen::Vector2i& seed) {
+CellMask FreeRegion(const common::map::OccupancyGrid& grid, const Eigen::Vector2i& seed) {
   CellMask region(grid.width(), grid.height());
   if (!grid.Contains(seed.x(), seed.y()) || !grid.IsFree(seed.x(), seed.y())) return region;
   std::vector<Eigen::Vector2i> stack{seed};
@@ -59,8 +59,8 @@ std::string Describe(size_t i, const Eigen::Vector2d& p) {
 
 }  // namespace
 
-PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const PlanOptions& options,
-                      const std::string& source) {
+PlannedPath PlanRoute(const common::map::OccupancyGrid& grid, RouteKind kind,
+                      const PlanOptions& options, const std::string& source) {
   CorridorGraph graph;
   try {
     graph = BuildCorridorGraph(grid, {options.footprint_radius_m, options.min_spur_m});
@@ -107,7 +107,7 @@ PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const Plan
   return path;
 }
 
-PlannedPath PlanThroughWaypoints(const map::OccupancyGrid& grid, const Waypoints& waypoints,
+PlannedPath PlanThroughWaypoints(const common::map::OccupancyGrid& grid, const Waypoints& waypoints,
                                  const PlanOptions& options, const std::string& source) {
   if (waypoints.points_m.empty()) throw common::FileError(source, "waypoints", "no waypoint");
   const std::vector<float> clearance = ClearanceM(grid);

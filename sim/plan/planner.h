@@ -3,7 +3,7 @@
 // wall-distance penalty, astar.h), all checked against the free space of a robot with
 // the given footprint radius (free_space.h).
 //
-// Paths are dense polylines in world metres in the map frame (sim/map/grid.h).
+// Paths are dense polylines in world metres in the map frame (common/map/grid.h).
 #ifndef NAVFEAT_SIM_PLAN_PLANNER_H_
 #define NAVFEAT_SIM_PLAN_PLANNER_H_
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 #include "sim/plan/waypoints.h"
 
 namespace navfeat::sim::plan {
@@ -59,13 +59,13 @@ struct PlannedPath {
 // A route over the corridor graph of `grid` (its components joined through narrow
 // passages, see PlanOptions::passage_radius_m), from DefaultStartNode(). Throws
 // common::Error (naming `source`) for a map without free space or corridors.
-PlannedPath PlanRoute(const map::OccupancyGrid& grid, RouteKind kind, const PlanOptions& options,
-                      const std::string& source);
+PlannedPath PlanRoute(const common::map::OccupancyGrid& grid, RouteKind kind,
+                      const PlanOptions& options, const std::string& source);
 
 // A* paths between consecutive waypoints. Throws common::FileError naming `source` and
 // the waypoint (index and coordinates) that lies outside the map, in a wall or unknown
 // space, too close to a wall for the footprint, or cannot be reached from the previous one.
-PlannedPath PlanThroughWaypoints(const map::OccupancyGrid& grid, const Waypoints& waypoints,
+PlannedPath PlanThroughWaypoints(const common::map::OccupancyGrid& grid, const Waypoints& waypoints,
                                  const PlanOptions& options, const std::string& source);
 
 // Drops every stretch of the polyline that leaves a point and comes back within

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/corridor_graph.h"
 #include "sim/plan/free_space.h"
 #include "sim/plan/test_util.h"
@@ -11,11 +11,12 @@ namespace navfeat::sim::plan {
 namespace {
 
 // Two rooms side by side, 1 m cells; only the left one (x in 1..4) reachable from (1.5, 1.5).
-map::OccupancyGrid TwoRooms() {
+common::map::OccupancyGrid TwoRooms() {
   return AsciiGrid({"##########", "#....#...#", "#....#...#", "#....#...#", "##########"});
 }
 
-std::string ErrorOf(const map::OccupancyGrid& grid, const Waypoints& w, double radius_m = 0.5) {
+std::string ErrorOf(const common::map::OccupancyGrid& grid, const Waypoints& w,
+                    double radius_m = 0.5) {
   PlanOptions options;
   options.footprint_radius_m = radius_m;
   try {

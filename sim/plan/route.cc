@@ -7,7 +7,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::plan {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace navfeat::sim::plan {
 namespace {

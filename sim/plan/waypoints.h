@@ -1,5 +1,5 @@
 // Waypoint files: a route given by hand, in world metres in the map frame
-// (sim/map/grid.h). YAML, documented in docs/sim.md:
+// (common/map/grid.h). YAML, documented in docs/sim.md:
 //
 //   version: 1
 //   frame: map              # the only frame: the map's world coordinates

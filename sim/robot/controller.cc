@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::robot {
 namespace {

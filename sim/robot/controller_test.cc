@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/test_util.h"
 #include "sim/robot/robot.h"
 
@@ -10,7 +10,7 @@ namespace navfeat::sim::robot {
 namespace {
 
 // A 20 m x 20 m walled hall of 0.5 m cells.
-map::OccupancyGrid Hall() {
+common::map::OccupancyGrid Hall() {
   std::vector<std::string> rows(40, "#" + std::string(38, '.') + "#");
   rows.front() = rows.back() = std::string(40, '#');
   return plan::AsciiGrid(rows, 0.5);

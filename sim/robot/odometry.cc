@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::robot {
 

@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 
 namespace navfeat::sim::robot {
 

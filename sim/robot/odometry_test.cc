@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::robot {
 namespace {

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::robot {
 namespace {
@@ -61,9 +61,11 @@ void RobotConfig::Validate() const {
   positive(physics_dt_s, "physics_dt_s");
 }
 
-std::vector<CellRect> MergeSolidCells(const map::OccupancyGrid& grid, bool unknown_is_solid) {
+std::vector<CellRect> MergeSolidCells(const common::map::OccupancyGrid& grid,
+                                      bool unknown_is_solid) {
   const auto solid = [&](int ix, int iy) {
-    return grid.IsOccupied(ix, iy) || (unknown_is_solid && grid.at(ix, iy) == map::kUnknown);
+    return grid.IsOccupied(ix, iy) ||
+           (unknown_is_solid && grid.at(ix, iy) == common::map::kUnknown);
   };
   std::vector<CellRect> done;
   std::map<std::pair<int, int>, int> open;  // run (x0, x1) -> index of its growing rect
@@ -91,7 +93,7 @@ std::vector<CellRect> MergeSolidCells(const map::OccupancyGrid& grid, bool unkno
   return done;
 }
 
-Robot::Robot(const map::OccupancyGrid& grid, const std::vector<world::Panel>& panels,
+Robot::Robot(const common::map::OccupancyGrid& grid, const std::vector<world::Panel>& panels,
              const RobotConfig& config, const Eigen::Vector3d& start_pose)
     : config_(config), offset_m_(grid.info().origin.head<2>()) {
   config_.Validate();

@@ -8,7 +8,7 @@
 // collision keeps the body from tunnelling; when a new contact begins the robot's
 // velocities are zeroed (it stops) and the contact is recorded.
 //
-// Coordinates: poses (x_m, y_m, yaw_rad) in the world (map) frame (sim/map/grid.h); the
+// Coordinates: poses (x_m, y_m, yaw_rad) in the world (map) frame (common/map/grid.h); the
 // robot frame is x forward, y left, its origin at the footprint's centre. Internally
 // Box2D works relative to the grid origin so its float maths stays precise.
 #ifndef NAVFEAT_SIM_ROBOT_ROBOT_H_
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 #include "sim/world/raycast.h"
 
 class b2World;
@@ -51,7 +51,7 @@ struct Collision {
 
 class Robot {
  public:
-  Robot(const map::OccupancyGrid& grid, const std::vector<world::Panel>& panels,
+  Robot(const common::map::OccupancyGrid& grid, const std::vector<world::Panel>& panels,
         const RobotConfig& config, const Eigen::Vector3d& start_pose);
   ~Robot();
   Robot(const Robot&) = delete;
@@ -88,7 +88,8 @@ struct CellRect {
   int x0, y0, x1, y1;
   bool operator==(const CellRect&) const = default;
 };
-std::vector<CellRect> MergeSolidCells(const map::OccupancyGrid& grid, bool unknown_is_solid);
+std::vector<CellRect> MergeSolidCells(const common::map::OccupancyGrid& grid,
+                                      bool unknown_is_solid);
 
 }  // namespace navfeat::sim::robot
 

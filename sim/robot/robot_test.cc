@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/test_util.h"
 
 namespace navfeat::sim::robot {
@@ -20,7 +20,7 @@ TEST(MergeSolidCellsTest, MergesRunsIntoRectangles) {
 
 // A 10 m x 4 m room of 0.5 m cells with walls all round; the east wall's inner face is
 // at x = 9.5 m.
-map::OccupancyGrid Room() {
+common::map::OccupancyGrid Room() {
   std::vector<std::string> rows(8, "#" + std::string(18, '.') + "#");
   rows.front() = rows.back() = std::string(20, '#');
   return AsciiGrid(rows, 0.5);

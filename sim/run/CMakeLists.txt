@@ -1,1 +1,1 @@
-navfeat_module(NAME navfeat_sim_run DEPS navfeat_sim_world navfeat_sim_robot navfeat_sim_plan navfeat_sim_log navfeat_sim_slam nlohmann_json::nlohmann_json)
+navfeat_module(NAME navfeat_sim_run DEPS navfeat_sim_world navfeat_sim_robot navfeat_sim_plan navfeat_slam_log nlohmann_json::nlohmann_json)

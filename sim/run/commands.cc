@@ -6,9 +6,9 @@
 #include <iostream>
 #include <memory>
 
-#include "sim/common/cli_util.h"
-#include "sim/common/error.h"
-#include "sim/map/render.h"
+#include "common/cli_util.h"
+#include "common/error.h"
+#include "common/map/render.h"
 #include "sim/run/recorder.h"
 #include "sim/run/render.h"
 
@@ -147,7 +147,7 @@ void RegisterCommands(CLI::App& app) {
   render->add_option("--scans", render_opt->num_scans, "Number of scans drawn")
       ->capture_default_str();
   render->callback([render_args, render_opt] {
-    map::WritePng(RenderRun(render_args->first, *render_opt), render_args->second);
+    common::map::WritePng(RenderRun(render_args->first, *render_opt), render_args->second);
   });
 }
 

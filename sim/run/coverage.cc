@@ -13,13 +13,13 @@ double DistanceToSegmentM(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return (p - (a + t * d)).norm();
 }
 
-LabelCoverage LabelsNearTrajectory(const map::MapLabels& labels,
+LabelCoverage LabelsNearTrajectory(const common::map::MapLabels& labels,
                                    const std::vector<Eigen::Vector2d>& trajectory_m,
                                    double radius_m) {
   LabelCoverage c;
   c.radius_m = radius_m;
   const std::vector<Eigen::Vector2d>& path = trajectory_m;
-  for (const map::Feature& f : labels.features) {
+  for (const common::map::Feature& f : labels.features) {
     bool seen = false;
     if (path.size() == 1) seen = (f.position_m - path[0]).norm() <= radius_m;
     for (size_t i = 1; i < path.size() && !seen; ++i) {

@@ -1,9 +1,9 @@
 // How much of a map's labelled features a run came near: a label counts as seen when
 // its position lies within `radius_m` of the driven (true) trajectory, taken as the
 // polyline through the frames' true positions (point-to-segment distance). Counted in
-// total and per split (map::MapLabels::SplitAt of the label's position), so a dataset
+// total and per split (common::map::MapLabels::SplitAt of the label's position), so a dataset
 // can check that every split gets frames. Positions: world metres, map frame
-// (sim/map/grid.h).
+// (common/map/grid.h).
 #ifndef NAVFEAT_SIM_RUN_COVERAGE_H_
 #define NAVFEAT_SIM_RUN_COVERAGE_H_
 
@@ -11,7 +11,7 @@
 #include <array>
 #include <vector>
 
-#include "sim/map/labels.h"
+#include "common/map/labels.h"
 
 namespace navfeat::sim::run {
 
@@ -19,7 +19,7 @@ struct LabelCoverage {
   double radius_m = 4.0;
   int labels = 0;
   int seen = 0;
-  // Indexed by map::Split (train, val, test); labels outside every split region count
+  // Indexed by common::map::Split (train, val, test); labels outside every split region count
   // only in the totals above.
   std::array<int, 3> split_labels{0, 0, 0};
   std::array<int, 3> split_seen{0, 0, 0};
@@ -27,7 +27,7 @@ struct LabelCoverage {
 
 // Labels of `labels` within `radius_m` of the polyline `trajectory_m` (one point: a
 // disc around it; none: nothing seen).
-LabelCoverage LabelsNearTrajectory(const map::MapLabels& labels,
+LabelCoverage LabelsNearTrajectory(const common::map::MapLabels& labels,
                                    const std::vector<Eigen::Vector2d>& trajectory_m,
                                    double radius_m = 4.0);
 

@@ -5,8 +5,8 @@
 namespace navfeat::sim::run {
 namespace {
 
-map::Feature At(double x, double y) {
-  map::Feature f;
+common::map::Feature At(double x, double y) {
+  common::map::Feature f;
   f.position_m = {x, y};
   return f;
 }
@@ -19,7 +19,7 @@ TEST(CoverageTest, DistanceToSegmentUsesTheNearestPoint) {
 }
 
 TEST(CoverageTest, CountsLabelsWithinTheRadiusPerSplit) {
-  map::MapLabels labels;
+  common::map::MapLabels labels;
   // The trajectory runs along y = 0 from x = 0 to 10, then up to (10, 5).
   labels.features = {At(5, 4),     // 4 m beside the first segment: seen (<=)
                      At(5, -4.5),  // 4.5 m: not seen
@@ -27,8 +27,9 @@ TEST(CoverageTest, CountsLabelsWithinTheRadiusPerSplit) {
                      At(-3, 0),    // 3 m behind the start: seen
                      At(20, 20)};  // far: not seen
   // Test region: x >= 4.5 below y = 2 (holds the first two labels); the rest is train.
-  labels.regions.push_back({map::Split::kTest, {{4.5, -10}, {30, -10}, {30, 4.5}, {4.5, 4.5}}});
-  labels.whole_map = map::Split::kTrain;
+  labels.regions.push_back(
+      {common::map::Split::kTest, {{4.5, -10}, {30, -10}, {30, 4.5}, {4.5, 4.5}}});
+  labels.whole_map = common::map::Split::kTrain;
   const LabelCoverage c = LabelsNearTrajectory(labels, {{0, 0}, {10, 0}, {10, 5}});
   EXPECT_EQ(c.labels, 5);
   EXPECT_EQ(c.seen, 3);
@@ -37,7 +38,7 @@ TEST(CoverageTest, CountsLabelsWithinTheRadiusPerSplit) {
 }
 
 TEST(CoverageTest, OnePointTrajectoryIsADiscNoneSeesNothing) {
-  map::MapLabels labels;
+  common::map::MapLabels labels;
   labels.features = {At(3, 0), At(0, 4.01)};
   EXPECT_EQ(LabelsNearTrajectory(labels, {{0, 0}}).seen, 1);
   EXPECT_EQ(LabelsNearTrajectory(labels, {}).seen, 0);

@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "sim/common/atomic_file.h"
-#include "sim/log/carmen.h"
-#include "sim/map/labels.h"
-#include "sim/map/map_io.h"
+#include "common/atomic_file.h"
+#include "common/map/labels.h"
+#include "common/map/map_io.h"
 #include "sim/plan/waypoints.h"
 #include "sim/run/trajectory.h"
+#include "slam/log/carmen.h"
 
 namespace navfeat::sim::run {
 namespace {
@@ -86,9 +86,10 @@ ordered_json ConfigJson(const RunOptions& o, const plan::PlanOptions& plan) {
 
 ordered_json CoverageJson(const LabelCoverage& c) {
   ordered_json j = {{"radius_m", c.radius_m}, {"total", c.labels}, {"seen", c.seen}};
-  for (map::Split s : {map::Split::kTrain, map::Split::kVal, map::Split::kTest}) {
+  for (common::map::Split s :
+       {common::map::Split::kTrain, common::map::Split::kVal, common::map::Split::kTest}) {
     const int k = static_cast<int>(s);
-    j[map::ToString(s)] = {{"total", c.split_labels[k]}, {"seen", c.split_seen[k]}};
+    j[common::map::ToString(s)] = {{"total", c.split_labels[k]}, {"seen", c.split_seen[k]}};
   }
   return j;
 }
@@ -105,9 +106,9 @@ plan::PlanOptions EffectivePlanOptions(const RunOptions& options) {
 
 RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   options.sim.Validate();
-  const map::OccupancyGrid grid = map::LoadMap(options.map_path);
-  map::MapLabels labels;
-  if (!options.labels_path.empty()) labels = map::LoadLabels(options.labels_path);
+  const common::map::OccupancyGrid grid = common::map::LoadMap(options.map_path);
+  common::map::MapLabels labels;
+  if (!options.labels_path.empty()) labels = common::map::LoadLabels(options.labels_path);
   world::World world(grid, labels, options.world, options.seed);
   const plan::PlanOptions plan_options = EffectivePlanOptions(options);
   const plan::PlannedPath path = PlanTrajectory(world, options.trajectory, plan_options,
@@ -115,7 +116,7 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   fs::create_directories(out_dir);
 
   // What the world decided, before it moves into the simulator.
-  map::MapLabels run_labels = world.labels();
+  common::map::MapLabels run_labels = world.labels();
   run_labels.map = RelativeTo(options.map_path, out_dir);
   ordered_json doors = ordered_json::array();
   RunSummary summary;
@@ -133,7 +134,7 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   }
 
   Simulator sim(std::move(world), path.points_m, path.start_yaw_rad, options.sim, options.seed);
-  log::CarmenWriter carmen;
+  slam::log::CarmenWriter carmen;
   carmen.Comment("navfeat sim run: map " + run_labels.map + ", seed " +
                  std::to_string(options.seed) + ", trajectory " + options.trajectory);
   carmen.Comment("FLASER poses are the noisy odometry; true poses are in " +
@@ -217,7 +218,7 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   const fs::path dir(out_dir);
   carmen.Write((dir / kLogFile).string());
   common::WriteFileAtomically((dir / kSidecarFile).string(), text);
-  map::SaveLabels(run_labels, (dir / kRunLabelsFile).string());
+  common::map::SaveLabels(run_labels, (dir / kRunLabelsFile).string());
   plan::SaveWaypoints(plan::ToWaypoints(path, 0.5), (dir / kTrajectoryFile).string());
   return summary;
 }

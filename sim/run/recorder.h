@@ -1,7 +1,7 @@
 // Recording a run (`navfeat sim run`): plan the trajectory, drive the Simulator to the
 // end of it and write the run folder:
 //   run.clf          CARMEN log: FLASER per frame, noisy odometry in both pose triples
-//                    (what GMapping reads), PARAMs giving the 270° fan (sim/log)
+//                    (what GMapping reads), PARAMs giving the 270° fan (slam/log)
 //   run.json         the sidecar (format in docs/sim.md): configuration, seed, door
 //                    states, collisions, and per frame time, true pose, odometry pose,
 //                    velocities, gyro yaw rate — the ground truth the log lacks

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/log/carmen.h"
-#include "sim/map/labels.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/labels.h"
 #include "sim/plan/waypoints.h"
 #include "sim/run/test_building.h"
+#include "slam/log/carmen.h"
 
 namespace navfeat::sim::run {
 namespace {
@@ -64,7 +64,7 @@ TEST_F(RecorderTest, SameSeedGivesIdenticalBytes) {
 
 TEST_F(RecorderTest, LogSidecarAndLabelsAgree) {
   const RunSummary s = RecordRun(Options(5), (dir_ / "r").string());
-  const log::CarmenLog carmen = log::ReadCarmenLog((dir_ / "r" / kLogFile).string());
+  const slam::log::CarmenLog carmen = slam::log::ReadCarmenLog((dir_ / "r" / kLogFile).string());
   const auto lasers = carmen.Lasers("FLASER");
   ASSERT_EQ(static_cast<int>(lasers.size()), s.frames);
   EXPECT_EQ(lasers[0]->ranges_m.size(), 541u);
@@ -86,10 +86,11 @@ TEST_F(RecorderTest, LogSidecarAndLabelsAgree) {
   // The run's labels follow its door state.
   ASSERT_EQ(j["doors"].size(), 1u);
   const bool open = j["doors"][0]["open"].get<bool>();
-  const map::MapLabels labels = map::LoadLabels((dir_ / "r" / kRunLabelsFile).string());
+  const common::map::MapLabels labels =
+      common::map::LoadLabels((dir_ / "r" / kRunLabelsFile).string());
   ASSERT_EQ(labels.features.size(), 1u);
   EXPECT_EQ(labels.features[0].cls,
-            open ? map::FeatureClass::kOpenRoom : map::FeatureClass::kClosedRoom);
+            open ? common::map::FeatureClass::kOpenRoom : common::map::FeatureClass::kClosedRoom);
   EXPECT_EQ(labels.map, "../maps/building.yaml");
   // Label coverage: the room's doorway (10, 3.1) lies 1.1 m from the driven corridor.
   EXPECT_EQ(s.labels.labels, 1);

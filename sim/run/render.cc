@@ -6,15 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/common/atomic_file.h"
-#include "sim/common/error.h"
-#include "sim/log/carmen.h"
-#include "sim/map/labels.h"
-#include "sim/map/map_io.h"
-#include "sim/map/render.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/map/labels.h"
+#include "common/map/map_io.h"
+#include "common/map/render.h"
 #include "sim/plan/waypoints.h"
 #include "sim/run/recorder.h"
 #include "sim/world/lidar.h"
+#include "slam/log/carmen.h"
 
 namespace navfeat::sim::run {
 namespace {
@@ -38,12 +38,12 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
     throw common::FileError(sidecar_path, "", std::string("not valid JSON: ") + e.what());
   }
   std::vector<Eigen::Vector3d> truth, odom;
-  std::optional<map::MapLabels> labels;
-  map::OccupancyGrid grid;
+  std::optional<common::map::MapLabels> labels;
+  common::map::OccupancyGrid grid;
   try {
     if (j.at("format") != "navfeat-run")
       throw common::FileError(sidecar_path, "key 'format'", "expected navfeat-run");
-    grid = map::LoadMap((dir / j.at("map").get<std::string>()).string());
+    grid = common::map::LoadMap((dir / j.at("map").get<std::string>()).string());
     for (const json& f : j.at("frames")) {
       truth.push_back(PoseOf(f.at("true")));
       odom.push_back(PoseOf(f.at("odom")));
@@ -54,7 +54,7 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
   if (truth.empty())
     throw common::FileError(sidecar_path, "key 'frames'", "expected at least one frame");
   const fs::path labels_path = dir / kRunLabelsFile;
-  if (fs::exists(labels_path)) labels = map::LoadLabels(labels_path.string());
+  if (fs::exists(labels_path)) labels = common::map::LoadLabels(labels_path.string());
   // The planned path, when the run folder has it: what the robot was asked to drive.
   std::vector<Eigen::Vector3d> planned;
   const fs::path plan_path = dir / kTrajectoryFile;
@@ -63,8 +63,8 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
       planned.emplace_back(p.x(), p.y(), 0.0);
     }
   }
-  const log::CarmenLog carmen = log::ReadCarmenLog((dir / kLogFile).string());
-  const std::vector<const log::LaserRecord*> lasers = carmen.Lasers("FLASER");
+  const slam::log::CarmenLog carmen = slam::log::ReadCarmenLog((dir / kLogFile).string());
+  const std::vector<const slam::log::LaserRecord*> lasers = carmen.Lasers("FLASER");
 
   // View: the trajectories' box plus margin, in grid units, clipped to the map.
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -118,15 +118,15 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
   }
   if (labels) {
     const int r = std::max(3, static_cast<int>(std::lround(ppm * 0.25)));
-    for (const map::Feature& f : labels->features) {
+    for (const common::map::Feature& f : labels->features) {
       const cv::Point c = fix(px(f.position_m));
-      if (f.cls == map::FeatureClass::kClosedRoom) {
-        cv::circle(img, c, r * 16, map::kClosedRoomColor, cv::FILLED, cv::LINE_AA, shift);
-      } else if (f.cls == map::FeatureClass::kOpenRoom) {
-        cv::circle(img, c, r * 16, map::kOpenRoomColor, cv::FILLED, cv::LINE_AA, shift);
+      if (f.cls == common::map::FeatureClass::kClosedRoom) {
+        cv::circle(img, c, r * 16, common::map::kClosedRoomColor, cv::FILLED, cv::LINE_AA, shift);
+      } else if (f.cls == common::map::FeatureClass::kOpenRoom) {
+        cv::circle(img, c, r * 16, common::map::kOpenRoomColor, cv::FILLED, cv::LINE_AA, shift);
       } else {
         cv::rectangle(img, c - cv::Point(r * 16, r * 16), c + cv::Point(r * 16, r * 16),
-                      map::kCorridorColor, cv::FILLED, cv::LINE_AA, shift);
+                      common::map::kCorridorColor, cv::FILLED, cv::LINE_AA, shift);
       }
     }
   }
@@ -142,7 +142,7 @@ cv::Mat RenderRun(const std::string& run_dir, const RenderRunOptions& opt) {
     const size_t i =
         n_scans == 1 ? 0 : static_cast<size_t>(k) * (lasers.size() - 1) / (n_scans - 1);
     const Eigen::Vector3d sensor = world::ComposePose(truth[i], mount);
-    const log::LaserRecord& l = *lasers[i];
+    const slam::log::LaserRecord& l = *lasers[i];
     for (size_t b = 0; b < l.ranges_m.size(); ++b) {
       if (l.ranges_m[b] >= max_range - 1e-6) continue;
       const double a = sensor.z() + l.angle_min_rad + b * l.angle_increment_rad;

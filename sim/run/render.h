@@ -1,10 +1,10 @@
 // `navfeat sim render`: a picture of a recorded run — the map (free white, occupied
 // black, unknown grey), this run's door panels (open orange, closed red), its labels
-// (closed room green, open room blue, corridor purple, sim/map/render.h colours), the
+// (closed room green, open room blue, corridor purple, common/map/render.h colours), the
 // planned path (thin yellow, from trajectory.yaml if present), the true trajectory (green), the
 // odometry trajectory (blue), a few laser scans drawn from the true pose (red hits, the robot's
 // footprint at that pose), collisions (magenta x). North up: grid row iy is drawn at image row (top
-// - iy); world points go through OccupancyGrid::WorldToGrid (sim/map/grid.h). The view is the
+// - iy); world points go through OccupancyGrid::WorldToGrid (common/map/grid.h). The view is the
 // paths' bounding box plus a margin, clipped to the map.
 #ifndef NAVFEAT_SIM_RUN_RENDER_H_
 #define NAVFEAT_SIM_RUN_RENDER_H_

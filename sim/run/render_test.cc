@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/plan/waypoints.h"
 #include "sim/run/recorder.h"
 #include "sim/run/test_building.h"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/common/error.h"
-#include "sim/common/random.h"
+#include "common/error.h"
+#include "common/random.h"
 
 namespace navfeat::sim::run {
 namespace {

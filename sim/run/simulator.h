@@ -8,7 +8,7 @@
 // Frame 0 is measured at the start pose before anything moves. Randomness: streams
 // Rng::ForStream(seed, 1) LiDAR, 2 odometry, 3 gyro (the World draws its doors itself).
 //
-// Poses (x_m, y_m, yaw_rad) in the world (map) frame (sim/map/grid.h).
+// Poses (x_m, y_m, yaw_rad) in the world (map) frame (common/map/grid.h).
 #ifndef NAVFEAT_SIM_RUN_SIMULATOR_H_
 #define NAVFEAT_SIM_RUN_SIMULATOR_H_
 

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "sim/map/map_io.h"
+#include "common/map/map_io.h"
 #include "sim/run/simulator.h"
 #include "sim/run/test_building.h"
 #include "sim/run/trajectory.h"
@@ -15,8 +15,8 @@ namespace navfeat::sim::run {
 namespace {
 
 void BM_FullRunTestBuilding(benchmark::State& state) {
-  const map::OccupancyGrid grid = TestBuildingGrid();
-  const map::MapLabels labels = TestBuildingLabels("b.yaml");
+  const common::map::OccupancyGrid grid = TestBuildingGrid();
+  const common::map::MapLabels labels = TestBuildingLabels("b.yaml");
   double sim_s = 0.0;
   int64_t frames = 0;
   for (auto _ : state) {
@@ -44,7 +44,7 @@ void BM_StepRealMap(benchmark::State& state) {
     state.SkipWithError("../shared/real-maps/tsc_office_real is absent");
     return;
   }
-  const map::OccupancyGrid grid = map::LoadMap(path);
+  const common::map::OccupancyGrid grid = common::map::LoadMap(path);
   const world::World world(grid, {}, {}, 1);
   const plan::PlannedPath route = PlanTrajectory(world, "every-edge", {0.435}, path);
   double sim_s = 0.0;

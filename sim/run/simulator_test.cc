@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/run/test_building.h"
 #include "sim/run/trajectory.h"
 
@@ -84,9 +84,9 @@ TEST(SimulatorTest, AStuckRobotIsAnError) {
 // The test corridor with a 0.2 m pillar whose corner the straight path's robot hooks
 // (0.67 m wide on y = 2, its left side at y = 2.335; the pillar spans y in [2.3, 2.5]).
 world::World PillarBuilding() {
-  map::OccupancyGrid grid = TestBuildingGrid();
+  common::map::OccupancyGrid grid = TestBuildingGrid();
   for (int iy = 23; iy < 25; ++iy) {
-    for (int ix = 60; ix < 62; ++ix) grid.at(ix, iy) = map::kOccupied;
+    for (int ix = 60; ix < 62; ++ix) grid.at(ix, iy) = common::map::kOccupied;
   }
   return world::World(grid, TestBuildingLabels("building.yaml"), {}, 1);
 }

@@ -8,19 +8,19 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/map/grid.h"
-#include "sim/map/labels.h"
-#include "sim/map/map_io.h"
+#include "common/map/grid.h"
+#include "common/map/labels.h"
+#include "common/map/map_io.h"
 
 namespace navfeat::sim::run {
 
-inline map::OccupancyGrid TestBuildingGrid() {
-  map::MapInfo info;
+inline common::map::OccupancyGrid TestBuildingGrid() {
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  map::OccupancyGrid grid(220, 80, info, map::kOccupied);
+  common::map::OccupancyGrid grid(220, 80, info, common::map::kOccupied);
   const auto fill = [&](int x0, int y0, int x1, int y1) {
     for (int iy = y0; iy < y1; ++iy) {
-      for (int ix = x0; ix < x1; ++ix) grid.at(ix, iy) = map::kFree;
+      for (int ix = x0; ix < x1; ++ix) grid.at(ix, iy) = common::map::kFree;
     }
   };
   fill(10, 10, 210, 30);  // corridor
@@ -29,19 +29,19 @@ inline map::OccupancyGrid TestBuildingGrid() {
   return grid;
 }
 
-inline map::MapLabels TestBuildingLabels(const std::string& map_file) {
-  map::MapLabels labels;
+inline common::map::MapLabels TestBuildingLabels(const std::string& map_file) {
+  common::map::MapLabels labels;
   labels.map = map_file;
-  map::Feature room;
+  common::map::Feature room;
   room.id = "room1";
-  room.cls = map::FeatureClass::kClosedRoom;
+  room.cls = common::map::FeatureClass::kClosedRoom;
   room.position_m = {10.0, 3.1};
-  map::Doorway door;
+  common::map::Doorway door;
   door.jamb_a_m = {9.5, 3.1};
   door.jamb_b_m = {10.5, 3.1};
-  door.hinge = map::Jamb::kA;
-  door.swing = map::Side::kLeft;  // +y, into the room
-  door.room = map::Side::kLeft;
+  door.hinge = common::map::Jamb::kA;
+  door.swing = common::map::Side::kLeft;  // +y, into the room
+  door.room = common::map::Side::kLeft;
   door.room_mapped = true;
   room.door = door;
   labels.features.push_back(room);
@@ -51,8 +51,8 @@ inline map::MapLabels TestBuildingLabels(const std::string& map_file) {
 // Writes building.yaml/.pgm and labels.yaml into `dir`; returns the map YAML's path.
 inline std::string WriteTestBuilding(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  map::SaveMap(TestBuildingGrid(), (dir / "building.yaml").string());
-  map::SaveLabels(TestBuildingLabels("building.yaml"), (dir / "labels.yaml").string());
+  common::map::SaveMap(TestBuildingGrid(), (dir / "building.yaml").string());
+  common::map::SaveLabels(TestBuildingLabels("building.yaml"), (dir / "labels.yaml").string());
   return (dir / "building.yaml").string();
 }
 

@@ -7,12 +7,12 @@
 
 namespace navfeat::sim::run {
 
-map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways) {
-  map::OccupancyGrid grid = world.grid();
+common::map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways) {
+  common::map::OccupancyGrid grid = world.grid();
   const double step = 0.25 * grid.resolution_m();
   std::vector<world::Panel> blocks = world.panels();
   if (block_doorways) {
-    for (const map::Feature& f : world.labels().features) {
+    for (const common::map::Feature& f : world.labels().features) {
       if (!f.door) continue;
       const Eigen::Vector2d d = f.door->jamb_b_m - f.door->jamb_a_m;
       world::Panel line;
@@ -33,7 +33,7 @@ map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways
             p.hinge_m + axis * (p.length_m * i / n_along) +
             across * (p.thickness_m * (static_cast<double>(j) / n_across - 0.5));
         const Eigen::Vector2i c = grid.WorldToCell(q);
-        if (grid.Contains(c.x(), c.y())) grid.at(c.x(), c.y()) = map::kOccupied;
+        if (grid.Contains(c.x(), c.y())) grid.at(c.x(), c.y()) = common::map::kOccupied;
       }
     }
   }
@@ -43,7 +43,7 @@ map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways
 plan::PlannedPath PlanTrajectory(const world::World& world, const std::string& trajectory,
                                  const plan::PlanOptions& options, const std::string& source,
                                  bool enter_rooms) {
-  const map::OccupancyGrid grid = GridWithPanels(world, !enter_rooms);
+  const common::map::OccupancyGrid grid = GridWithPanels(world, !enter_rooms);
   const bool every = trajectory == "auto" || trajectory == "every-edge";
   if (every || trajectory == "coverage") {
     const plan::PlannedPath path =

@@ -3,13 +3,13 @@
 //   "auto" / "every-edge": every corridor twice (the paper's dataset recording),
 //   "coverage": the whole map with few repeats (the tracking experiment),
 //   anything else: a waypoint file (docs/sim.md).
-// Positions in world metres, map frame (sim/map/grid.h).
+// Positions in world metres, map frame (common/map/grid.h).
 #ifndef NAVFEAT_SIM_RUN_TRAJECTORY_H_
 #define NAVFEAT_SIM_RUN_TRAJECTORY_H_
 
 #include <string>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 #include "sim/plan/planner.h"
 #include "sim/world/world.h"
 
@@ -18,7 +18,7 @@ namespace navfeat::sim::run {
 // world.grid() with every cell a panel passes through (sampled along and across it at
 // a quarter cell) set occupied; with `block_doorways` also every labelled doorway (the
 // jamb-to-jamb segment), so routes keep to the corridors as the paper's recordings did.
-map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways = false);
+common::map::OccupancyGrid GridWithPanels(const world::World& world, bool block_doorways = false);
 
 // `source` names the map in errors. Throws common::Error (FileError for waypoint files).
 // Rooms behind labelled doorways are entered only with `enter_rooms`. Automatic routes

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 #include "sim/run/test_building.h"
 
 namespace navfeat::sim::run {
@@ -15,7 +15,7 @@ TEST(TrajectoryTest, ClosedDoorPanelIsDrawnIntoThePlanningGrid) {
   ASSERT_EQ(world.doors().size(), 1u);
   ASSERT_FALSE(world.doors()[0].open);
   EXPECT_TRUE(world.grid().IsFree(100, 31));  // the doorway itself is free...
-  const map::OccupancyGrid g = GridWithPanels(world);
+  const common::map::OccupancyGrid g = GridWithPanels(world);
   EXPECT_TRUE(g.IsOccupied(100, 31));  // ...but the closed panel blocks it (y = 3.1 m)
   EXPECT_TRUE(g.IsFree(100, 20));      // the corridor is untouched
 }

@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 #include "sim/world/world.h"
 
 namespace navfeat::sim::world {

@@ -4,20 +4,20 @@
 
 #include <cmath>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::world {
 namespace {
 
 // An 11 x 11 room at 1 m per cell: a ring of wall around free cells 1..9.
 World Room() {
-  map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 1.0;
-  map::OccupancyGrid g(11, 11, info, map::kFree);
+  common::map::OccupancyGrid g(11, 11, info, common::map::kFree);
   for (int i = 0; i < 11; ++i) {
-    g.at(i, 0) = g.at(i, 10) = g.at(0, i) = g.at(10, i) = map::kOccupied;
+    g.at(i, 0) = g.at(i, 10) = g.at(0, i) = g.at(10, i) = common::map::kOccupied;
   }
-  return World(g, map::MapLabels{}, WorldConfig{}, 1);
+  return World(g, common::map::MapLabels{}, WorldConfig{}, 1);
 }
 
 TEST(Lidar, DefaultsAreTheLms111) {
@@ -111,9 +111,9 @@ TEST(Lidar, DropoutsReturnMaxRange) {
 }
 
 TEST(Lidar, NoReturnStaysMaxRangeUnderNoise) {
-  map::MapInfo info;
-  map::OccupancyGrid g(100, 100, info, map::kFree);  // 5 m x 5 m, no walls
-  const World w(g, map::MapLabels{}, WorldConfig{{}, UnknownPolicy::kFree}, 1);
+  common::map::MapInfo info;
+  common::map::OccupancyGrid g(100, 100, info, common::map::kFree);  // 5 m x 5 m, no walls
+  const World w(g, common::map::MapLabels{}, WorldConfig{{}, UnknownPolicy::kFree}, 1);
   LidarConfig c;
   c.range_noise_stddev_m = 0.5;
   for (double r : Lidar(c, 3).Measure(w, {2.5, 2.5, 0.0}).ranges_m) EXPECT_EQ(r, 20.0);

@@ -1,7 +1,7 @@
 // Panel: a door panel as a thin rigid rectangle, and the exact ray–rectangle
 // intersection (slab test in the panel's own frame) the laser uses.
 //
-// Coordinates: world metres and radians in the map frame (sim/map/grid.h). One short
+// Coordinates: world metres and radians in the map frame (common/map/grid.h). One short
 // edge of the rectangle is centred on the hinge point; the long axis leaves the hinge at
 // yaw_rad; the rectangle is length_m long and thickness_m thick, centred on its axis.
 #ifndef NAVFEAT_SIM_WORLD_PANEL_H_

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::world {
 namespace {
@@ -44,7 +44,7 @@ void Edt1d(const double* f, int n, double* d, int* v, double* z) {
 
 }  // namespace
 
-RayCaster::RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown)
+RayCaster::RayCaster(const common::map::OccupancyGrid& grid, UnknownPolicy unknown)
     : width_(grid.width()),
       height_(grid.height()),
       resolution_m_(grid.resolution_m()),
@@ -64,7 +64,7 @@ RayCaster::RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown)
   for (int iy = 0; iy < height_; ++iy) {
     for (int ix = 0; ix < width_; ++ix) {
       const int8_t v = grid.at(ix, iy);
-      const bool hit = grid.IsOccupied(ix, iy) || (v == map::kUnknown && outside_hit_);
+      const bool hit = grid.IsOccupied(ix, iy) || (v == common::map::kUnknown && outside_hit_);
       const size_t i = size_t(iy + 1) * pw + ix + 1;
       code_[i] = hit ? kHitCode : 0;
       stop[i] = hit;

@@ -21,7 +21,7 @@
 // touches the cells on both sides.
 //
 // Coordinates: origins and rectangles in world metres and yaw in radians in the map
-// frame (sim/map/grid.h, the grid's origin may be rotated); ranges in metres. The
+// frame (common/map/grid.h, the grid's origin may be rotated); ranges in metres. The
 // grid-level entry points take grid coordinates (cells, see grid.h) instead.
 #ifndef NAVFEAT_SIM_WORLD_RAYCAST_H_
 #define NAVFEAT_SIM_WORLD_RAYCAST_H_
@@ -30,7 +30,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/map/grid.h"
+#include "common/map/grid.h"
 #include "sim/world/panel.h"
 
 namespace navfeat::sim::world {
@@ -40,7 +40,8 @@ enum class UnknownPolicy { kFree, kHit };
 class RayCaster {
  public:
   RayCaster() = default;
-  explicit RayCaster(const map::OccupancyGrid& grid, UnknownPolicy unknown = UnknownPolicy::kHit);
+  explicit RayCaster(const common::map::OccupancyGrid& grid,
+                     UnknownPolicy unknown = UnknownPolicy::kHit);
 
   void SetPanels(std::vector<Panel> panels) { panels_ = std::move(panels); }
   const std::vector<Panel>& panels() const { return panels_; }

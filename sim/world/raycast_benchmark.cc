@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/common/random.h"
-#include "sim/map/map_io.h"
+#include "common/map/map_io.h"
+#include "common/random.h"
 #include "sim/world/raycast.h"
 
 namespace navfeat::sim::world {
@@ -108,7 +108,7 @@ class RayMarching {
 
 struct MapCase {
   std::string name;
-  map::OccupancyGrid grid;
+  common::map::OccupancyGrid grid;
   RayCaster caster;
   RayMarching* rm = nullptr;
   double max_range_cells = 0;
@@ -149,9 +149,9 @@ MapCase* Basement() {
     if (img.empty()) return static_cast<MapCase*>(nullptr);
     auto* c = new MapCase;
     c->name = "basement";
-    map::MapInfo info;
+    common::map::MapInfo info;
     info.resolution_m = 1.0;  // work in pixels, like range_libc
-    c->grid = map::OccupancyGrid(img.cols, img.rows, info, map::kFree);
+    c->grid = common::map::OccupancyGrid(img.cols, img.rows, info, common::map::kFree);
     std::vector<uint8_t> occ(size_t(img.cols) * img.rows), white(occ.size());
     for (int j = 0; j < img.rows; ++j) {
       for (int x = 0; x < img.cols; ++x) {
@@ -160,7 +160,7 @@ MapCase* Basement() {
         const size_t i = size_t(iy) * img.cols + x;
         occ[i] = p < 128;
         white[i] = p > 250;
-        if (occ[i]) c->grid.at(x, iy) = map::kOccupied;
+        if (occ[i]) c->grid.at(x, iy) = common::map::kOccupied;
       }
     }
     c->caster = RayCaster(c->grid, UnknownPolicy::kFree);  // leaving the map: max range
@@ -177,7 +177,7 @@ MapCase* Tsc() {
         std::string(NAVFEAT_SHARED_DIR) + "/real-maps/tsc_office_real/tsc_1701.yaml";
     auto* c = new MapCase;
     try {
-      c->grid = map::LoadMap(path);
+      c->grid = common::map::LoadMap(path);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "skipping tsc: %s\n", e.what());
       return static_cast<MapCase*>(nullptr);
@@ -190,7 +190,7 @@ MapCase* Tsc() {
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         const size_t i = size_t(y) * w + x;
-        occ[i] = c->grid.IsOccupied(x, y) || c->grid.at(x, y) == map::kUnknown;
+        occ[i] = c->grid.IsOccupied(x, y) || c->grid.at(x, y) == common::map::kUnknown;
         white[i] = c->grid.IsFree(x, y);
       }
     }

@@ -4,20 +4,20 @@
 
 #include <cmath>
 
-#include "sim/common/random.h"
+#include "common/random.h"
 
 namespace navfeat::sim::world {
 namespace {
 
-using map::OccupancyGrid;
+using common::map::OccupancyGrid;
 
 // A free w x h grid at 1 m per cell, origin (0, 0), with the listed cells occupied.
 OccupancyGrid Grid(int w, int h, std::initializer_list<std::pair<int, int>> occupied,
                    double res = 1.0) {
-  map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = res;
-  OccupancyGrid g(w, h, info, map::kFree);
-  for (auto [x, y] : occupied) g.at(x, y) = map::kOccupied;
+  OccupancyGrid g(w, h, info, common::map::kFree);
+  for (auto [x, y] : occupied) g.at(x, y) = common::map::kOccupied;
   return g;
 }
 
@@ -83,7 +83,7 @@ TEST(RayCaster, MaxRangeAndOutside) {
 
 TEST(RayCaster, UnknownPolicy) {
   OccupancyGrid g = Grid(6, 1, {});
-  g.at(3, 0) = map::kUnknown;
+  g.at(3, 0) = common::map::kUnknown;
   EXPECT_DOUBLE_EQ(RayCaster(g, UnknownPolicy::kHit).CastGrid(0.5, 0.5, 1, 0, 100), 2.5);
   EXPECT_DOUBLE_EQ(RayCaster(g, UnknownPolicy::kFree).CastGrid(0.5, 0.5, 1, 0, 100), 100);
 }
@@ -107,7 +107,7 @@ TEST(RayCaster, RayAlmostAlongAGridLineAfterAJumpEnds) {
   // Walls in columns 9 and 25: column 20's code is below a jump, column 19's allows one, and
   // the old restart came back to the same state.
   OccupancyGrid g = Grid(41, 41, {});
-  for (int y = 0; y < 41; ++y) g.at(9, y) = g.at(25, y) = map::kOccupied;
+  for (int y = 0; y < 41; ++y) g.at(9, y) = g.at(25, y) = common::map::kOccupied;
   RayCaster rc(g);
   const double dx = std::cos(1.5 * M_PI);
   ASSERT_NE(dx, 0.0);
@@ -140,7 +140,7 @@ TEST(RayCaster, FastEqualsPlainAndIsCorrectOnRandomRays) {
     const int len = rng.UniformInt(1, 12), thick = rng.UniformInt(1, 3);
     const int w = horizontal ? len : thick, h = horizontal ? thick : len;
     for (int yy = y; yy < std::min(y + h, 90); ++yy)
-      for (int xx = x; xx < std::min(x + w, 120); ++xx) g.at(xx, yy) = map::kOccupied;
+      for (int xx = x; xx < std::min(x + w, 120); ++xx) g.at(xx, yy) = common::map::kOccupied;
   }
   for (auto policy : {UnknownPolicy::kHit, UnknownPolicy::kFree}) {
     RayCaster rc(g, policy);

@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::world {
 namespace {
@@ -12,12 +12,12 @@ const cv::Scalar kBeam(255, 220, 170), kReturn(200, 80, 0), kSensor(0, 170, 0);
 
 }  // namespace
 
-cv::Point2d ToPixel(const map::OccupancyGrid& grid, const Eigen::Vector2d& p_m, int scale) {
+cv::Point2d ToPixel(const common::map::OccupancyGrid& grid, const Eigen::Vector2d& p_m, int scale) {
   const Eigen::Vector2d q = grid.WorldToGrid(p_m);
   return {q.x() * scale, (grid.height() - q.y()) * scale};
 }
 
-cv::Mat RenderGrid(const map::OccupancyGrid& grid, int scale) {
+cv::Mat RenderGrid(const common::map::OccupancyGrid& grid, int scale) {
   if (scale < 1) throw common::Error("render: scale must be >= 1");
   cv::Mat img(grid.height() * scale, grid.width() * scale, CV_8UC3);
   for (int iy = 0; iy < grid.height(); ++iy) {
@@ -33,7 +33,7 @@ cv::Mat RenderGrid(const map::OccupancyGrid& grid, int scale) {
 }
 
 cv::Mat RenderWorld(const World& world, const std::vector<Scan>& scans, int scale) {
-  const map::OccupancyGrid& grid = world.grid();
+  const common::map::OccupancyGrid& grid = world.grid();
   cv::Mat img = RenderGrid(grid, scale);
   constexpr int kShift = 4;  // sub-pixel drawing
   auto px = [&](const Eigen::Vector2d& p) {

@@ -18,11 +18,11 @@
 namespace navfeat::sim::world {
 
 // BGR image of the grid alone, scale pixels per cell (scale >= 1).
-cv::Mat RenderGrid(const map::OccupancyGrid& grid, int scale = 1);
+cv::Mat RenderGrid(const common::map::OccupancyGrid& grid, int scale = 1);
 // The grid, the run's door panels and the scans.
 cv::Mat RenderWorld(const World& world, const std::vector<Scan>& scans, int scale = 1);
 // Pixel position of a world point in a picture made with `scale`.
-cv::Point2d ToPixel(const map::OccupancyGrid& grid, const Eigen::Vector2d& p_m, int scale);
+cv::Point2d ToPixel(const common::map::OccupancyGrid& grid, const Eigen::Vector2d& p_m, int scale);
 
 }  // namespace navfeat::sim::world
 

@@ -6,11 +6,11 @@ namespace navfeat::sim::world {
 namespace {
 
 TEST(Render, GridColoursAndOrientation) {
-  map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 1.0;
-  map::OccupancyGrid g(3, 2, info, map::kFree);
-  g.at(0, 0) = map::kOccupied;  // bottom-left cell
-  g.at(2, 1) = map::kUnknown;   // top-right cell
+  common::map::OccupancyGrid g(3, 2, info, common::map::kFree);
+  g.at(0, 0) = common::map::kOccupied;  // bottom-left cell
+  g.at(2, 1) = common::map::kUnknown;   // top-right cell
   const cv::Mat img = RenderGrid(g, 2);
   ASSERT_EQ(img.rows, 4);
   ASSERT_EQ(img.cols, 6);
@@ -22,13 +22,13 @@ TEST(Render, GridColoursAndOrientation) {
 }
 
 TEST(Render, DrawsPanelsAndScans) {
-  map::MapInfo info;
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  map::OccupancyGrid g(40, 40, info, map::kFree);
-  map::MapLabels labels;
-  map::Feature f;
+  common::map::OccupancyGrid g(40, 40, info, common::map::kFree);
+  common::map::MapLabels labels;
+  common::map::Feature f;
   f.id = "d";
-  f.door = map::Doorway{};
+  f.door = common::map::Doorway{};
   f.door->jamb_a_m = {1.0, 3.0};
   f.door->jamb_b_m = {3.0, 3.0};
   labels.features.push_back(f);

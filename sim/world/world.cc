@@ -4,15 +4,15 @@
 #include <cmath>
 #include <map>
 
-#include "sim/common/error.h"
-#include "sim/common/random.h"
+#include "common/error.h"
+#include "common/random.h"
 
 namespace navfeat::sim::world {
 namespace {
 
-bool IsDoorFeature(const map::Feature& f) {
-  return f.door.has_value() &&
-         (f.cls == map::FeatureClass::kClosedRoom || f.cls == map::FeatureClass::kOpenRoom);
+bool IsDoorFeature(const common::map::Feature& f) {
+  return f.door.has_value() && (f.cls == common::map::FeatureClass::kClosedRoom ||
+                                f.cls == common::map::FeatureClass::kOpenRoom);
 }
 
 double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
@@ -34,7 +34,7 @@ void ValidateDoorConfig(const DoorConfig& c) {
 }
 
 // A door the world cannot build names its feature.
-void CheckDoorway(const map::Feature& f) {
+void CheckDoorway(const common::map::Feature& f) {
   if (!(f.door->width_m() > 0.0)) {
     throw common::Error("labels: feature '" + f.id + "': door jambs coincide (zero width)");
   }
@@ -42,16 +42,17 @@ void CheckDoorway(const map::Feature& f) {
 
 }  // namespace
 
-Panel World::PlacePanel(const map::Doorway& door, double angle_deg, double thickness_m) {
+Panel World::PlacePanel(const common::map::Doorway& door, double angle_deg, double thickness_m) {
   const double w = door.width_m();
   if (!(w > 0.0)) throw common::Error("door: the jambs coincide (zero-width doorway)");
-  const bool hinge_a = door.hinge == map::Jamb::kA;
+  const bool hinge_a = door.hinge == common::map::Jamb::kA;
   const Eigen::Vector2d hinge = hinge_a ? door.jamb_a_m : door.jamb_b_m;
   const Eigen::Vector2d other = hinge_a ? door.jamb_b_m : door.jamb_a_m;
   const Eigen::Vector2d closed = (other - hinge) / w;
   // Left of a->b is counter-clockwise from a->b; seen from jamb b the closed panel points
   // the other way, so the turn towards the same side is clockwise.
-  const double sign = (door.swing == map::Side::kLeft ? 1.0 : -1.0) * (hinge_a ? 1.0 : -1.0);
+  const double sign =
+      (door.swing == common::map::Side::kLeft ? 1.0 : -1.0) * (hinge_a ? 1.0 : -1.0);
   Panel p;
   p.hinge_m = hinge;
   p.yaw_rad = std::atan2(closed.y(), closed.x()) + sign * angle_deg * M_PI / 180.0;
@@ -60,8 +61,8 @@ Panel World::PlacePanel(const map::Doorway& door, double angle_deg, double thick
   return p;
 }
 
-int World::ErasePanel(const map::Doorway& door, const DoorConfig& config,
-                      map::OccupancyGrid& grid) {
+int World::ErasePanel(const common::map::Doorway& door, const DoorConfig& config,
+                      common::map::OccupancyGrid& grid) {
   if (!door.panel_in_map) return 0;
   const Panel drawn = PlacePanel(door, door.panel_angle_deg, config.thickness_m);
   const Eigen::Vector2d a = drawn.hinge_m, b = drawn.hinge_m + drawn.length_m * drawn.axis();
@@ -92,47 +93,48 @@ int World::ErasePanel(const map::Doorway& door, const DoorConfig& config,
       const Eigen::Vector2d d = c - door.jamb_a_m;
       const double t = d.dot(fu), perp = std::abs(fu.x() * d.y() - fu.y() * d.x());
       if (perp <= config.wall_protect_m && (t <= 0.0 || t >= w)) continue;  // the wall
-      grid.at(ix, iy) = map::kFree;
+      grid.at(ix, iy) = common::map::kFree;
       ++erased;
     }
   }
   return erased;
 }
 
-World::World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldConfig& config,
-             uint64_t seed)
+World::World(common::map::OccupancyGrid grid, const common::map::MapLabels& labels,
+             const WorldConfig& config, uint64_t seed)
     : grid_(std::move(grid)), labels_(labels) {
   const DoorConfig& dc = config.doors;
   ValidateDoorConfig(dc);
   common::Rng rng = common::Rng::ForStream(seed, 0);
-  for (map::Feature& f : labels_.features) {
+  for (common::map::Feature& f : labels_.features) {
     if (!IsDoorFeature(f)) continue;
     CheckDoorway(f);
-    const map::Doorway& door = *f.door;
+    const common::map::Doorway& door = *f.door;
     ErasePanel(door, dc, grid_);
     // Both draws for every door, so one door's state never shifts another's.
     const bool draw_open = rng.Uniform() < dc.p_open;
     const double drawn_angle = rng.Uniform(dc.min_open_angle_deg, dc.max_open_angle_deg);
     DoorState s;
     s.feature_id = f.id;
-    s.open = door.room_mapped ? draw_open : f.cls == map::FeatureClass::kOpenRoom;
+    s.open = door.room_mapped ? draw_open : f.cls == common::map::FeatureClass::kOpenRoom;
     s.angle_deg = s.open ? drawn_angle : 0.0;
     s.panel = PlacePanel(door, s.angle_deg, dc.thickness_m);
     if (door.room_mapped) {
-      f.cls = s.open ? map::FeatureClass::kOpenRoom : map::FeatureClass::kClosedRoom;
+      f.cls =
+          s.open ? common::map::FeatureClass::kOpenRoom : common::map::FeatureClass::kClosedRoom;
     }
     doors_.push_back(s);
   }
   Finish(config);
 }
 
-World::World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldConfig& config,
-             const std::vector<DoorState>& doors)
+World::World(common::map::OccupancyGrid grid, const common::map::MapLabels& labels,
+             const WorldConfig& config, const std::vector<DoorState>& doors)
     : grid_(std::move(grid)), labels_(labels) {
   ValidateDoorConfig(config.doors);
   std::map<std::string, const DoorState*> by_id;
   for (const DoorState& d : doors) by_id[d.feature_id] = &d;
-  for (map::Feature& f : labels_.features) {
+  for (common::map::Feature& f : labels_.features) {
     if (!IsDoorFeature(f)) continue;
     CheckDoorway(f);
     const auto it = by_id.find(f.id);
@@ -142,7 +144,8 @@ World::World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldC
     DoorState s = *it->second;
     s.panel = PlacePanel(*f.door, s.open ? s.angle_deg : 0.0, config.doors.thickness_m);
     if (f.door->room_mapped) {
-      f.cls = s.open ? map::FeatureClass::kOpenRoom : map::FeatureClass::kClosedRoom;
+      f.cls =
+          s.open ? common::map::FeatureClass::kOpenRoom : common::map::FeatureClass::kClosedRoom;
     }
     doors_.push_back(s);
   }

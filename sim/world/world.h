@@ -10,7 +10,7 @@
 // p_open) and the run's label follows it (closed -> closed_room, open -> open_room);
 // otherwise the door keeps the state of its label (open_room -> open at a drawn angle).
 //
-// Coordinates: world metres in the map frame (sim/map/grid.h). A panel is a thin
+// Coordinates: world metres in the map frame (common/map/grid.h). A panel is a thin
 // rectangle: one short edge lies on the hinge jamb, its long axis points from the hinge
 // along `yaw_rad`, it is `length_m` long and `thickness_m` thick, centred on that axis.
 // A closed panel's axis runs from the hinge jamb to the other jamb (angle 0); an open
@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/map/grid.h"
-#include "sim/map/labels.h"
+#include "common/map/grid.h"
+#include "common/map/labels.h"
 #include "sim/world/raycast.h"
 
 namespace navfeat::sim::world {
@@ -59,37 +59,37 @@ class World {
  public:
   // Erases the panels drawn in `grid` (see DoorConfig) and places every labelled door
   // with Rng::ForStream(seed, 0). `labels` are the map's labels (the same map frame).
-  World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldConfig& config,
-        uint64_t seed);
+  World(common::map::OccupancyGrid grid, const common::map::MapLabels& labels,
+        const WorldConfig& config, uint64_t seed);
   // Rebuilds a recorded run: the given door states instead of drawn ones (matched to
   // the labels by feature_id; every labelled door must be present).
-  World(map::OccupancyGrid grid, const map::MapLabels& labels, const WorldConfig& config,
-        const std::vector<DoorState>& doors);
+  World(common::map::OccupancyGrid grid, const common::map::MapLabels& labels,
+        const WorldConfig& config, const std::vector<DoorState>& doors);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
   // The grid with drawn panels erased (panels are NOT rasterised into it).
-  const map::OccupancyGrid& grid() const { return grid_; }
+  const common::map::OccupancyGrid& grid() const { return grid_; }
   const std::vector<DoorState>& doors() const { return doors_; }
   // All door panels of this run (one per door, open or closed) for collisions.
   std::vector<Panel> panels() const;
   // The run's labels: door features' classes follow the door states (see top).
-  const map::MapLabels& labels() const { return labels_; }
+  const common::map::MapLabels& labels() const { return labels_; }
   // Exact caster over grid() and panels() (WorldConfig::unknown decides unknown cells).
   const RayCaster& caster() const { return *caster_; }
 
   // Where a door stands in its frame (closed) or open by angle_deg, per its Doorway.
-  static Panel PlacePanel(const map::Doorway& door, double angle_deg, double thickness_m);
+  static Panel PlacePanel(const common::map::Doorway& door, double angle_deg, double thickness_m);
   // Sets free the cells of a panel drawn in the map (see DoorConfig). Returns how many.
-  static int ErasePanel(const map::Doorway& door, const DoorConfig& config,
-                        map::OccupancyGrid& grid);
+  static int ErasePanel(const common::map::Doorway& door, const DoorConfig& config,
+                        common::map::OccupancyGrid& grid);
 
  private:
   void Finish(const WorldConfig& config);
 
-  map::OccupancyGrid grid_;
-  map::MapLabels labels_;
+  common::map::OccupancyGrid grid_;
+  common::map::MapLabels labels_;
   std::vector<DoorState> doors_;
   std::unique_ptr<RayCaster> caster_;
 };

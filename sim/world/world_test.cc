@@ -4,29 +4,30 @@
 
 #include <cmath>
 
-#include "sim/common/error.h"
+#include "common/error.h"
 
 namespace navfeat::sim::world {
 namespace {
 
-using map::Doorway;
-using map::Feature;
-using map::FeatureClass;
-using map::MapLabels;
+using common::map::Doorway;
+using common::map::Feature;
+using common::map::FeatureClass;
+using common::map::MapLabels;
 
 // 2 m x 2 m at 10 cm: a wall along row 10 (y in [1.0, 1.1)) with a doorway in cells
 // 8..11, i.e. jambs at x = 0.8 and x = 1.2 on the wall's centreline y = 1.05.
-map::OccupancyGrid WallWithDoorway() {
-  map::MapInfo info;
+common::map::OccupancyGrid WallWithDoorway() {
+  common::map::MapInfo info;
   info.resolution_m = 0.1;
-  map::OccupancyGrid g(20, 20, info, map::kFree);
+  common::map::OccupancyGrid g(20, 20, info, common::map::kFree);
   for (int x = 0; x < 20; ++x) {
-    if (x < 8 || x > 11) g.at(x, 10) = map::kOccupied;
+    if (x < 8 || x > 11) g.at(x, 10) = common::map::kOccupied;
   }
   return g;
 }
 
-Doorway Door(map::Jamb hinge = map::Jamb::kA, map::Side swing = map::Side::kLeft) {
+Doorway Door(common::map::Jamb hinge = common::map::Jamb::kA,
+             common::map::Side swing = common::map::Side::kLeft) {
   Doorway d;
   d.jamb_a_m = {0.8, 1.05};
   d.jamb_b_m = {1.2, 1.05};
@@ -52,14 +53,18 @@ TEST(World, PlacePanelHingeAndSwing) {
   EXPECT_NEAR(closed.length_m, 0.4, 1e-12);
   EXPECT_NEAR(closed.hinge_m.x(), 0.8, 1e-12);
   // Left of a->b (+x) is +y: open 90° from either hinge points up.
-  const Panel a_left = World::PlacePanel(Door(map::Jamb::kA, map::Side::kLeft), 90, 0.04);
+  const Panel a_left =
+      World::PlacePanel(Door(common::map::Jamb::kA, common::map::Side::kLeft), 90, 0.04);
   EXPECT_NEAR(a_left.yaw_rad, M_PI / 2, 1e-12);
-  const Panel b_left = World::PlacePanel(Door(map::Jamb::kB, map::Side::kLeft), 90, 0.04);
+  const Panel b_left =
+      World::PlacePanel(Door(common::map::Jamb::kB, common::map::Side::kLeft), 90, 0.04);
   EXPECT_NEAR(b_left.hinge_m.x(), 1.2, 1e-12);
   EXPECT_NEAR(std::remainder(b_left.yaw_rad - M_PI / 2, 2 * M_PI), 0.0, 1e-12);
-  const Panel a_right = World::PlacePanel(Door(map::Jamb::kA, map::Side::kRight), 30, 0.04);
+  const Panel a_right =
+      World::PlacePanel(Door(common::map::Jamb::kA, common::map::Side::kRight), 30, 0.04);
   EXPECT_NEAR(a_right.yaw_rad, -M_PI / 6, 1e-12);
-  const Panel b_right = World::PlacePanel(Door(map::Jamb::kB, map::Side::kRight), 100, 0.04);
+  const Panel b_right =
+      World::PlacePanel(Door(common::map::Jamb::kB, common::map::Side::kRight), 100, 0.04);
   EXPECT_NEAR(std::remainder(b_right.yaw_rad - (M_PI + 100 * M_PI / 180), 2 * M_PI), 0.0, 1e-12);
   EXPECT_LT(b_right.center_m().y(), 1.05);  // swung to the right side (-y)
 }
@@ -68,18 +73,18 @@ TEST(World, ErasesDrawnPanelsButNotWalls) {
   // Drawn open at 90° (up) from jamb a: column 8, rows 11..14 (the panel's axis runs
   // up x = 0.8 from y = 1.05 to 1.45). Row 15's centre is 0.11 m past its end (within the
   // 0.15 m erase margin), row 16 is 0.21 m off: something else, kept.
-  map::OccupancyGrid g = WallWithDoorway();
-  for (int y = 11; y <= 16; ++y) g.at(8, y) = map::kOccupied;
+  common::map::OccupancyGrid g = WallWithDoorway();
+  for (int y = 11; y <= 16; ++y) g.at(8, y) = common::map::kOccupied;
   Doorway d = Door();
   d.panel_in_map = true;
   d.panel_angle_deg = 90;
   EXPECT_EQ(World::ErasePanel(d, DoorConfig{}, g), 5);
-  for (int y = 11; y <= 15; ++y) EXPECT_EQ(g.at(8, y), map::kFree) << y;
-  EXPECT_EQ(g.at(8, 16), map::kOccupied);
-  for (int x : {0, 6, 7, 12, 13, 19}) EXPECT_EQ(g.at(x, 10), map::kOccupied) << x;
+  for (int y = 11; y <= 15; ++y) EXPECT_EQ(g.at(8, y), common::map::kFree) << y;
+  EXPECT_EQ(g.at(8, 16), common::map::kOccupied);
+  for (int x : {0, 6, 7, 12, 13, 19}) EXPECT_EQ(g.at(x, 10), common::map::kOccupied) << x;
   // Drawn closed: the doorway's cells.
-  map::OccupancyGrid c = WallWithDoorway();
-  for (int x = 8; x <= 11; ++x) c.at(x, 10) = map::kOccupied;
+  common::map::OccupancyGrid c = WallWithDoorway();
+  for (int x = 8; x <= 11; ++x) c.at(x, 10) = common::map::kOccupied;
   d.panel_angle_deg = 0;
   EXPECT_EQ(World::ErasePanel(d, DoorConfig{}, c), 4);
   EXPECT_EQ(c, WallWithDoorway());

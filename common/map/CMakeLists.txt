@@ -1,0 +1,1 @@
+navfeat_module(NAME navfeat_common_map DEPS navfeat_common yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,1 +1,0 @@
-navfeat_module(NAME navfeat_sim_log DEPS navfeat_sim_common)

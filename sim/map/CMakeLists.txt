@@ -1,1 +1,0 @@
-navfeat_module(NAME navfeat_sim_map DEPS navfeat_sim_common yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)

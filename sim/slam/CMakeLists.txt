@@ -1,1 +1,0 @@
-navfeat_module(NAME navfeat_sim_slam DEPS navfeat_sim_log navfeat_sim_map navfeat_cholmod nlohmann_json::nlohmann_json)

@@ -1,0 +1,1 @@
+navfeat_module(NAME navfeat_slam_log DEPS navfeat_common)
