@@ -16,57 +16,10 @@
 #ifndef NAVFEAT_TRAIN_CONV_H_
 #define NAVFEAT_TRAIN_CONV_H_
 
-#include <cstdint>
-#include <vector>
-
+#include "train/conv_types.h"
 #include "train/tensor.h"
 
 namespace navfeat::train::conv {
-
-struct ConvGeom {
-  int cin = 1, cout = 1, k = 3, stride = 1, pad = 0, h = 1, w = 1;
-  int ho() const { return (h + 2 * pad - k) / stride + 1; }
-  int wo() const { return (w + 2 * pad - k) / stride + 1; }
-  // Multiply-adds of one sample's forward pass.
-  int64_t Macs() const { return int64_t{cout} * cin * k * k * ho() * wo(); }
-};
-
-// What the forward kernel adds after the convolution: per-channel bias, a residual
-// tensor of the output's shape, then ReLU (the folded batch norm of inference).
-struct Epilogue {
-  const float* bias = nullptr;
-  const float* residual = nullptr;
-  bool relu = false;
-};
-
-// The part of a batch-1 convolution's output one thread computes on its own (ForwardPart):
-// output rows [row0, row1) of output channels [c0, c1). Row parts of a Winograd layer start
-// on an even row; channel parts start and end on multiples of 16 (or at cout).
-struct Part {
-  int row0 = 0, row1 = 0, c0 = 0, c1 = 0;
-};
-
-// A block of output pixels handled by one kernel call (internal, exposed for scratch).
-struct Block {
-  int64_t out_off, src_off, out_vstride, src_vstride;
-  int nv;
-  int lanes[3];
-};
-
-// Buffers reused across calls (and across layers): allocate once per model.
-struct Scratch {
-  Tensor q, d, dp, dext, packed, partial, zeros;
-  std::vector<Block> blocks;
-  std::vector<int> taps;
-  // Input gradient: per stride phase, where its taps and weights start, its blocks.
-  std::vector<int> phase_taps;
-  std::vector<int64_t> phase_woff;
-  std::vector<std::vector<Block>> phase_blocks;
-  // Winograd forward (train/conv_winograd.h): per-thread transform buffers.
-  Tensor wino;
-  // Small-plane forward (train/conv_small.h): per-thread im2col and output slabs.
-  Tensor small;
-};
 
 // Weights packed for the forward kernel, for callers that reuse them (inference).
 void PackForward(const ConvGeom& g, const float* w, Tensor* packed, Scratch& s);
@@ -79,14 +32,8 @@ void PackFor(ForwardKernel k, const ConvGeom& g, const float* w, Tensor* packed,
 void ForwardWith(ForwardKernel k, const ConvGeom& g, int batch, const float* x, const float* packed,
                  const Epilogue& e, float* y, Scratch& s);
 
-// A downsampling block's 1x1 pad-0 shortcut, computed with its first convolution (3x3,
-// pad 1, same stride, input and channels) in the same pass over the input: the shortcut's
-// pixel is the centre tap of the 3x3 window. Weights packed for the same kernel.
-struct Shortcut {
-  const float* packed = nullptr;
-  Epilogue e;
-  float* y = nullptr;
-};
+// A downsampling block's 1x1 shortcut fused with its first convolution: conv::Shortcut
+// (train/conv_types.h).
 bool FusesShortcut(ForwardKernel k, const ConvGeom& g, const ConvGeom& shortcut);
 // As ForwardWith(k, g, ...), plus sc.y = the shortcut's output: the same values as
 // ForwardWith(k, shortcut geometry, ...) would give.

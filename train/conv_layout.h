@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "train/conv.h"
 #include "train/conv_kernels.h"
+#include "train/conv_types.h"
 
 namespace navfeat::train::conv {
 

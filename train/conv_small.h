@@ -16,7 +16,7 @@
 #ifndef NAVFEAT_TRAIN_CONV_SMALL_H_
 #define NAVFEAT_TRAIN_CONV_SMALL_H_
 
-#include "train/conv.h"
+#include "train/conv_types.h"
 
 namespace navfeat::train::conv_small {
 

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "train/conv.h"
 #include "train/conv_kernels.h"
 #include "train/test_random.h"
 

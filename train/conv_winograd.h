@@ -21,7 +21,7 @@
 
 #include <cstdint>
 
-#include "train/conv.h"
+#include "train/conv_types.h"
 
 namespace navfeat::train::conv_winograd {
 

@@ -37,7 +37,7 @@ void CheckCase(const std::string& name, int inputs,
     v.push_back(t.InputRef(f.at(name + ".in" + std::to_string(i)), true));
   Var y = op(t, v);
   ExpectClose(name + ".out", t.value(y), f.at(name + ".out"));
-  t.Backward(y, f.at(name + ".dout"));
+  ops::Backward(t, y, f.at(name + ".dout"));
   for (int i = 0; i < inputs; ++i) {
     const std::string g = name + ".grad" + std::to_string(i);
     ExpectClose(g, t.grad(v[i]), f.at(g), 2e-5, 1e-4);
@@ -85,7 +85,7 @@ TEST(TorchOps, DetectionLoss) {
   ExpectClose("loss.ce", t.value(l.ce), f.at("loss.ce"));
   ExpectClose("loss.lxy", t.value(l.xy), f.at("loss.lxy"));
   ExpectClose("loss.lconf", t.value(l.conf), f.at("loss.lconf"));
-  t.Backward(l.total);
+  ops::Backward(t, l.total);
   ExpectClose("loss.dout", t.grad(out), f.at("loss.dout"));
 }
 

@@ -54,7 +54,7 @@ TEST_P(BlockTest, MatchesTorch) {
   Var loss = ops::Mse(t, y, f.at(p + ".target"), nullptr);
   Expect(p + ".y", t.value(y), f.at(p + ".y"), 1e-5, 1e-4);
   Expect(p + ".loss", t.value(loss), f.at(p + ".loss"), 1e-6, 1e-5);
-  t.Backward(loss);
+  ops::Backward(t, loss);
   Expect(p + ".grad.x", t.grad(x), f.at(p + ".grad.x"), 1e-6, 1e-4);
   for (Parameter* q : params) {
     const std::string key = p + ".grad." + q->name.substr(2);
@@ -66,7 +66,7 @@ TEST_P(BlockTest, MatchesTorch) {
     opt.ZeroGrad();
     t.Clear();
     Var xi = t.InputRef(f.at(p + ".x"));
-    t.Backward(ops::Mse(t, ResidualForward(t, *b, xi, true), f.at(p + ".target"), nullptr));
+    ops::Backward(t, ops::Mse(t, ResidualForward(t, *b, xi, true), f.at(p + ".target"), nullptr));
     opt.Step();
   }
   ExpectState(state, f, p + ".step5.", 2, 5e-6, 1e-4);
@@ -91,7 +91,7 @@ TEST(NetworkTest, TinyTwoBranchMatchesTorch) {
   Expect("ce", t.value(l.ce), f.at("ce"), 1e-6, 1e-5);
   Expect("lxy", t.value(l.xy), f.at("lxy"), 1e-6, 1e-5);
   Expect("lconf", t.value(l.conf), f.at("lconf"), 1e-6, 1e-5);
-  t.Backward(l.total);
+  ops::Backward(t, l.total);
   Expect("grad.x0", t.grad(x0), f.at("grad.x0"), 1e-6, 1e-3);
   Expect("grad.x1", t.grad(x1), f.at("grad.x1"), 1e-6, 1e-3);
   for (Parameter* p : net.Parameters())
@@ -105,7 +105,7 @@ TEST(NetworkTest, TinyTwoBranchMatchesTorch) {
     opt.ZeroGrad();
     t.Clear();
     Var o = net.Forward(t, {t.InputRef(f.at("x0")), t.InputRef(f.at("x1"))}, true);
-    t.Backward(DetectionLoss(t, o, tg).total);
+    ops::Backward(t, DetectionLoss(t, o, tg).total);
     opt.Step();
   }
   ExpectState(state, f, "step5.", 0, 5e-6, 1e-4);
@@ -159,7 +159,7 @@ std::string StepBytes(int threads) {
   Tape t;
   Adadelta opt(net.Parameters());
   Var out = net.Forward(t, {t.InputRef(x0), t.InputRef(x1)}, true);
-  t.Backward(DetectionLoss(t, out, tg).total);
+  ops::Backward(t, DetectionLoss(t, out, tg).total);
   std::string bytes(reinterpret_cast<const char*>(t.value(out).data()), 4 * t.value(out).size());
   for (Parameter* p : net.Parameters())
     bytes.append(reinterpret_cast<const char*>(p->grad.data()), 4 * p->grad.size());

@@ -19,6 +19,7 @@
 #include "train/inference.h"
 #include "train/loss.h"
 #include "train/network.h"
+#include "train/ops.h"
 
 namespace navfeat::train {
 namespace {
@@ -165,7 +166,7 @@ void RunTrainStep(benchmark::State& state, bool winograd) {
     std::vector<Var> in;
     for (auto& t : x) in.push_back(tape.InputRef(t));
     Var out = net.Forward(tape, in, true);
-    tape.Backward(DetectionLoss(tape, out, tg).total);
+    ops::Backward(tape, DetectionLoss(tape, out, tg).total);
     opt.Step();
   };
   step();  // first touch of every buffer

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "train/conv.h"
 
 namespace navfeat::train::ops {
 namespace {
@@ -412,9 +413,8 @@ void BackwardSoftmax(Tape& t, Node& n, bool log) {
     }
 }
 
-}  // namespace
-
-void Backward(Tape& t, int id) {
+// The backward rule of node `id`: adds its input gradients (+=) from its own.
+void BackwardNode(Tape& t, int id) {
   Node& n = t.node(id);
   const float* g = n.grad.data();
   bool acc;
@@ -520,6 +520,33 @@ void Backward(Tape& t, int id) {
       float* dx = t.GradBuffer(n.in[0], &acc);
       return Write(dx, n.value.size(), acc, [g, f](int64_t i) { return f * g[i]; });
     }
+  }
+}
+
+}  // namespace
+
+void Backward(Tape& t, Var v) {
+  if (t.value(v).size() != 1) {
+    throw Error("ops::Backward: the output must be a scalar, got " + t.value(v).shape().ToString());
+  }
+  Tensor one(1, 1, 1, 1);
+  one[0] = 1.0f;
+  Backward(t, v, one);
+}
+
+void Backward(Tape& t, Var v, const Tensor& seed) {
+  if (!(seed.shape() == t.value(v).shape())) {
+    throw Error("ops::Backward: seed " + seed.shape().ToString() + " != output " +
+                t.value(v).shape().ToString());
+  }
+  for (int i = 0; i < t.size(); ++i) t.node(i).has_grad = false;
+  bool acc;
+  float* g = t.GradBuffer(v.id, &acc);
+  for (int64_t i = 0; i < seed.size(); ++i) g[i] = acc ? g[i] + seed[i] : seed[i];
+  for (int i = v.id; i >= 0; --i) {
+    Node& n = t.node(i);
+    if (n.op == Op::kLeaf || !n.requires_grad || !n.has_grad) continue;
+    BackwardNode(t, i);
   }
 }
 

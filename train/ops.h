@@ -43,8 +43,10 @@ inline Var CrossEntropy(Tape& t, Var scores, const Tensor& classes, const Tensor
   return MaskedNll(t, LogSoftmax(t, scores), classes, mask);
 }
 
-// The backward rule of node `id` (called by Tape::Backward).
-void Backward(Tape& t, int id);
+// d(v)/d(every node) for a scalar v; parameter gradients accumulate.
+void Backward(Tape& t, Var v);
+// Backward from any node with a given upstream gradient (torch's y.backward(dy)).
+void Backward(Tape& t, Var v, const Tensor& seed);
 
 }  // namespace navfeat::train::ops
 

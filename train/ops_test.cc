@@ -43,7 +43,7 @@ void CheckGradients(const char* name, std::vector<Tensor> inputs, const Builder&
   Tape tape;
   std::vector<Var> vars;
   Var l = loss(tape, &vars);
-  tape.Backward(l);
+  ops::Backward(tape, l);
   std::vector<Tensor> grads;
   for (Var v : vars) grads.push_back(tape.grad(v));
   const double h = 1e-2;
@@ -173,7 +173,7 @@ TEST(OpsHandMade, SoftmaxAndCrossEntropy) {
   EXPECT_NEAR(t.value(sm)[1], 0.75f, 1e-7);
   Var ce = CrossEntropy(t, v, cls, mask);
   EXPECT_NEAR(t.value(ce)[0], -std::log(0.75), 1e-6);
-  t.Backward(ce);  // d CE / d x = softmax - onehot = (1/4, -1/4)
+  ops::Backward(t, ce);  // d CE / d x = softmax - onehot = (1/4, -1/4)
   EXPECT_NEAR(t.grad(v)[0], 0.25f, 1e-6);
   EXPECT_NEAR(t.grad(v)[1], -0.25f, 1e-6);
 }
@@ -204,7 +204,7 @@ TEST(OpsHandMade, WeightedMseIsTheWeightedMean) {
   Var v = t.InputRef(x, true);
   Var l = Mse(t, v, target, &w);
   EXPECT_FLOAT_EQ(t.value(l)[0], 7.0f / 4.0f);
-  t.Backward(l);
+  ops::Backward(t, l);
   EXPECT_FLOAT_EQ(t.grad(v)[0], 2.0f * 3.0f * 1.0f / 4.0f);
   EXPECT_FLOAT_EQ(t.grad(v)[1], 2.0f * 1.0f * 2.0f / 4.0f);
   EXPECT_FLOAT_EQ(t.grad(v)[2], 0.0f);
@@ -219,7 +219,7 @@ TEST(OpsHandMade, MaskedMeanOfNothingIsZero) {
   Var v = t.InputRef(x, true);
   Var l = Mse(t, v, target, &mask);
   EXPECT_EQ(t.value(l)[0], 0.0f);
-  t.Backward(l);
+  ops::Backward(t, l);
   EXPECT_EQ(t.grad(v)[0], 0.0f);
 }
 

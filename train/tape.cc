@@ -1,7 +1,6 @@
 #include "train/tape.h"
 
 #include "common/error.h"
-#include "train/ops.h"
 
 namespace navfeat::train {
 
@@ -92,31 +91,6 @@ float* Tape::GradBuffer(int id, bool* accumulate) {
     n.has_grad = true;
   }
   return n.grad.data();
-}
-
-void Tape::Backward(Var v) {
-  if (value(v).size() != 1) {
-    throw Error("Tape::Backward: the output must be a scalar, got " + value(v).shape().ToString());
-  }
-  Tensor one(1, 1, 1, 1);
-  one[0] = 1.0f;
-  Backward(v, one);
-}
-
-void Tape::Backward(Var v, const Tensor& seed) {
-  if (!(seed.shape() == value(v).shape())) {
-    throw Error("Tape::Backward: seed " + seed.shape().ToString() + " != output " +
-                value(v).shape().ToString());
-  }
-  for (int i = 0; i < count_; ++i) nodes_[i].has_grad = false;
-  bool acc;
-  float* g = GradBuffer(v.id, &acc);
-  for (int64_t i = 0; i < seed.size(); ++i) g[i] = acc ? g[i] + seed[i] : seed[i];
-  for (int i = v.id; i >= 0; --i) {
-    Node& n = nodes_[i];
-    if (n.op == Op::kLeaf || !n.requires_grad || !n.has_grad) continue;
-    ops::Backward(*this, i);
-  }
 }
 
 }  // namespace navfeat::train

@@ -1,9 +1,10 @@
 // Tape-based reverse-mode automatic differentiation over NCHW tensors (train/tensor.h),
 // in the manner of micrograd / tinygrad: every primitive op (train/ops.h) appends a node
-// holding its output, its inputs and what its backward rule needs; Backward() walks the
-// nodes in reverse and each rule adds (+=) its input gradients, so a value used twice
+// holding its output, its inputs and what its backward rule needs; ops::Backward() walks
+// the nodes in reverse and each rule adds (+=) its input gradients, so a value used twice
 // gets the sum of both gradients. Parameters live outside the tape and their gradients
-// accumulate across Backward() calls until zeroed (torch semantics).
+// accumulate across ops::Backward() calls until zeroed (torch semantics). The tape holds the
+// nodes; the rules, and the walk that calls them, are all in train/ops.cc.
 //
 // The tape is rebuilt for every step, but Clear() keeps the nodes and their buffers:
 // replaying the same network reuses every activation and gradient buffer, so the hot
@@ -14,7 +15,7 @@
 #include <deque>
 #include <string>
 
-#include "train/conv.h"
+#include "train/conv_types.h"
 #include "train/tensor.h"
 
 namespace navfeat::train {
@@ -86,19 +87,14 @@ class Tape {
   // Starts a new graph, keeping every node's buffers for reuse.
   void Clear() { count_ = 0; }
 
-  // Leaves. Input copies t; InputRef refers to t, which must outlive Backward().
+  // Leaves. Input copies t; InputRef refers to t, which must outlive ops::Backward().
   Var Input(const Tensor& t, bool requires_grad = false);
   Var InputRef(const Tensor& t, bool requires_grad = false);
   Var Param(Parameter& p);
 
   const Tensor& value(Var v) const;
-  // The gradient of a non-parameter node after Backward() (a zero tensor if none flowed).
+  // The gradient of a non-parameter node after ops::Backward() (a zero tensor if none flowed).
   const Tensor& grad(Var v);
-
-  // d(v)/d(every node) for a scalar v; parameter gradients accumulate.
-  void Backward(Var v);
-  // Backward from any node with a given upstream gradient (torch's y.backward(dy)).
-  void Backward(Var v, const Tensor& seed);
 
   // For the ops: a new node, node access, and the buffer an op adds an input's
   // gradient into (*accumulate false: the buffer is fresh, overwrite it).

@@ -17,6 +17,7 @@
 #include "common/random.h"
 #include "dataset/loader.h"
 #include "train/checkpoint.h"
+#include "train/ops.h"
 
 namespace navfeat::train {
 namespace {
@@ -451,7 +452,7 @@ TrainResult Train(const TrainOptions& o) {
       };
       if (!Finite(v)) throw fail("non-finite loss " + FormatLoss(v));
       opt.ZeroGrad();
-      tape.Backward(l.total);
+      ops::Backward(tape, l.total);
       opt.Step();
       if (o.after_step) o.after_step(epoch, b, net);
       for (const auto& [name, t] : net.StateTensors())
