@@ -111,6 +111,19 @@ struct ClassicalOptions {
   double merge_radius_m = 0.5;            // same-class candidates closer are one detection
 };
 
+// ---- Settings by name (`--set KEY=VALUE` of `navfeat eval`): one table for parsing and help.
+// The number keys in help order (corridor.min_bend_deg in degrees), then "sources", whose
+// value is laser, map or both (the sources of the corridor occupancy image).
+std::vector<std::string> ClassicalSettingKeys();
+// The keys as a help text: "scan.split_tolerance_m ... corridor.min_bend_deg
+// sources=laser|map|both".
+std::string ClassicalSettingsHelp();
+// `options` with every KEY=VALUE of `settings` applied in order. Throws common::Error naming
+// the setting: no '=', an unknown key, a value that is not a number (or, for sources, not
+// laser / map / both).
+ClassicalOptions ApplyClassicalSettings(ClassicalOptions options,
+                                        const std::vector<std::string>& settings);
+
 class ClassicalDetector : public FeatureDetector {
  public:
   explicit ClassicalDetector(const ClassicalOptions& options = {}) : options_(options) {}

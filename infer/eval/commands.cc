@@ -49,53 +49,7 @@ void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
                 "thresholds the weights file records, else 0.5)")
       ->check(CLI::Range(0.0, 1.0));
   c->add_option("--set", a.set,
-                "classical detector option KEY=VALUE (repeatable): scan.split_tolerance_m "
-                "scan.max_point_gap_m door.min_m door.max_m "
-                "closed.min_depth_m closed.max_depth_m open.min_depth_m wall_half_m "
-                "door.max_range_m corridor.min_half_width_m corridor.footprint_m "
-                "corridor.min_bend_deg sources=laser|map|both");
-}
-
-ClassicalOptions ParseClassical(const std::vector<std::string>& set) {
-  ClassicalOptions o;
-  for (const std::string& kv : set) {
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos) throw Error("--set " + kv + ": expected KEY=VALUE");
-    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-    if (k == "sources") {
-      if (v != "laser" && v != "map" && v != "both") {
-        throw Error("--set sources=" + v + ": expected laser, map or both");
-      }
-      o.use_laser = v != "map";
-      o.use_map = v != "laser";
-      continue;
-    }
-    double x;
-    try {
-      size_t used = 0;
-      x = std::stod(v, &used);
-      if (used != v.size()) throw std::invalid_argument(v);
-    } catch (const std::exception&) {
-      throw Error("--set " + kv + ": expected a number after '='");
-    }
-    const std::map<std::string, double*> keys = {
-        {"scan.split_tolerance_m", &o.doors.split_tolerance_m},
-        {"scan.max_point_gap_m", &o.doors.max_point_gap_m},
-        {"door.min_m", &o.doors.min_door_m},
-        {"door.max_m", &o.doors.max_door_m},
-        {"closed.min_depth_m", &o.doors.closed_min_depth_m},
-        {"closed.max_depth_m", &o.doors.closed_max_depth_m},
-        {"open.min_depth_m", &o.doors.open_min_depth_m},
-        {"wall_half_m", &o.doors.wall_half_thickness_m},
-        {"door.max_range_m", &o.doors.max_range_m},
-        {"corridor.min_half_width_m", &o.corridors.min_half_width_m},
-        {"corridor.footprint_m", &o.corridors.footprint_radius_m},
-        {"corridor.min_bend_deg", &o.corridors.min_bend_rad}};
-    const auto it = keys.find(k);
-    if (it == keys.end()) throw Error("--set " + kv + ": unknown key '" + k + "' (see --help)");
-    *it->second = k == "corridor.min_bend_deg" ? x * M_PI / 180.0 : x;
-  }
-  return o;
+                "classical detector option KEY=VALUE (repeatable): " + ClassicalSettingsHelp());
 }
 
 // The detector at `threshold` for every class (a sweep's floor), or unset: a network at
@@ -105,7 +59,7 @@ std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a,
                                               std::optional<float> threshold) {
   if (a.detector == "classical") {
     if (!a.weights.empty()) throw Error("--weights is for --detector network only");
-    ClassicalOptions o = ParseClassical(a.set);
+    ClassicalOptions o = ApplyClassicalSettings({}, a.set);
     o.threshold = threshold.value_or(kDefaultThreshold);
     return std::make_unique<ClassicalDetector>(o);
   }
