@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "dataset/loader.h"
 #include "dataset/show.h"
+#include "infer/eval/calibrate.h"
 #include "infer/eval/classical.h"
 #include "infer/eval/detect_command.h"
 #include "infer/eval/diagnose.h"
@@ -360,32 +361,12 @@ struct ThresholdsArgs {
   DetectorArgs det;
 };
 
-std::vector<float> ParseGrid(const std::string& text) {
-  std::vector<float> grid;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size() || !(v >= 0.0 && v <= 1.0)) throw std::invalid_argument(item);
-      grid.push_back(static_cast<float>(v));
-    } catch (const std::exception&) {
-      throw Error("--grid " + text + ": \"" + item + "\" is not a probability in [0, 1]");
-    }
+// Warns on stderr for every class that kept 0.5.
+void WarnUncalibrated(const ChosenThresholds& c) {
+  for (FeatureClass k : c.uncalibrated) {
+    std::cerr << "eval thresholds: warning: " << common::map::ToString(k)
+              << ": no threshold tried gives a true positive; kept 0.5 (not calibrated)\n";
   }
-  if (grid.empty() || text.back() == ',') throw Error("--grid " + text + ": thresholds expected");
-  return grid;
-}
-
-// The best-F1 threshold of a class's curve over [lo, hi] (report.h's rule), or 0.5 with a
-// warning when no threshold there has a true positive.
-float ChooseThreshold(const std::vector<PrPoint>& curve, FeatureClass c, double lo, double hi) {
-  const double t = BestF1Threshold(curve, lo, hi, std::nan(""));
-  if (!std::isnan(t)) return static_cast<float>(t);
-  std::cerr << "eval thresholds: warning: " << common::map::ToString(c)
-            << ": no threshold tried gives a true positive; kept 0.5 (not calibrated)\n";
-  return kDefaultThreshold;
 }
 
 // Frames mode: per class, the best-F1 threshold of the PR sweep on validation frames.
@@ -393,20 +374,19 @@ train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
   std::string name;
   FrameEvalOptions o;
   const FrameEvaluation e = EvaluateSplit(a.data, a.split, a.det, 1, 0, &o, &name);
-  train::ClassThresholds chosen;
+  const ChosenThresholds c = eval::ChooseOnFrames(e.matches);
+  WarnUncalibrated(c);
   ClassCounts before, after;
   for (int k = 0; k < kNumClasses; ++k) {
-    const FeatureClass c = static_cast<FeatureClass>(k);
-    chosen[k] = ChooseThreshold(SweepThresholds(e.matches, c), c, 0.05, 0.95);
-    before[k] = e.matches.At(c, kDefaultThreshold);
-    after[k] = e.matches.At(c, chosen[k]);
+    before[k] = e.matches.At(static_cast<FeatureClass>(k), kDefaultThreshold);
+    after[k] = e.matches.At(static_cast<FeatureClass>(k), c.thresholds[k]);
   }
   std::cout << name << " on " << a.data << " (split " << a.split << ", " << e.frames
             << " frames)\n\nat 0.5:\n\n"
-            << MetricsTable(before) << "\nat the chosen thresholds (" << ThresholdsText(chosen)
-            << "):\n\n"
+            << MetricsTable(before) << "\nat the chosen thresholds ("
+            << ThresholdsText(c.thresholds) << "):\n\n"
             << MetricsTable(after);
-  return chosen;
+  return c.thresholds;
 }
 
 // Tracked mode: simulated runs of the labelled maps with the tracker (unexplored pass, as
@@ -460,7 +440,7 @@ std::string TrackedRow(const std::string& label, const MapExperimentResult& r) {
 
 train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   if (a.threads < 1) throw Error("--threads must be >= 1");
-  const std::vector<float> grid = ParseGrid(a.grid);
+  const std::vector<float> grid = ParseThresholdGrid(a.grid);
   std::vector<train::ClassThresholds> uniform;
   for (float t : grid) uniform.push_back({t, t, t});
   const std::vector<MapExperimentResult> results = RunThresholdViews(a, uniform);
@@ -468,15 +448,9 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
       "| threshold | closed_room F1 (TP / FP / FN) | open_room | corridor |\n"
       "|---:|---|---|---|\n";
   for (size_t g = 0; g < grid.size(); ++g) table += TrackedRow(FormatMetric(grid[g]), results[g]);
-  // Per class, the grid as a curve of tracked counts (summed over the runs).
-  train::ClassThresholds chosen;
-  for (int k = 0; k < kNumClasses; ++k) {
-    std::vector<PrPoint> curve;
-    for (size_t g = 0; g < grid.size(); ++g) {
-      curve.push_back({grid[g], results[g].unexplored_summary[k].total});
-    }
-    chosen[k] = ChooseThreshold(curve, static_cast<FeatureClass>(k), 0.0, 1.0);
-  }
+  const ChosenThresholds c = ChooseOnGrid(grid, results);
+  WarnUncalibrated(c);
+  const train::ClassThresholds& chosen = c.thresholds;
   if (a.verify) table += TrackedRow("chosen", RunThresholdViews(a, {chosen})[0]);
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
             << " maps x " << a.runs << " seeds, split " << a.split << ", track support "
@@ -498,17 +472,8 @@ void RunThresholds(const ThresholdsArgs& a) {
     throw Error("eval thresholds: give --data (validation frames) or --labels (validation maps)");
   }
   const train::ClassThresholds chosen = a.data.empty() ? ChooseOnRuns(a) : ChooseOnFrames(a);
-  const train::NetworkConfig config = train::ReadWeightsConfig(a.det.weights);
-  train::Network net(config);
-  train::LoadWeights(a.det.weights, net);
-  ModelKind kind = train::ReadWeightsModel(a.det.weights);
-  if (kind == ModelKind::kUnknown && !a.det.model.empty()) kind = ParseKnownModelKind(a.det.model);
-  // Tracked mode (--labels) sets the tracked thresholds, frames mode (--data) the frame
-  // thresholds; the other set is kept as the file has it.
-  std::optional<train::ClassThresholds> tracked = train::ReadWeightsThresholds(a.det.weights);
-  std::optional<train::ClassThresholds> frame = train::ReadWeightsFrameThresholds(a.det.weights);
-  (a.data.empty() ? tracked : frame) = chosen;
-  train::SaveWeights(a.out, net, kind, tracked, train::ReadWeightsRecord(a.det.weights), frame);
+  WriteWithThresholds(a.det.weights, a.out, chosen, a.data.empty(),
+                      a.det.model.empty() ? ModelKind::kUnknown : ParseKnownModelKind(a.det.model));
   std::cout << "\nchosen (" << (a.data.empty() ? "tracked" : "frame")
             << " thresholds): " << ThresholdsText(chosen) << "\nwrote " << a.out << "\n";
 }
