@@ -6,6 +6,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "infer/eval/test_points.h"
 #include "train/network.h"
 
 namespace navfeat::infer::eval {
@@ -30,18 +31,9 @@ TEST(ParseThresholdGrid, ProbabilitiesInOrder) {
   EXPECT_EQ(GridError(""), "--grid : thresholds expected");
 }
 
-ScoredPoint P(FeatureClass c, double x, float p = 1.0f) { return {c, p, {x, 0.0}}; }
-
-// report_test.cc's curve: open-room labels at 0, 10, 20, 30; hits at 0.9, 0.7, 0.3, misses at
-// 0.95, 0.5, 0.2. F1 is 2/3 over (0.2, 0.3], lower elsewhere.
+// test_points.h's curve: F1 is 2/3 over (0.2, 0.3], lower elsewhere.
 TEST(ChooseOnFrames, BestF1PerClassAndHalfWhereNothingMatches) {
-  ScoredMatches s;
-  s.Add({P(FeatureClass::kOpenRoom, 0.1, 0.9f), P(FeatureClass::kOpenRoom, 10.2, 0.7f),
-         P(FeatureClass::kOpenRoom, 20, 0.3f), P(FeatureClass::kOpenRoom, 5, 0.95f),
-         P(FeatureClass::kOpenRoom, 15, 0.5f), P(FeatureClass::kOpenRoom, 25, 0.2f)},
-        {P(FeatureClass::kOpenRoom, 0), P(FeatureClass::kOpenRoom, 10),
-         P(FeatureClass::kOpenRoom, 20), P(FeatureClass::kOpenRoom, 30)});
-  const ChosenThresholds c = ChooseOnFrames(s);
+  const ChosenThresholds c = ChooseOnFrames(test_points::OpenRoomCurve());
   EXPECT_FLOAT_EQ(c.thresholds[1], 0.30f);  // the highest of the tied best
   EXPECT_EQ(c.thresholds[0], 0.5f);
   EXPECT_EQ(c.thresholds[2], 0.5f);

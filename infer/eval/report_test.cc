@@ -7,22 +7,13 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "infer/eval/test_points.h"
+
 namespace navfeat::infer::eval {
 namespace {
 
-ScoredPoint P(FeatureClass c, double x, float p = 1.0f) { return {c, p, {x, 0.0}}; }
-
-ScoredMatches SomeMatches() {
-  ScoredMatches s;
-  // Labels at 0, 10, 20, 30; detections hit three of them at falling probabilities, and
-  // miss at 0.95, 0.5, 0.2.
-  s.Add({P(FeatureClass::kOpenRoom, 0.1, 0.9f), P(FeatureClass::kOpenRoom, 10.2, 0.7f),
-         P(FeatureClass::kOpenRoom, 20, 0.3f), P(FeatureClass::kOpenRoom, 5, 0.95f),
-         P(FeatureClass::kOpenRoom, 15, 0.5f), P(FeatureClass::kOpenRoom, 25, 0.2f)},
-        {P(FeatureClass::kOpenRoom, 0), P(FeatureClass::kOpenRoom, 10),
-         P(FeatureClass::kOpenRoom, 20), P(FeatureClass::kOpenRoom, 30)});
-  return s;
-}
+using test_points::P;
+ScoredMatches SomeMatches() { return test_points::OpenRoomCurve(); }
 
 // F1 of SomeMatches: 0.6 up to 0.2, 2/3 over (0.2, 0.3], 0.5 to 0.5, 4/7 to 0.7, 1/3 to
 // 0.9, no true positive above.
