@@ -12,7 +12,6 @@
 namespace navfeat::infer::eval {
 namespace {
 
-using test_points::P;
 ScoredMatches SomeMatches() { return test_points::OpenRoomCurve(); }
 
 // F1 of SomeMatches: 0.6 up to 0.2, 2/3 over (0.2, 0.3], 0.5 to 0.5, 4/7 to 0.7, 1/3 to
