@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "common/error.h"
 #include "infer/match.h"
 #include "slam/local_map.h"
 
@@ -52,6 +53,33 @@ std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run, Alignment alignme
   return out;
 }
 
+FeatureMatch FeatureMatchOf(const Matching& matching, const ClassCounts& counts,
+                            const std::vector<int>& feature_index,
+                            const std::vector<int>& label_index, size_t num_features,
+                            size_t num_labels) {
+  FeatureMatch m;
+  m.label_of_feature.assign(num_features, -1);
+  m.feature_of_label.assign(num_labels, -1);
+  for (size_t d = 0; d < matching.label_of_detection.size(); ++d) {
+    const int l = matching.label_of_detection[d];
+    if (l < 0) continue;
+    if (d >= feature_index.size() || static_cast<size_t>(l) >= label_index.size() ||
+        feature_index[d] < 0 || static_cast<size_t>(feature_index[d]) >= num_features ||
+        label_index[l] < 0 || static_cast<size_t>(label_index[l]) >= num_labels) {
+      throw common::Error("FeatureMatchOf: matched detection " + std::to_string(d) + " or label " +
+                          std::to_string(l) + " is outside the lists given");
+    }
+    m.label_of_feature[feature_index[d]] = label_index[l];
+    m.feature_of_label[label_index[l]] = feature_index[d];
+  }
+  for (int c = 0; c < kNumClasses; ++c) {
+    m.tp[c] = static_cast<int>(counts[c].tp);
+    m.fp[c] = static_cast<int>(counts[c].fp);
+    m.fn[c] = static_cast<int>(counts[c].fn);
+  }
+  return m;
+}
+
 FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
                            const std::vector<LabelPoint>& labels, double radius_m) {
   // infer/match.h's rule over the features in id order (its probability ties go to the
@@ -70,22 +98,8 @@ FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
     label_index.push_back(static_cast<int>(li));
   }
   const Matching matching = MatchGreedy(dets, labs, {.radius_m = radius_m});
-  const ClassCounts counts = CountMatches(dets, labs, matching);
-  FeatureMatch m;
-  m.label_of_feature.assign(features.size(), -1);
-  m.feature_of_label.assign(labels.size(), -1);
-  for (size_t d = 0; d < dets.size(); ++d) {
-    const int l = matching.label_of_detection[d];
-    if (l < 0) continue;
-    m.label_of_feature[by_id[d]] = label_index[l];
-    m.feature_of_label[label_index[l]] = by_id[d];
-  }
-  for (int c = 0; c < kNumClasses; ++c) {
-    m.tp[c] = static_cast<int>(counts[c].tp);
-    m.fp[c] = static_cast<int>(counts[c].fp);
-    m.fn[c] = static_cast<int>(counts[c].fn);
-  }
-  return m;
+  return FeatureMatchOf(matching, CountMatches(dets, labs, matching), by_id, label_index,
+                        features.size(), labels.size());
 }
 
 cv::Scalar ClassColor(FeatureClass cls) {

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "infer/alignment.h"
+#include "infer/match.h"
 #include "infer/pipeline.h"
 #include "infer/tracker.h"
 
@@ -55,6 +56,14 @@ LocalAlignment LocalAlignmentOf(const RunResult& run);
 // The labels of a simulated run in its SLAM map frame, `counted` from label_in_view.
 std::vector<LabelPoint> LabelsInMapFrame(const RunResult& run,
                                          Alignment alignment = Alignment::kLocal);
+
+// A matching between subsets as a FeatureMatch of the whole lists: detection d of `matching`
+// is feature feature_index[d] of num_features, its label l is label label_index[l] of
+// num_labels; tp / fp / fn from `counts`. Throws common::Error if an index is outside its list.
+FeatureMatch FeatureMatchOf(const Matching& matching, const ClassCounts& counts,
+                            const std::vector<int>& feature_index,
+                            const std::vector<int>& label_index, size_t num_features,
+                            size_t num_labels);
 
 FeatureMatch MatchFeatures(const std::vector<TrackedFeature>& features,
                            const std::vector<LabelPoint>& labels, double radius_m = 0.5);

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/error.h"
+
 namespace navfeat::infer {
 namespace {
 
@@ -77,6 +79,26 @@ RunResult SmallRun() {
   s.feature_ids = {1};
   run.sentences = {s};
   return run;
+}
+
+// Detections 0, 1, 2 of a matching are features 4, 0, 2 of 5; its labels 0, 1 are labels 3, 1
+// of 4. Detection 0 took label 1, detection 2 label 0, detection 1 none.
+TEST(FeatureMatchOf, MapsSubsetIndicesToTheWholeLists) {
+  Matching matching;
+  matching.label_of_detection = {1, -1, 0};
+  matching.detection_of_label = {2, 0};
+  ClassCounts counts{};
+  counts[1] = {2, 1, 3};
+  const FeatureMatch m = FeatureMatchOf(matching, counts, {4, 0, 2}, {3, 1}, 5, 4);
+  EXPECT_EQ(m.label_of_feature, (std::vector<int>{-1, -1, 3, -1, 1}));
+  EXPECT_EQ(m.feature_of_label, (std::vector<int>{-1, 4, -1, 2}));
+  EXPECT_EQ(m.tp, (std::array<int, 3>{0, 2, 0}));
+  EXPECT_EQ(m.fp, (std::array<int, 3>{0, 1, 0}));
+  EXPECT_EQ(m.fn, (std::array<int, 3>{0, 3, 0}));
+  // An index outside its list is an error, not a write out of bounds.
+  EXPECT_THROW(FeatureMatchOf(matching, counts, {4, 0, 2}, {3, 1}, 4, 4), common::Error);
+  EXPECT_THROW(FeatureMatchOf(matching, counts, {4, 0, 2}, {3, 1}, 5, 3), common::Error);
+  EXPECT_THROW(FeatureMatchOf(matching, counts, {4, 0}, {3, 1}, 5, 4), common::Error);
 }
 
 TEST(FeatureMap, JsonHoldsFeaturesSentencesAndScore) {

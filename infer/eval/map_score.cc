@@ -51,25 +51,8 @@ MapScore ScoreMap(const std::vector<ScoredPoint>& features_world,
 }
 
 FeatureMatch ToFeatureMatch(const MapScore& score, size_t num_features, size_t num_labels) {
-  FeatureMatch m;
-  m.label_of_feature.assign(num_features, -1);
-  m.feature_of_label.assign(num_labels, -1);
-  for (size_t d = 0; d < score.matching.label_of_detection.size(); ++d) {
-    const int l = score.matching.label_of_detection[d];
-    if (l < 0) continue;
-    const int f = score.feature_index.at(d), label = score.label_index.at(l);
-    if (f >= static_cast<int>(num_features) || label >= static_cast<int>(num_labels)) {
-      throw common::Error("ToFeatureMatch: the score holds more features or labels than given");
-    }
-    m.label_of_feature[f] = label;
-    m.feature_of_label[label] = f;
-  }
-  for (int c = 0; c < kNumClasses; ++c) {
-    m.tp[c] = static_cast<int>(score.counts[c].tp);
-    m.fp[c] = static_cast<int>(score.counts[c].fp);
-    m.fn[c] = static_cast<int>(score.counts[c].fn);
-  }
-  return m;
+  return FeatureMatchOf(score.matching, score.counts, score.feature_index, score.label_index,
+                        num_features, num_labels);
 }
 
 }  // namespace navfeat::infer::eval
