@@ -187,6 +187,170 @@ void CopyState(Network& from, Network& to) {
   for (size_t i = 0; i < a.size(); ++i) *b[i].second = *a[i].second;
 }
 
+// The training loader's options (augmented, shuffled) for the network's input and grid;
+// validation takes the same without augmentation or shuffling.
+LoaderOptions TrainLoaderOptions(const TrainOptions& o, const NetworkConfig& config) {
+  LoaderOptions lo;
+  lo.batch_size = o.batch;
+  lo.threads = o.loader_threads;
+  lo.seed = common::Rng::ForStream(o.seed, kLoaderStream).NextU64();
+  lo.input.crop_m = dataset::kNetworkViewM;
+  lo.input.size_px = config.input_size;
+  lo.grid.cells = config.grid();
+  lo.grid.crop_m = dataset::kNetworkViewM;
+  if (o.observable_targets) {
+    lo.observed_in = o.model == ModelKind::kLaser ? dataset::ObservedIn::kLaser
+                     : o.model == ModelKind::kMap ? dataset::ObservedIn::kGmap
+                                                  : dataset::ObservedIn::kLaserOrGmap;
+  }
+  return lo;
+}
+
+// The frames a training reads: split train of --data; for validation split val of --data and
+// every frame of --val-data. Each with its loader.
+struct Sources {
+  Source train;
+  std::vector<Source> vals;
+  size_t val_frames = 0;
+};
+
+// Opens --data and --val-data with their loaders; throws, naming the dataset, when there is
+// nothing to train or to validate on, or a dataset lacks the model's channels.
+Sources OpenSources(const TrainOptions& o, const LoaderOptions& lo) {
+  LoaderOptions vo = lo;
+  vo.augment = false;
+  vo.shuffle = false;
+  Sources s;
+  s.train = {o.data, OpenDataset(o.data, "--data"), {}, nullptr};
+  s.train.frames = dataset::FramesOfSplit(*s.train.data, dataset::Split::kTrain);
+  if (s.train.frames.empty())
+    throw FileError(o.data, "split train", "no training frames (expected frames of split train)");
+  s.vals.push_back(
+      {o.data, nullptr, dataset::FramesOfSplit(*s.train.data, dataset::Split::kVal), nullptr});
+  if (!o.val_data.empty()) {
+    Source v{o.val_data, OpenDataset(o.val_data, "--val-data"), {}, nullptr};
+    v.frames = dataset::FramesOfSplit(*v.data, std::nullopt);
+    s.vals.push_back(std::move(v));
+  }
+  for (Source& v : s.vals) {
+    const Dataset& d = v.data ? *v.data : *s.train.data;
+    v.loader = std::make_unique<BatchLoader>(d, v.frames, vo);
+    s.val_frames += v.frames.size();
+  }
+  if (s.val_frames == 0) {
+    throw FileError(o.data, "split val",
+                    "no validation frames: the dataset has none in split val" +
+                        std::string(o.val_data.empty() ? " and no --val-data was given"
+                                                       : " and --val-data has no frames"));
+  }
+  CheckChannels(s.train, o.model);
+  for (Source& v : s.vals) {
+    if (v.data) CheckChannels(v, o.model);
+  }
+  s.train.loader = std::make_unique<BatchLoader>(*s.train.data, s.train.frames, lo);
+  return s;
+}
+
+// What a checkpoint records of the command and must match to be resumed.
+Setup SetupOf(const TrainOptions& o, const NetworkConfig& config, const Sources& s) {
+  Setup setup = {
+      {"format", "navfeat-train 1"},
+      {"model", ModelKindName(o.model)},
+      {"architecture", config.Describe()},
+      {"data", fs::weakly_canonical(fs::absolute(o.data)).string()},
+      {"train_frames", std::to_string(s.train.frames.size())},
+      {"val_data",
+       o.val_data.empty() ? "" : fs::weakly_canonical(fs::absolute(o.val_data)).string()},
+      {"val_frames", std::to_string(s.val_frames)},
+      {"batch", std::to_string(o.batch)},
+      {"seed", std::to_string(o.seed)},
+      {"alpha", F(o.alpha.ce) + "," + F(o.alpha.xy) + "," + F(o.alpha.conf)},
+      {"adadelta", "lr=" + F(o.adadelta.lr) + " rho=" + F(o.adadelta.rho) +
+                       " eps=" + F(o.adadelta.eps) + " weight_decay=" + F(o.adadelta.weight_decay)},
+      {"max_steps", std::to_string(o.max_steps)},
+  };
+  // Keys of the newer options only when they differ from the paper's, so that older
+  // checkpoints still resume.
+  if (o.observable_targets) setup.push_back({"targets", "observable"});
+  if (o.positive_weight != 1.0f) setup.push_back({"positive_weight", F(o.positive_weight)});
+  if (!o.init.empty())
+    setup.push_back({"init", fs::weakly_canonical(fs::absolute(o.init)).string()});
+  return setup;
+}
+
+// --init: starts `net` from another training's weights of the same model kind; across the
+// last trunk stride by tensor name (the unused tensors are named on stderr).
+void InitFrom(const std::string& path, ModelKind model, const NetworkConfig& config, Network& net) {
+  if (!fs::exists(path)) throw FileError(path, "", "--init: no such weights file");
+  const ModelKind kind = ReadWeightsModel(path);
+  if (kind != model) {
+    throw FileError(path, "model kind",
+                    std::string("--init: the file holds a ") + ModelKindName(kind) +
+                        " model, this training is " + ModelKindName(model));
+  }
+  if (ReadWeightsConfig(path).trunk_last_stride == config.trunk_last_stride) {
+    LoadWeights(path, net);  // names both architectures when they differ
+    return;
+  }
+  std::string left;
+  for (const std::string& name : LoadWeightsAcrossStride(path, net))
+    left += (left.empty() ? "" : ", ") + name;
+  std::fprintf(stderr, "--init %s: another last trunk stride; not used: %s\n", path.c_str(),
+               left.empty() ? "(none)" : left.c_str());
+}
+
+// One forward pass of a batch on a cleared tape and its loss terms; `training`: batch
+// statistics (and running-statistics updates), else the running statistics.
+LossTerms ForwardLoss(Tape& tape, Network& net, const std::vector<Tensor>& inputs,
+                      const DetectionTargets& tg, const LossWeights& alpha, bool training) {
+  tape.Clear();
+  std::vector<Var> in;
+  for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
+  return DetectionLoss(tape, net.Forward(tape, in, training), tg, alpha);
+}
+
+// The batch buffers a training reuses from step to step.
+struct StepBuffers {
+  Tape tape;
+  std::vector<Tensor> inputs;
+  DetectionTargets tg;
+};
+
+// The validation pass after `epoch`: eval mode, no augmentation, every loss term summed per
+// frame (divide by the frame count); the target cells per class into `positives`.
+LossValues Validate(Sources& s, const TrainOptions& o, int epoch, Network& net, StepBuffers& buf,
+                    std::array<int64_t, 3>& positives, ProgressLine& progress) {
+  const int grid = net.config().grid();
+  const bool weighted = o.observable_targets || o.positive_weight != 1.0f;
+  LossValues sum;
+  for (Source& v : s.vals) {
+    if (v.frames.empty()) continue;
+    v.loader->StartEpoch(0);
+    const Dataset& d = v.data ? *v.data : *s.train.data;
+    while (std::optional<Batch> batch = v.loader->Next()) {
+      ToTensors(*batch, o.model, grid, weighted, o.positive_weight, buf.inputs, buf.tg);
+      const LossValues lv =
+          Values(buf.tape, ForwardLoss(buf.tape, net, buf.inputs, buf.tg, o.alpha, false));
+      if (!Finite(lv)) {
+        progress.Break();
+        throw Error("validation after epoch " + std::to_string(epoch) + " (" +
+                    FramesText(*batch, d) + "): non-finite loss " + FormatLoss(lv));
+      }
+      AddScaled(sum, lv, batch->size);
+      for (int k = 0; k < 3; ++k) positives[k] += batch->positives[k];
+    }
+  }
+  return sum;
+}
+
+// log.csv and curves.png from the epochs so far.
+void WriteLogAndCurves(const std::string& out, const std::vector<EpochRecord>& log, ModelKind model,
+                       const NetworkConfig& config) {
+  common::WriteFileAtomically(LogPath(out), FormatLogCsv(log));
+  PlotCurves(CurvesPath(out), log,
+             std::string(ModelKindName(model)) + " model, " + config.Describe());
+}
+
 }  // namespace
 
 std::string BestPath(const std::string& out) { return (fs::path(out) / "best.nvw").string(); }
@@ -281,98 +445,14 @@ TrainResult Train(const TrainOptions& o) {
   omp_set_num_threads(o.threads);
   const NetworkConfig config = ConfigFor(o);
   const int grid = config.grid();
-
-  LoaderOptions lo;
-  lo.batch_size = o.batch;
-  lo.threads = o.loader_threads;
-  lo.seed = common::Rng::ForStream(o.seed, kLoaderStream).NextU64();
-  lo.input.crop_m = dataset::kNetworkViewM;
-  lo.input.size_px = config.input_size;
-  lo.grid.cells = grid;
-  lo.grid.crop_m = dataset::kNetworkViewM;
-  if (o.observable_targets) {
-    lo.observed_in = o.model == ModelKind::kLaser ? dataset::ObservedIn::kLaser
-                     : o.model == ModelKind::kMap ? dataset::ObservedIn::kGmap
-                                                  : dataset::ObservedIn::kLaserOrGmap;
-  }
   const bool weighted = o.observable_targets || o.positive_weight != 1.0f;
-  LoaderOptions vo = lo;
-  vo.augment = false;
-  vo.shuffle = false;
-
-  Source train{o.data, OpenDataset(o.data, "--data"), {}, nullptr};
-  train.frames = dataset::FramesOfSplit(*train.data, dataset::Split::kTrain);
-  if (train.frames.empty())
-    throw FileError(o.data, "split train", "no training frames (expected frames of split train)");
-  std::vector<Source> vals;
-  vals.push_back(
-      {o.data, nullptr, dataset::FramesOfSplit(*train.data, dataset::Split::kVal), nullptr});
-  if (!o.val_data.empty()) {
-    Source v{o.val_data, OpenDataset(o.val_data, "--val-data"), {}, nullptr};
-    v.frames = dataset::FramesOfSplit(*v.data, std::nullopt);
-    vals.push_back(std::move(v));
-  }
-  size_t val_frames = 0;
-  for (Source& v : vals) {
-    const Dataset& d = v.data ? *v.data : *train.data;
-    v.loader = std::make_unique<BatchLoader>(d, v.frames, vo);
-    val_frames += v.frames.size();
-  }
-  if (val_frames == 0) {
-    throw FileError(o.data, "split val",
-                    "no validation frames: the dataset has none in split val" +
-                        std::string(o.val_data.empty() ? " and no --val-data was given"
-                                                       : " and --val-data has no frames"));
-  }
-  CheckChannels(train, o.model);
-  for (Source& v : vals) {
-    if (v.data) CheckChannels(v, o.model);
-  }
-  train.loader = std::make_unique<BatchLoader>(*train.data, train.frames, lo);
-
-  Setup setup = {
-      {"format", "navfeat-train 1"},
-      {"model", ModelKindName(o.model)},
-      {"architecture", config.Describe()},
-      {"data", fs::weakly_canonical(fs::absolute(o.data)).string()},
-      {"train_frames", std::to_string(train.frames.size())},
-      {"val_data",
-       o.val_data.empty() ? "" : fs::weakly_canonical(fs::absolute(o.val_data)).string()},
-      {"val_frames", std::to_string(val_frames)},
-      {"batch", std::to_string(o.batch)},
-      {"seed", std::to_string(o.seed)},
-      {"alpha", F(o.alpha.ce) + "," + F(o.alpha.xy) + "," + F(o.alpha.conf)},
-      {"adadelta", "lr=" + F(o.adadelta.lr) + " rho=" + F(o.adadelta.rho) +
-                       " eps=" + F(o.adadelta.eps) + " weight_decay=" + F(o.adadelta.weight_decay)},
-      {"max_steps", std::to_string(o.max_steps)},
-  };
-  // Keys of the newer options only when they differ from the paper's, so that older
-  // checkpoints still resume.
-  if (o.observable_targets) setup.push_back({"targets", "observable"});
-  if (o.positive_weight != 1.0f) setup.push_back({"positive_weight", F(o.positive_weight)});
-  if (!o.init.empty())
-    setup.push_back({"init", fs::weakly_canonical(fs::absolute(o.init)).string()});
+  Sources sources = OpenSources(o, TrainLoaderOptions(o, config));
+  Source& train = sources.train;
+  const Setup setup = SetupOf(o, config, sources);
 
   Network net(config), best(config);
   net.Init(o.seed);
-  if (!o.init.empty() && !o.resume) {
-    if (!fs::exists(o.init)) throw FileError(o.init, "", "--init: no such weights file");
-    const ModelKind kind = ReadWeightsModel(o.init);
-    if (kind != o.model) {
-      throw FileError(o.init, "model kind",
-                      std::string("--init: the file holds a ") + ModelKindName(kind) +
-                          " model, this training is " + ModelKindName(o.model));
-    }
-    if (ReadWeightsConfig(o.init).trunk_last_stride == config.trunk_last_stride) {
-      LoadWeights(o.init, net);  // names both architectures when they differ
-    } else {
-      std::string left;
-      for (const std::string& name : LoadWeightsAcrossStride(o.init, net))
-        left += (left.empty() ? "" : ", ") + name;
-      std::fprintf(stderr, "--init %s: another last trunk stride; not used: %s\n", o.init.c_str(),
-                   left.empty() ? "(none)" : left.c_str());
-    }
-  }
+  if (!o.init.empty() && !o.resume) InitFrom(o.init, o.model, config, net);
   Adadelta opt(net.Parameters(), o.adadelta);
   CheckpointInfo info;
   info.setup = setup;
@@ -417,9 +497,7 @@ TrainResult Train(const TrainOptions& o) {
   const int64_t per_epoch = static_cast<int64_t>(train.loader->batches_per_epoch());
   ProgressLine progress(o.progress, o.epochs,
                         o.max_steps > 0 ? std::min(o.max_steps, per_epoch) : per_epoch);
-  Tape tape;
-  std::vector<Tensor> inputs;
-  DetectionTargets tg;
+  StepBuffers buf;
   for (int epoch = info.epochs_done + 1; epoch <= o.epochs; ++epoch) {
     if (result.stopped = stop_reason(); !result.stopped.empty()) break;
     const auto t0 = Clock::now();
@@ -434,13 +512,10 @@ TrainResult Train(const TrainOptions& o) {
       if (o.max_samples > 0 && info.samples + samples >= o.max_samples) break;
       std::optional<Batch> batch = train.loader->Next();
       if (!batch) break;
-      ToTensors(*batch, o.model, grid, weighted, o.positive_weight, inputs, tg);
-      if (o.on_batch) o.on_batch(epoch, b, inputs);
-      tape.Clear();
-      std::vector<Var> in;
-      for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
-      const LossTerms l = DetectionLoss(tape, net.Forward(tape, in, true), tg, o.alpha);
-      const LossValues v = Values(tape, l);
+      ToTensors(*batch, o.model, grid, weighted, o.positive_weight, buf.inputs, buf.tg);
+      if (o.on_batch) o.on_batch(epoch, b, buf.inputs);
+      const LossTerms l = ForwardLoss(buf.tape, net, buf.inputs, buf.tg, o.alpha, true);
+      const LossValues v = Values(buf.tape, l);
       auto fail = [&](const std::string& what) {
         progress.Break();
         return Error("training stopped at epoch " + std::to_string(epoch) + ", batch " +
@@ -452,7 +527,7 @@ TrainResult Train(const TrainOptions& o) {
       };
       if (!Finite(v)) throw fail("non-finite loss " + FormatLoss(v));
       opt.ZeroGrad();
-      ops::Backward(tape, l.total);
+      ops::Backward(buf.tape, l.total);
       opt.Step();
       if (o.after_step) o.after_step(epoch, b, net);
       for (const auto& [name, t] : net.StateTensors())
@@ -474,32 +549,12 @@ TrainResult Train(const TrainOptions& o) {
       WarnMissingClasses(positives, o.data, "training samples of epoch " + std::to_string(epoch),
                          "learn", o.observable_targets);
     std::array<int64_t, 3> val_positives{};
-    // Validation: eval mode (running statistics), no augmentation, every loss term.
-    for (Source& v : vals) {
-      if (v.frames.empty()) continue;
-      v.loader->StartEpoch(0);
-      const Dataset& d = v.data ? *v.data : *train.data;
-      while (std::optional<Batch> batch = v.loader->Next()) {
-        ToTensors(*batch, o.model, grid, weighted, o.positive_weight, inputs, tg);
-        tape.Clear();
-        std::vector<Var> in;
-        for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
-        const LossValues lv =
-            Values(tape, DetectionLoss(tape, net.Forward(tape, in, false), tg, o.alpha));
-        if (!Finite(lv)) {
-          progress.Break();
-          throw Error("validation after epoch " + std::to_string(epoch) + " (" +
-                      FramesText(*batch, d) + "): non-finite loss " + FormatLoss(lv));
-        }
-        AddScaled(rec.val, lv, batch->size);
-        for (int k = 0; k < 3; ++k) val_positives[k] += batch->positives[k];
-      }
-    }
+    rec.val = Validate(sources, o, epoch, net, buf, val_positives, progress);
     if (first_of_call) {
       WarnMissingClasses(val_positives, o.val_data.empty() ? o.data : o.data + " / " + o.val_data,
                          "validation frames", "judge", o.observable_targets);
     }
-    rec.val = Divided(rec.val, static_cast<double>(val_frames));
+    rec.val = Divided(rec.val, static_cast<double>(sources.val_frames));
     rec.epoch_s = Seconds(t0, Clock::now());
     rec.wall_s = (info.log.empty() ? 0.0 : info.log.back().wall_s) + rec.epoch_s;
     info.log.push_back(rec);
@@ -523,9 +578,7 @@ TrainResult Train(const TrainOptions& o) {
       SaveWeights((fs::path(o.out) / name).string(), net, o.model);
     }
     SaveCheckpoint(ckpt, info, net, opt, best);
-    common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
-    PlotCurves(CurvesPath(o.out), info.log,
-               std::string(ModelKindName(o.model)) + " model, " + config.Describe());
+    WriteLogAndCurves(o.out, info.log, o.model, config);
     progress.EpochDone(rec, improved, Seconds(t1, Clock::now()));
     ++result.epochs_run;
   }
@@ -533,9 +586,7 @@ TrainResult Train(const TrainOptions& o) {
     // Nothing left to train: make sure the outputs exist and match the checkpoint.
     if (info.best_epoch > 0)
       SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
-    common::WriteFileAtomically(LogPath(o.out), FormatLogCsv(info.log));
-    PlotCurves(CurvesPath(o.out), info.log,
-               std::string(ModelKindName(o.model)) + " model, " + config.Describe());
+    WriteLogAndCurves(o.out, info.log, o.model, config);
   }
   if (result.stopped.empty() && info.epochs_done >= o.epochs) result.stopped = stop_reason();
   if (!result.stopped.empty()) std::fprintf(stderr, "navfeat train: %s\n", result.stopped.c_str());
