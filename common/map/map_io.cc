@@ -132,9 +132,9 @@ const char* ModeName(MapMode m) {
   return "trinary";
 }
 
-}  // namespace
-
-OccupancyGrid LoadMap(const std::string& yaml_path) {
+// The map YAML parsed, every key known and none twice, the required ones present (`seen`:
+// the keys given).
+YAML::Node ReadMapYaml(const std::string& yaml_path, std::set<std::string>& seen) {
   if (!fs::exists(yaml_path)) throw FileError(yaml_path, "", "map YAML file not found");
   const std::string text = common::ReadFile(yaml_path);
   YAML::Node root;
@@ -147,7 +147,6 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
   if (!root.IsMap()) {
     throw FileError(yaml_path, "", "expected a YAML mapping with map_server keys (image, ...)");
   }
-  std::set<std::string> seen;
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
     const std::string where = KeyWhere(kv.first, key);
@@ -163,6 +162,13 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
     if (!seen.count(key)) throw FileError(yaml_path, std::string("key '") + key + "'", "missing");
   }
 
+  return root;
+}
+
+// The map_server fields other than the image, each checked (resolution > 0, finite origin,
+// thresholds in [0, 1] with free < occupied, a known mode).
+MapInfo ParseMapInfo(const std::string& yaml_path, const YAML::Node& root,
+                     const std::set<std::string>& seen) {
   MapInfo info;
   const YAML::Node res = root["resolution"];
   info.resolution_m = GetDouble(yaml_path, res, "resolution");
@@ -219,6 +225,12 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
     }
   }
 
+  return info;
+}
+
+// The image the YAML names (relative to the YAML's folder), read after its header was checked:
+// PGM or PNG, at most kMaxImageSidePx per side, 8-bit gray, RGB or RGBA.
+cv::Mat ReadMapImage(const std::string& yaml_path, const YAML::Node& root) {
   const YAML::Node image = root["image"];
   if (!image.IsScalar() || image.Scalar().empty()) {
     throw FileError(yaml_path, KeyWhere(image, "image"), "expected an image file name");
@@ -267,6 +279,12 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
                         std::to_string(img.elemSize1() * 8) + "-bit, " + std::to_string(channels) +
                         " channels; expected 8-bit gray, RGB or RGBA)");
   }
+  return img;
+}
+
+// The grid of map_server's conversion of `img` (row 0 at the bottom, grid.h).
+OccupancyGrid ToGrid(const cv::Mat& img, const MapInfo& info) {
+  const int channels = img.channels();
   // map_server averages alpha in trinary mode and excludes it otherwise; in scale mode a
   // fully transparent pixel is unknown. (map_server also reads the blue byte of an RGB
   // image as "alpha"; we treat RGB as opaque instead.)
@@ -296,6 +314,15 @@ OccupancyGrid LoadMap(const std::string& yaml_path) {
     }
   }
   return grid;
+}
+
+}  // namespace
+
+OccupancyGrid LoadMap(const std::string& yaml_path) {
+  std::set<std::string> seen;
+  const YAML::Node root = ReadMapYaml(yaml_path, seen);
+  const MapInfo info = ParseMapInfo(yaml_path, root, seen);
+  return ToGrid(ReadMapImage(yaml_path, root), info);
 }
 
 void SaveMap(const OccupancyGrid& grid, const std::string& yaml_path) {
