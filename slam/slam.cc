@@ -113,6 +113,96 @@ void Slam::InsertIntoSubmap(Submap& s, const Keyframe& kf) {
   ++s.count;
 }
 
+// An odometry step too long for its time (or a turn too fast): counted, said, and true.
+bool Slam::OdometryJumped(const Pose2& delta, double dt, const std::string& where) {
+  if (!(delta.translation().norm() >
+            std::max(options_.jump_distance_m, options_.jump_speed_mps * dt) ||
+        std::abs(delta.yaw_rad) >
+            std::max(options_.jump_angle_rad, options_.jump_turn_rate_radps * dt))) {
+    return false;
+  }
+  ++stats_.odometry_jumps;
+  std::ostringstream msg;
+  msg << where << "odometry jumped by " << delta.translation().norm() << " m / " << delta.yaw_rad
+      << " rad; also trying the previous motion and no motion";
+  Warn(msg.str());
+  return true;
+}
+
+// The submap scans are matched against and inserted into: the first one not finished.
+Slam::Submap* Slam::ActiveSubmap() {
+  for (auto& s : submaps_) {
+    if (!s->finished) return s.get();
+  }
+  return nullptr;
+}
+
+// The front end: scan matching in `target`'s frame from the predicted pose (retried wider
+// after an odometry jump, or without motion priors when the heading slips); on success rel_
+// becomes the matched pose relative to the last keyframe. Counts and warnings as it goes.
+MatchResult Slam::MatchFrontEnd(Submap& target, const std::vector<Eigen::Vector2d>& points,
+                                const Pose2& predicted_rel, const Pose2& previous_rel,
+                                const std::string& where, AddScanResult* result) {
+  const MatchOptions& front = options_.front_end;
+  PhaseTimer timer(&stats_.match_s);
+  const Pose2 kf_local = target.last_keyframe_pose;
+  const Pose2 predicted = kf_local * predicted_rel;
+  const Pose2 previous = kf_local * previous_rel;
+  MatchResult match = MatchScan(target.grid, points, predicted, front);
+  // Odometry stalls and catches up in real logs: after a jump, constant velocity and
+  // standing still are tried too, wider, and the best-scoring result wins. (Retrying
+  // every poor match this way does harm: in clutter the wide window finds wrong poses.)
+  if (result->odometry_jump) {
+    MatchOptions wide = front;
+    wide.window_xy_m *= options_.jump_window_factor;
+    wide.window_yaw_rad *= options_.jump_window_factor;
+    wide.start_level = std::min(front.start_level + 1, options_.log_odds.pyramid_levels);
+    for (const Pose2& seed : {previous * last_motion_, previous, predicted}) {
+      const MatchResult m = MatchScan(target.grid, points, seed, wide);
+      if (m.score > match.score) match = m;
+    }
+    ++stats_.retried_matches;
+  } else if (!match.ok && options_.slip_yaw_factor > 1) {
+    // The heading slips without a reported jump (a fast turn on a smooth floor): the
+    // motion priors hold the match near a wrong heading, so one retry searches a wider
+    // heading window without them.
+    MatchOptions slip = front;
+    slip.window_yaw_rad *= options_.slip_yaw_factor;
+    slip.prior_weight = slip.prior_xy_per_m2 = slip.prior_yaw_per_rad2 = 0.0;
+    const MatchResult m = MatchScan(target.grid, points, predicted, slip);
+    if (m.score > match.score) match = m;
+    ++stats_.retried_matches;
+  }
+  result->match_score = match.score;
+  if (match.ok) {
+    rel_ = kf_local.Between(match.pose);
+    // Weak direction in the robot frame of the matched pose (what the edge needs).
+    match.weak_direction =
+        Eigen::Vector2d(Eigen::Rotation2Dd(-match.pose.yaw_rad) * match.weak_direction);
+    if (match.degenerate) {
+      ++stats_.degenerate_matches;
+      result->degenerate = true;
+      // Said once per featureless stretch, not for every scan of it.
+      if (!last_degenerate_) {
+        const Eigen::Vector2d w =
+            Eigen::Rotation2Dd(graph_.node(keyframes_.back()->node).yaw_rad + rel_.yaw_rad) *
+            match.weak_direction;
+        std::ostringstream msg;
+        msg << where << "featureless (corridor): odometry kept along (" << w.x() << ", " << w.y()
+            << ")";
+        Warn(msg.str());
+      }
+    }
+    last_degenerate_ = match.degenerate;
+  } else {
+    ++stats_.failed_matches;
+    std::ostringstream msg;
+    msg << where << "match failed (score " << match.score << "), odometry used";
+    Warn(msg.str());
+  }
+  return match;
+}
+
 AddScanResult Slam::AddScan(const Scan& scan) {
   if (scan.ranges_m.size() != scan.angles_rad.size()) {
     throw common::Error("Slam::AddScan: " + std::to_string(scan.ranges_m.size()) + " ranges but " +
@@ -146,96 +236,23 @@ AddScanResult Slam::AddScan(const Scan& scan) {
   }
   Pose2 delta = last_odometry_.Between(scan.odometry);
   last_odometry_ = scan.odometry;
-  MatchOptions front = options_.front_end;
   // Timestamps that do not advance (truncated to 6 digits in some logs) count as 1 s.
   const double dt = scan.time_s > last_time_s_ ? scan.time_s - last_time_s_ : 1.0;
   last_time_s_ = scan.time_s;
-  if (delta.translation().norm() >
-          std::max(options_.jump_distance_m, options_.jump_speed_mps * dt) ||
-      std::abs(delta.yaw_rad) >
-          std::max(options_.jump_angle_rad, options_.jump_turn_rate_radps * dt)) {
-    ++stats_.odometry_jumps;
-    result.odometry_jump = true;
-    std::ostringstream msg;
-    msg << where.str() << "odometry jumped by " << delta.translation().norm() << " m / "
-        << delta.yaw_rad << " rad; also trying the previous motion and no motion";
-    Warn(msg.str());
-  }
+  result.odometry_jump = OdometryJumped(delta, dt, where.str());
   // The front end works in the target submap's own frame, chained from the last
   // keyframe's pose there (the frame the submap was built in): after an optimisation the
   // submap (rigid with its anchor) and the last keyframe's graph pose need not agree,
   // and mixing the two frames would put that disagreement into the next motion.
-  Submap* target = nullptr;
-  for (auto& s : submaps_) {
-    if (!s->finished) {
-      target = s.get();
-      break;
-    }
-  }
+  Submap* target = ActiveSubmap();
   const Pose2 previous_rel = rel_;
   const Pose2 predicted_rel = rel_ * delta;
   MatchResult match;
-  bool matched = false;
   rel_ = predicted_rel;
   if (target != nullptr && !points.empty() && options_.scan_matching) {
-    PhaseTimer timer(&stats_.match_s);
-    const Pose2 kf_local = target->last_keyframe_pose;
-    const Pose2 predicted = kf_local * predicted_rel;
-    const Pose2 previous = kf_local * previous_rel;
-    match = MatchScan(target->grid, points, predicted, front);
-    // Odometry stalls and catches up in real logs: after a jump, constant velocity and
-    // standing still are tried too, wider, and the best-scoring result wins. (Retrying
-    // every poor match this way does harm: in clutter the wide window finds wrong poses.)
-    if (result.odometry_jump) {
-      MatchOptions wide = front;
-      wide.window_xy_m *= options_.jump_window_factor;
-      wide.window_yaw_rad *= options_.jump_window_factor;
-      wide.start_level = std::min(front.start_level + 1, options_.log_odds.pyramid_levels);
-      for (const Pose2& seed : {previous * last_motion_, previous, predicted}) {
-        const MatchResult m = MatchScan(target->grid, points, seed, wide);
-        if (m.score > match.score) match = m;
-      }
-      ++stats_.retried_matches;
-    } else if (!match.ok && options_.slip_yaw_factor > 1) {
-      // The heading slips without a reported jump (a fast turn on a smooth floor): the
-      // motion priors hold the match near a wrong heading, so one retry searches a wider
-      // heading window without them.
-      MatchOptions slip = front;
-      slip.window_yaw_rad *= options_.slip_yaw_factor;
-      slip.prior_weight = slip.prior_xy_per_m2 = slip.prior_yaw_per_rad2 = 0.0;
-      const MatchResult m = MatchScan(target->grid, points, predicted, slip);
-      if (m.score > match.score) match = m;
-      ++stats_.retried_matches;
-    }
-    result.match_score = match.score;
-    if (match.ok) {
-      matched = true;
-      rel_ = kf_local.Between(match.pose);
-      // Weak direction in the robot frame of the matched pose (what the edge needs).
-      match.weak_direction =
-          Eigen::Vector2d(Eigen::Rotation2Dd(-match.pose.yaw_rad) * match.weak_direction);
-      if (match.degenerate) {
-        ++stats_.degenerate_matches;
-        result.degenerate = true;
-        // Said once per featureless stretch, not for every scan of it.
-        if (!last_degenerate_) {
-          const Eigen::Vector2d w =
-              Eigen::Rotation2Dd(graph_.node(keyframes_.back()->node).yaw_rad + rel_.yaw_rad) *
-              match.weak_direction;
-          std::ostringstream msg;
-          msg << where.str() << "featureless (corridor): odometry kept along (" << w.x() << ", "
-              << w.y() << ")";
-          Warn(msg.str());
-        }
-      }
-      last_degenerate_ = match.degenerate;
-    } else {
-      ++stats_.failed_matches;
-      std::ostringstream msg;
-      msg << where.str() << "match failed (score " << match.score << "), odometry used";
-      Warn(msg.str());
-    }
+    match = MatchFrontEnd(*target, points, predicted_rel, previous_rel, where.str(), &result);
   }
+  const bool matched = match.ok;
   result.match_ok = matched;
   last_motion_ = previous_rel.Between(rel_);
   const Keyframe& last = *keyframes_.back();

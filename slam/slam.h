@@ -192,6 +192,12 @@ class Slam {
   struct Keyframe;
   struct Submap;
   void Warn(const std::string& message);
+  // AddScan's steps.
+  bool OdometryJumped(const Pose2& delta, double dt, const std::string& where);
+  Submap* ActiveSubmap();
+  MatchResult MatchFrontEnd(Submap& target, const std::vector<Eigen::Vector2d>& points,
+                            const Pose2& predicted_rel, const Pose2& previous_rel,
+                            const std::string& where, AddScanResult* result);
   void Preprocess(const Scan& scan, std::vector<Eigen::Vector2d>* points, std::vector<Beam>* beams);
   void AddKeyframe(const Scan& scan, const MatchResult& match, bool matched,
                    std::vector<Eigen::Vector2d> points, std::vector<Beam> beams,
