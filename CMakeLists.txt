@@ -50,9 +50,11 @@ include(cmake/NavfeatModule.cmake)
 set(NAVFEAT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(NAVFEAT_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared CACHE PATH "third-party data (maps, logs)")
 
-# Dependencies point one way: common -> slam -> dataset -> train -> infer, and
-# common -> sim -> dataset (sim writes CARMEN logs with slam/log; it never runs the SLAM).
+# Dependencies point one way: common -> slam -> dataset -> train -> infer,
+# common -> sim -> dataset (sim writes CARMEN logs with slam/log; it never runs the SLAM),
+# and common -> nn -> train, infer (the engine knows nothing of datasets or maps).
 add_subdirectory(common)
+add_subdirectory(nn)
 add_subdirectory(slam)
 add_subdirectory(sim)
 add_subdirectory(dataset)

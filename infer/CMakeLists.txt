@@ -1,4 +1,4 @@
-navfeat_module(NAME navfeat_infer DEPS navfeat_train navfeat_sim_run)
+navfeat_module(NAME navfeat_infer DEPS navfeat_nn navfeat_train navfeat_sim_run)
 add_subdirectory(eval)
 
 # The user's entry point: one executable, each module registers its own subcommands.

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "train/inference.h"
-#include "train/network.h"
-#include "train/weights_file.h"
+#include "nn/inference.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer {
 
@@ -112,9 +112,9 @@ void ActivateOutput(const float* raw_chw, int grid, float* cells) {
 NetworkDetector::NetworkDetector(const std::string& weights_path,
                                  const NetworkDetectorOptions& options)
     : options_(options) {
-  const train::NetworkConfig config = train::ReadWeightsConfig(weights_path);
+  const nn::NetworkConfig config = nn::ReadWeightsConfig(weights_path);
   // Recorded by the trainer (weights version >= 2); kUnknown in older files.
-  const ModelKind recorded = train::ReadWeightsModel(weights_path);
+  const ModelKind recorded = nn::ReadWeightsModel(weights_path);
   if (options_.kind == ModelKind::kUnknown) {
     throw common::Error("NetworkDetector: the model kind must be laser, map or combined");
   }
@@ -140,13 +140,13 @@ NetworkDetector::NetworkDetector(const std::string& weights_path,
                                 std::to_string(BranchesOf(*options_.kind)) +
                                 " branch(es), the file has " + std::to_string(config.branches));
   }
-  network_ = std::make_unique<train::Network>(config);
-  train::LoadWeights(weights_path, *network_);
-  file_thresholds_ = train::ReadWeightsThresholds(weights_path);
+  network_ = std::make_unique<nn::Network>(config);
+  nn::LoadWeights(weights_path, *network_);
+  file_thresholds_ = nn::ReadWeightsThresholds(weights_path);
   Init();
 }
 
-NetworkDetector::NetworkDetector(std::unique_ptr<train::Network> network,
+NetworkDetector::NetworkDetector(std::unique_ptr<nn::Network> network,
                                  const NetworkDetectorOptions& options)
     : options_(options), network_(std::move(network)) {
   if (!network_) throw common::Error("NetworkDetector: no network");
@@ -165,12 +165,12 @@ NetworkDetector::~NetworkDetector() = default;
 
 void NetworkDetector::Init() {
   kind_ = *options_.kind;
-  const train::NetworkConfig& c = network_->config();
+  const nn::NetworkConfig& c = network_->config();
   input_.crop_m = options_.crop_m;
   input_.size_px = c.input_size;
   grid_.cells = c.grid();
   grid_.crop_m = options_.crop_m;
-  engine_ = std::make_unique<train::InferenceEngine>(*network_, 1);
+  engine_ = std::make_unique<nn::InferenceEngine>(*network_, 1);
   cells_.assign(grid_.size(), 0.0f);
   thresholds_.fill(options_.threshold.value_or(kDefaultThreshold));
   if (!options_.threshold && file_thresholds_) thresholds_ = *file_thresholds_;
@@ -178,7 +178,7 @@ void NetworkDetector::Init() {
   for (int b = 0; b < c.branches; ++b) images_.emplace_back(1, 1, c.input_size, c.input_size);
 }
 
-const train::NetworkConfig& NetworkDetector::config() const { return network_->config(); }
+const nn::NetworkConfig& NetworkDetector::config() const { return network_->config(); }
 
 std::string NetworkDetector::Name() const { return std::string("network:") + ModelKindName(kind_); }
 
@@ -208,10 +208,10 @@ std::vector<Detection> NetworkDetector::Detect(const DetectorInput& input) {
   // The Combined model's two images are independent: one per thread when there are two.
 #pragma omp parallel for num_threads(std::min(branches, threads)) if (branches > 1 && threads > 1)
   for (int b = 0; b < branches; ++b) FillInput(input, b, images_[b].data());
-  std::vector<const train::Tensor*> inputs;
-  for (const train::Tensor& t : images_) inputs.push_back(&t);
+  std::vector<const nn::Tensor*> inputs;
+  for (const nn::Tensor& t : images_) inputs.push_back(&t);
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
-  const train::Tensor& out = engine_->Run(inputs);
+  const nn::Tensor& out = engine_->Run(inputs);
   ActivateOutput(out.data(), grid_.cells, cells_.data());
   // Decoded at the lowest threshold, then each class at its own (a cell yields at most
   // one detection, of its most probable class, either way).

@@ -1,10 +1,10 @@
 // Feature detectors of the runtime: one frame in (the laser scan and / or the GMap local map
 // around the robot), the detected closed-room / open-room / corridor features out.
 //
-// NetworkDetector runs the paper's CNN (train/network.h) in inference mode: the inputs are
+// NetworkDetector runs the paper's CNN (nn/network.h) in inference mode: the inputs are
 // built by the SAME code as training (dataset::RasterizeScan / ResampleLocalMap with the
 // identity transform, i.e. no augmentation: the 8 x 8 m robot-centred crop at the network's
-// input size), the folded engine (train/inference.h) computes the raw [6, G, G] output, and
+// input size), the folded engine (nn/inference.h) computes the raw [6, G, G] output, and
 // decoding follows the loss: confidence and x, y through a sigmoid, the class scores through
 // a softmax, then dataset::DecodeTargets (P(class) = P(class | object) * P(object), one
 // detection per cell whose most probable class reaches the threshold).
@@ -29,23 +29,23 @@
 #include "dataset/augment.h"
 #include "dataset/frame.h"
 #include "dataset/targets.h"
+#include "nn/weights_file.h"
 #include "slam/pose2.h"
-#include "train/weights_file.h"
 
-namespace navfeat::train {
+namespace navfeat::nn {
 class InferenceEngine;
-}  // namespace navfeat::train
+}  // namespace navfeat::nn
 
 namespace navfeat::infer {
 
 using common::map::FeatureClass;
 using slam::Pose2;
 
-// The model kinds are train's (train/weights_file.h: laser, map, combined, unknown).
-using train::BranchesOf;
-using train::ModelKind;
-using train::ModelKindName;
-using train::ParseModelKind;
+// The model kinds are train's (nn/weights_file.h: laser, map, combined, unknown).
+using nn::BranchesOf;
+using nn::ModelKind;
+using nn::ModelKindName;
+using nn::ParseModelKind;
 
 // A kind the user names (--model): laser, map or combined; anything else, "unknown"
 // included, throws common::Error naming `option` and the text.
@@ -122,12 +122,12 @@ void ActivateOutput(const float* raw_chw, int grid, float* cells);
 
 class NetworkDetector : public FeatureDetector {
  public:
-  // Loads a .nvw weights file (train/weights_file.h). Throws common::Error naming the file
+  // Loads a .nvw weights file (nn/weights_file.h). Throws common::Error naming the file
   // when it cannot be read or its kind is unknown / does not fit its branches.
   explicit NetworkDetector(const std::string& weights_path,
                            const NetworkDetectorOptions& options = {});
   // A network already in memory (tests, freshly trained ones); `options.kind` is required.
-  NetworkDetector(std::unique_ptr<train::Network> network, const NetworkDetectorOptions& options);
+  NetworkDetector(std::unique_ptr<nn::Network> network, const NetworkDetectorOptions& options);
   ~NetworkDetector() override;
 
   std::vector<Detection> Detect(const DetectorInput& input) override;
@@ -139,10 +139,10 @@ class NetworkDetector : public FeatureDetector {
   const std::vector<float>& last_output() const { return cells_; }
 
   ModelKind kind() const { return kind_; }
-  const train::NetworkConfig& config() const;
+  const nn::NetworkConfig& config() const;
   const dataset::GridOptions& grid() const { return grid_; }
   // The thresholds in use, per class (closed_room, open_room, corridor).
-  const train::ClassThresholds& thresholds() const { return thresholds_; }
+  const nn::ClassThresholds& thresholds() const { return thresholds_; }
 
  private:
   void Init();
@@ -151,14 +151,14 @@ class NetworkDetector : public FeatureDetector {
 
   NetworkDetectorOptions options_;
   ModelKind kind_ = ModelKind::kCombined;
-  std::unique_ptr<train::Network> network_;
-  std::unique_ptr<train::InferenceEngine> engine_;
+  std::unique_ptr<nn::Network> network_;
+  std::unique_ptr<nn::InferenceEngine> engine_;
   dataset::InputOptions input_;
   dataset::GridOptions grid_;
   std::vector<float> cells_;
-  std::vector<train::Tensor> images_;  // one [1,1,S,S] per branch, reused by Detect()
-  std::optional<train::ClassThresholds> file_thresholds_;
-  train::ClassThresholds thresholds_{};
+  std::vector<nn::Tensor> images_;  // one [1,1,S,S] per branch, reused by Detect()
+  std::optional<nn::ClassThresholds> file_thresholds_;
+  nn::ClassThresholds thresholds_{};
 };
 
 }  // namespace navfeat::infer

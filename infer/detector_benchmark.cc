@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "infer/detector.h"
-#include "train/network.h"
+#include "nn/network.h"
 
 namespace navfeat::infer {
 namespace {
@@ -37,14 +37,14 @@ DetectorInput Frame() {
   return in;
 }
 
-// light: the widths of weights/combined-light.nvw (train::NetworkConfig::ShippedLight);
+// light: the widths of weights/combined-light.nvw (nn::NetworkConfig::ShippedLight);
 // fine: the 10 x 10 grid (last trunk stride 1) of the session 12 files.
 NetworkDetector Make(ModelKind kind, int threads, bool light = false, bool fine = false) {
   const int branches = BranchesOf(kind);
-  train::NetworkConfig c = light ? train::NetworkConfig::ShippedLight(branches)
-                                 : train::NetworkConfig::Shipped(branches);
+  nn::NetworkConfig c =
+      light ? nn::NetworkConfig::ShippedLight(branches) : nn::NetworkConfig::Shipped(branches);
   if (fine) c.trunk_last_stride = 1;
-  auto net = std::make_unique<train::Network>(c);
+  auto net = std::make_unique<nn::Network>(c);
   net->Init(1);
   NetworkDetectorOptions o;
   o.kind = kind;

@@ -8,9 +8,9 @@
 
 #include "common/error.h"
 #include "dataset/augment.h"
-#include "train/inference.h"
-#include "train/network.h"
-#include "train/weights_file.h"
+#include "nn/inference.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer {
 namespace {
@@ -137,7 +137,7 @@ TEST(ModelKind, NamesAndBranches) {
   EXPECT_EQ(BranchesOf(ModelKind::kMap), 1);
   // One enum for training and the runtime: the kind a weights file records is the kind
   // the detector reports.
-  static_assert(std::is_same_v<ModelKind, train::ModelKind>);
+  static_assert(std::is_same_v<ModelKind, nn::ModelKind>);
   EXPECT_EQ(ParseModelKind("unknown"), ModelKind::kUnknown);
   EXPECT_EQ(ParseKnownModelKind("map"), ModelKind::kMap);
   try {
@@ -166,8 +166,8 @@ DetectorInput TinyInput() {
   return in;
 }
 
-std::unique_ptr<train::Network> TinyNet(int branches, uint64_t seed) {
-  auto net = std::make_unique<train::Network>(train::NetworkConfig::Tiny(branches));
+std::unique_ptr<nn::Network> TinyNet(int branches, uint64_t seed) {
+  auto net = std::make_unique<nn::Network>(nn::NetworkConfig::Tiny(branches));
   net->Init(seed);
   return net;
 }
@@ -179,7 +179,7 @@ TEST(NetworkDetector, InputsAreTheTrainingInputs) {
   frame.scan = in.scan;
   frame.gmap = in.gmap;
   dataset::InputOptions input;
-  input.size_px = train::NetworkConfig::Tiny(2).input_size;
+  input.size_px = nn::NetworkConfig::Tiny(2).input_size;
   const dataset::Sample s = dataset::MakeSample(frame, dataset::Similarity{}, input);
   NetworkDetectorOptions o;
   o.kind = ModelKind::kCombined;
@@ -209,14 +209,14 @@ TEST(NetworkDetector, DetectDecodesTheEngineOutput) {
   const std::vector<Detection> d = det.Detect(in);
   EXPECT_EQ(d.size(), 4u);  // the tiny net's 2 x 2 grid
 
-  train::Network net(train::NetworkConfig::Tiny(2));
+  nn::Network net(nn::NetworkConfig::Tiny(2));
   net.Init(7);
-  train::InferenceEngine engine(net, 1);
+  nn::InferenceEngine engine(net, 1);
   const auto images = det.BuildInputs(in);
-  train::Tensor x0(1, 1, 40, 40), x1(1, 1, 40, 40);
+  nn::Tensor x0(1, 1, 40, 40), x1(1, 1, 40, 40);
   std::copy(images[0].begin(), images[0].end(), x0.data());
   std::copy(images[1].begin(), images[1].end(), x1.data());
-  const train::Tensor& raw = engine.Run({&x0, &x1});
+  const nn::Tensor& raw = engine.Run({&x0, &x1});
   std::vector<float> cells(2 * 2 * 6);
   ActivateOutput(raw.data(), 2, cells.data());
   EXPECT_EQ(cells, det.last_output());
@@ -255,23 +255,23 @@ TEST(NetworkDetector, TwoThreadsSameBytesAsOne) {
 TEST(NetworkDetector, PerClassThresholdsFromTheWeightsFile) {
   const std::string dir = testing::TempDir() + "/detector_test";
   std::filesystem::create_directories(dir);
-  train::Network net(train::NetworkConfig::Tiny(2));
+  nn::Network net(nn::NetworkConfig::Tiny(2));
   net.Init(7);
   // Each cell's most probable class, at threshold 0 (every cell).
   NetworkDetectorOptions all;
   all.threshold = 0.0f;
-  train::SaveWeights(dir + "/plain.nvw", net, train::ModelKind::kCombined);
+  nn::SaveWeights(dir + "/plain.nvw", net, nn::ModelKind::kCombined);
   NetworkDetector every(dir + "/plain.nvw", all);
   const DetectorInput in = TinyInput();
   const std::vector<Detection> cells = every.Detect(in);
   ASSERT_EQ(cells.size(), 4u);
   EXPECT_EQ(NetworkDetector(dir + "/plain.nvw").thresholds(),
-            (train::ClassThresholds{0.5f, 0.5f, 0.5f}));  // no thresholds recorded
+            (nn::ClassThresholds{0.5f, 0.5f, 0.5f}));  // no thresholds recorded
   // Keep only the class of cell 0 (threshold 0); the others at 1 (an untrained P < 1).
   const int keep = static_cast<int>(cells[0].cls);
-  train::ClassThresholds t = {1.0f, 1.0f, 1.0f};
+  nn::ClassThresholds t = {1.0f, 1.0f, 1.0f};
   t[keep] = 0.0f;
-  train::SaveWeights(dir + "/calibrated.nvw", net, train::ModelKind::kCombined, t);
+  nn::SaveWeights(dir + "/calibrated.nvw", net, nn::ModelKind::kCombined, t);
   NetworkDetector calibrated(dir + "/calibrated.nvw");
   EXPECT_EQ(calibrated.thresholds(), t);
   const std::vector<Detection> kept = calibrated.Detect(in);
@@ -286,13 +286,13 @@ TEST(NetworkDetector, PerClassThresholdsFromTheWeightsFile) {
 TEST(NetworkDetector, LoadsWeightsAndTheirKind) {
   const std::string dir = testing::TempDir() + "/detector_test";
   std::filesystem::create_directories(dir);
-  train::Network net(train::NetworkConfig::Tiny(1));
+  nn::Network net(nn::NetworkConfig::Tiny(1));
   net.Init(3);
-  train::SaveWeights(dir + "/map.nvw", net, train::ModelKind::kMap);
-  train::SaveWeights(dir + "/unknown.nvw", net, train::ModelKind::kUnknown);
+  nn::SaveWeights(dir + "/map.nvw", net, nn::ModelKind::kMap);
+  nn::SaveWeights(dir + "/unknown.nvw", net, nn::ModelKind::kUnknown);
   NetworkDetector d(dir + "/map.nvw");
   EXPECT_EQ(d.kind(), ModelKind::kMap);
-  EXPECT_EQ(d.config(), train::NetworkConfig::Tiny(1));
+  EXPECT_EQ(d.config(), nn::NetworkConfig::Tiny(1));
   EXPECT_EQ(d.grid().cells, 2);
   // A one-branch file without a kind needs one; a kind must fit the branches.
   EXPECT_THROW(NetworkDetector(dir + "/unknown.nvw"), common::Error);

@@ -12,11 +12,11 @@
 #include "dataset/generate.h"
 #include "infer/feature_map.h"
 #include "infer/test_detectors.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 #include "sim/run/recorder.h"
 #include "sim/run/test_building.h"
 #include "slam/log/carmen.h"
-#include "train/network.h"
-#include "train/weights_file.h"
 
 namespace navfeat::infer {
 namespace {
@@ -470,9 +470,9 @@ TEST(Pipeline, LogReplayIsTimeShiftInvariant) {
 TEST(Pipeline, TinyNetworkEndToEnd) {
   const std::string dir = TestDir("tiny");
   const SimSource src = Source(dir);
-  train::Network net(train::NetworkConfig::Tiny(2));
+  nn::Network net(nn::NetworkConfig::Tiny(2));
   net.Init(11);
-  train::SaveWeights(dir + "/tiny.nvw", net, train::ModelKind::kCombined);
+  nn::SaveWeights(dir + "/tiny.nvw", net, nn::ModelKind::kCombined);
   NetworkDetectorOptions dopt;
   dopt.threshold = 0.0f;  // an untrained net: take every cell
   dopt.threads = 1;

@@ -8,17 +8,17 @@
 #include "common/atomic_file.h"
 #include "common/crc32.h"
 #include "common/error.h"
-#include "train/byte_reader.h"
+#include "nn/byte_reader.h"
 
 namespace navfeat::train {
 namespace {
 
 using common::FileError;
 
-void PutTensor(std::string& s, const std::string& name, const Tensor& t) {
-  PutU32(s, static_cast<uint32_t>(name.size()));
+void PutTensor(std::string& s, const std::string& name, const nn::Tensor& t) {
+  nn::PutU32(s, static_cast<uint32_t>(name.size()));
   s += name;
-  const Shape sh = t.shape();
+  const nn::Shape sh = t.shape();
   const int32_t d[4] = {sh.n, sh.c, sh.h, sh.w};
   s.append(reinterpret_cast<const char*>(d), sizeof d);
   s.append(reinterpret_cast<const char*>(t.data()), 4 * t.size());
@@ -56,8 +56,8 @@ EpochRecord ParseRecord(const std::string& path, const std::string& v) {
 
 }  // namespace
 
-void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network& net,
-                    const Adadelta& opt, Network& best) {
+void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, nn::Network& net,
+                    const nn::Adadelta& opt, nn::Network& best) {
   std::string meta;
   for (const auto& [k, v] : info.setup) meta += k + "=" + v + "\n";
   meta += "epochs_done=" + std::to_string(info.epochs_done) + "\n";
@@ -73,11 +73,11 @@ void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network
   }
   const auto state = net.StateTensors();
   std::string s = "NVCK";
-  PutU32(s, kCheckpointVersion);
-  PutU32(s, static_cast<uint32_t>(meta.size()));
+  nn::PutU32(s, kCheckpointVersion);
+  nn::PutU32(s, static_cast<uint32_t>(meta.size()));
   s += meta;
   const size_t count = state.size() + 2 * opt.size() + (info.best_epoch > 0 ? state.size() : 0);
-  PutU32(s, static_cast<uint32_t>(count));
+  nn::PutU32(s, static_cast<uint32_t>(count));
   for (const auto& [name, t] : state) PutTensor(s, "net/" + name, *t);
   for (int i = 0; i < opt.size(); ++i) {
     PutTensor(s, "adadelta.v/" + opt.parameter(i).name, opt.square_avg(i));
@@ -85,14 +85,14 @@ void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network
   }
   if (info.best_epoch > 0)
     for (const auto& [name, t] : best.StateTensors()) PutTensor(s, "best/" + name, *t);
-  PutU32(s, common::Crc32(s.data(), s.size()));
+  nn::PutU32(s, common::Crc32(s.data(), s.size()));
   common::WriteFileAtomically(path, s);
 }
 
-CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Network& net,
-                              Adadelta& opt, Network& best) {
+CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, nn::Network& net,
+                              nn::Adadelta& opt, nn::Network& best) {
   const std::string bytes = common::ReadFile(path);
-  ByteReader r{path, bytes};
+  nn::ByteReader r{path, bytes};
   char magic[4];
   r.Take(magic, 4, "header");
   if (std::memcmp(magic, "NVCK", 4) != 0)
@@ -144,7 +144,7 @@ CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Netwo
     info.samples = static_cast<int64_t>(ParseHex(path, "samples", kv["samples"]));
   if (kv.count("cpu_s")) info.cpu_s = ParseHex(path, "cpu_s", kv["cpu_s"]);
 
-  std::map<std::string, Tensor> tensors;
+  std::map<std::string, nn::Tensor> tensors;
   const uint32_t count = r.U32("tensor count");
   for (uint32_t i = 0; i < count; ++i) {
     const std::string where = "tensor " + std::to_string(i);
@@ -153,11 +153,11 @@ CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Netwo
     r.Take(d, sizeof d, where + " (" + name + ")");
     for (int32_t v : d)
       if (v < 0 || v > (1 << 24)) throw FileError(path, where + " (" + name + ")", "corrupt shape");
-    Tensor t(Shape{d[0], d[1], d[2], d[3]});
+    nn::Tensor t(nn::Shape{d[0], d[1], d[2], d[3]});
     r.Take(t.data(), 4 * t.size(), where + " (" + name + ")");
     tensors.emplace(std::move(name), std::move(t));
   }
-  auto take = [&](const std::string& name, Tensor& dst) {
+  auto take = [&](const std::string& name, nn::Tensor& dst) {
     auto it = tensors.find(name);
     if (it == tensors.end()) throw FileError(path, name, "tensor missing");
     if (!(it->second.shape() == dst.shape())) {
@@ -169,19 +169,19 @@ CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Netwo
   };
   const auto state = net.StateTensors();
   // Check everything before changing anything: a failed load leaves the network as it was.
-  std::vector<Tensor> staged;
+  std::vector<nn::Tensor> staged;
   for (const auto& [name, t] : state) {
     staged.emplace_back(t->shape());
     take("net/" + name, staged.back());
   }
-  std::vector<Tensor> v, u;
+  std::vector<nn::Tensor> v, u;
   for (int i = 0; i < opt.size(); ++i) {
     v.emplace_back(opt.square_avg(i).shape());
     u.emplace_back(opt.acc_delta(i).shape());
     take("adadelta.v/" + opt.parameter(i).name, v.back());
     take("adadelta.u/" + opt.parameter(i).name, u.back());
   }
-  std::vector<Tensor> b;
+  std::vector<nn::Tensor> b;
   if (info.best_epoch > 0) {
     for (const auto& [name, t] : state) {
       b.emplace_back(t->shape());

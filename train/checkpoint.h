@@ -18,9 +18,9 @@
 #include <utility>
 #include <vector>
 
-#include "train/adadelta.h"
+#include "nn/adadelta.h"
+#include "nn/network.h"
 #include "train/curves.h"
-#include "train/network.h"
 
 namespace navfeat::train {
 
@@ -41,15 +41,15 @@ struct CheckpointInfo {
 
 // `best` holds the best epoch's weights (stored only if info.best_epoch > 0); same
 // architecture as `net`.
-void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, Network& net,
-                    const Adadelta& opt, Network& best);
+void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, nn::Network& net,
+                    const nn::Adadelta& opt, nn::Network& best);
 
 // Loads a checkpoint into `net`, `opt` and `best` after checking that its setup equals
 // `setup` (same keys, same values). Errors name the file and what differs: a setup key
 // with both values, a tensor name or shape, truncation, magic, version or checksum.
 // Nothing is changed when it throws.
-CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, Network& net,
-                              Adadelta& opt, Network& best);
+CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, nn::Network& net,
+                              nn::Adadelta& opt, nn::Network& best);
 
 }  // namespace navfeat::train
 

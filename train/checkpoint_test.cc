@@ -49,14 +49,14 @@ class CheckpointTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove(path_); }
 
   std::string path_, bytes_;
-  Network net_{NetworkConfig::Tiny(2)}, best_{NetworkConfig::Tiny(2)};
-  Adadelta opt_{net_.Parameters()};
+  nn::Network net_{nn::NetworkConfig::Tiny(2)}, best_{nn::NetworkConfig::Tiny(2)};
+  nn::Adadelta opt_{net_.Parameters()};
   CheckpointInfo info_;
 };
 
 TEST_F(CheckpointTest, RoundTripIsExact) {
-  Network net(NetworkConfig::Tiny(2)), best(NetworkConfig::Tiny(2));
-  Adadelta opt(net.Parameters());
+  nn::Network net(nn::NetworkConfig::Tiny(2)), best(nn::NetworkConfig::Tiny(2));
+  nn::Adadelta opt(net.Parameters());
   const CheckpointInfo got = LoadCheckpoint(path_, info_.setup, net, opt, best);
   EXPECT_EQ(got.epochs_done, 2);
   EXPECT_EQ(got.best_epoch, 1);
@@ -78,8 +78,8 @@ TEST_F(CheckpointTest, RoundTripIsExact) {
 }
 
 TEST_F(CheckpointTest, OtherSetupNamesTheKeyAndBothValues) {
-  Network net(NetworkConfig::Tiny(2)), best(NetworkConfig::Tiny(2));
-  Adadelta opt(net.Parameters());
+  nn::Network net(nn::NetworkConfig::Tiny(2)), best(nn::NetworkConfig::Tiny(2));
+  nn::Adadelta opt(net.Parameters());
   const float before = net.head_weight().value[0];
   const std::string e = ErrorOf([&] {
     LoadCheckpoint(path_, {{"model", "combined"}, {"batch", "30"}}, net, opt, best);
@@ -97,10 +97,10 @@ TEST_F(CheckpointTest, OtherSetupNamesTheKeyAndBothValues) {
 }
 
 TEST_F(CheckpointTest, OtherArchitectureNamesTheTensor) {
-  NetworkConfig c = NetworkConfig::Tiny(2);
+  nn::NetworkConfig c = nn::NetworkConfig::Tiny(2);
   c.trunk_widths = {8, 16};
-  Network net(c), best(c);
-  Adadelta opt(net.Parameters());
+  nn::Network net(c), best(c);
+  nn::Adadelta opt(net.Parameters());
   const std::string e = ErrorOf([&] { LoadCheckpoint(path_, info_.setup, net, opt, best); });
   EXPECT_NE(e.find(path_ + ": net/trunk.rb1.conv1.weight: shape [8,8,3,3], expected [16,8,3,3]"),
             std::string::npos)
@@ -108,8 +108,8 @@ TEST_F(CheckpointTest, OtherArchitectureNamesTheTensor) {
 }
 
 TEST_F(CheckpointTest, CorruptAndTruncatedFilesFailTheChecksum) {
-  Network net(NetworkConfig::Tiny(2)), best(NetworkConfig::Tiny(2));
-  Adadelta opt(net.Parameters());
+  nn::Network net(nn::NetworkConfig::Tiny(2)), best(nn::NetworkConfig::Tiny(2));
+  nn::Adadelta opt(net.Parameters());
   std::string b = bytes_;
   b[b.size() / 2] ^= 0x01;
   common::WriteFileAtomically(path_, b);

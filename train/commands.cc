@@ -39,8 +39,8 @@ std::vector<double> ParseList(const std::string& text, size_t n, const std::stri
 
 void Run(TrainArgs& a) {
   TrainOptions& o = a.options;
-  const std::optional<ModelKind> kind = ParseModelKind(a.model);
-  if (!kind || *kind == ModelKind::kUnknown)
+  const std::optional<nn::ModelKind> kind = nn::ParseModelKind(a.model);
+  if (!kind || *kind == nn::ModelKind::kUnknown)
     throw common::Error("--model \"" + a.model + "\": expected laser, map or combined");
   o.model = *kind;
   o.progress = !a.no_progress;

@@ -16,8 +16,8 @@
 #include "common/map/labels.h"
 #include "common/random.h"
 #include "dataset/loader.h"
+#include "nn/ops.h"
 #include "train/checkpoint.h"
-#include "train/ops.h"
 
 namespace navfeat::train {
 namespace {
@@ -61,21 +61,21 @@ std::unique_ptr<Dataset> OpenDataset(const std::string& dir, const std::string& 
 }
 
 // The model reads channels a dataset may lack (an empty scan or GMap): check one frame.
-void CheckChannels(const Source& s, ModelKind kind) {
+void CheckChannels(const Source& s, nn::ModelKind kind) {
   if (s.frames.empty()) return;
   const size_t i = s.frames.front();
   const dataset::Frame f = s.data->Read(i);
   const auto [shard, k] = s.data->Locate(i);
   const std::string where = "frame " + std::to_string(k);
-  const bool laser = kind != ModelKind::kMap, gmap = kind != ModelKind::kLaser;
+  const bool laser = kind != nn::ModelKind::kMap, gmap = kind != nn::ModelKind::kLaser;
   if (laser && f.scan.ranges_m.empty()) {
     throw FileError(s.data->shard(shard).path(), where,
-                    std::string("no laser scan, which the ") + ModelKindName(kind) +
+                    std::string("no laser scan, which the ") + nn::ModelKindName(kind) +
                         " model needs (expected a dataset with laser scans)");
   }
   if (gmap && f.gmap.cells.empty()) {
     throw FileError(s.data->shard(shard).path(), where,
-                    std::string("no GMap local map, which the ") + ModelKindName(kind) +
+                    std::string("no GMap local map, which the ") + nn::ModelKindName(kind) +
                         " model needs (expected a dataset with GMap local maps)");
   }
 }
@@ -103,12 +103,12 @@ double ProcessCpuSeconds() {
 
 // Loader batch -> network inputs (branch order of the model kind) and loss targets. The
 // confidence weights are set when `weighted` (observable targets or a positive weight).
-void ToTensors(const Batch& b, ModelKind kind, int grid, bool weighted, float positive_weight,
-               std::vector<Tensor>& inputs, DetectionTargets& tg) {
+void ToTensors(const Batch& b, nn::ModelKind kind, int grid, bool weighted, float positive_weight,
+               std::vector<nn::Tensor>& inputs, nn::DetectionTargets& tg) {
   const int n = b.size, s = b.size_px;
   std::vector<const std::vector<float>*> src;
-  if (kind != ModelKind::kMap) src.push_back(&b.laser);
-  if (kind != ModelKind::kLaser) src.push_back(&b.gmap);
+  if (kind != nn::ModelKind::kMap) src.push_back(&b.laser);
+  if (kind != nn::ModelKind::kLaser) src.push_back(&b.gmap);
   inputs.resize(src.size());
   for (size_t k = 0; k < src.size(); ++k) {
     inputs[k].Resize({n, 1, s, s});
@@ -143,7 +143,7 @@ void ToTensors(const Batch& b, ModelKind kind, int grid, bool weighted, float po
   }
 }
 
-LossValues Values(const Tape& t, const LossTerms& l) {
+LossValues Values(const nn::Tape& t, const nn::LossTerms& l) {
   return {t.value(l.total)[0], t.value(l.ce)[0], t.value(l.xy)[0], t.value(l.conf)[0]};
 }
 bool Finite(const LossValues& v) {
@@ -182,14 +182,14 @@ std::string FramesText(const Batch& b, const Dataset& d) {
   return s + " of " + d.dir();
 }
 
-void CopyState(Network& from, Network& to) {
+void CopyState(nn::Network& from, nn::Network& to) {
   const auto a = from.StateTensors(), b = to.StateTensors();
   for (size_t i = 0; i < a.size(); ++i) *b[i].second = *a[i].second;
 }
 
 // The training loader's options (augmented, shuffled) for the network's input and grid;
 // validation takes the same without augmentation or shuffling.
-LoaderOptions TrainLoaderOptions(const TrainOptions& o, const NetworkConfig& config) {
+LoaderOptions TrainLoaderOptions(const TrainOptions& o, const nn::NetworkConfig& config) {
   LoaderOptions lo;
   lo.batch_size = o.batch;
   lo.threads = o.loader_threads;
@@ -199,9 +199,9 @@ LoaderOptions TrainLoaderOptions(const TrainOptions& o, const NetworkConfig& con
   lo.grid.cells = config.grid();
   lo.grid.crop_m = dataset::kNetworkViewM;
   if (o.observable_targets) {
-    lo.observed_in = o.model == ModelKind::kLaser ? dataset::ObservedIn::kLaser
-                     : o.model == ModelKind::kMap ? dataset::ObservedIn::kGmap
-                                                  : dataset::ObservedIn::kLaserOrGmap;
+    lo.observed_in = o.model == nn::ModelKind::kLaser ? dataset::ObservedIn::kLaser
+                     : o.model == nn::ModelKind::kMap ? dataset::ObservedIn::kGmap
+                                                      : dataset::ObservedIn::kLaserOrGmap;
   }
   return lo;
 }
@@ -252,10 +252,10 @@ Sources OpenSources(const TrainOptions& o, const LoaderOptions& lo) {
 }
 
 // What a checkpoint records of the command and must match to be resumed.
-Setup SetupOf(const TrainOptions& o, const NetworkConfig& config, const Sources& s) {
+Setup SetupOf(const TrainOptions& o, const nn::NetworkConfig& config, const Sources& s) {
   Setup setup = {
       {"format", "navfeat-train 1"},
-      {"model", ModelKindName(o.model)},
+      {"model", nn::ModelKindName(o.model)},
       {"architecture", config.Describe()},
       {"data", fs::weakly_canonical(fs::absolute(o.data)).string()},
       {"train_frames", std::to_string(s.train.frames.size())},
@@ -280,20 +280,21 @@ Setup SetupOf(const TrainOptions& o, const NetworkConfig& config, const Sources&
 
 // --init: starts `net` from another training's weights of the same model kind; across the
 // last trunk stride by tensor name (the unused tensors are named on stderr).
-void InitFrom(const std::string& path, ModelKind model, const NetworkConfig& config, Network& net) {
+void InitFrom(const std::string& path, nn::ModelKind model, const nn::NetworkConfig& config,
+              nn::Network& net) {
   if (!fs::exists(path)) throw FileError(path, "", "--init: no such weights file");
-  const ModelKind kind = ReadWeightsModel(path);
+  const nn::ModelKind kind = nn::ReadWeightsModel(path);
   if (kind != model) {
     throw FileError(path, "model kind",
-                    std::string("--init: the file holds a ") + ModelKindName(kind) +
-                        " model, this training is " + ModelKindName(model));
+                    std::string("--init: the file holds a ") + nn::ModelKindName(kind) +
+                        " model, this training is " + nn::ModelKindName(model));
   }
-  if (ReadWeightsConfig(path).trunk_last_stride == config.trunk_last_stride) {
-    LoadWeights(path, net);  // names both architectures when they differ
+  if (nn::ReadWeightsConfig(path).trunk_last_stride == config.trunk_last_stride) {
+    nn::LoadWeights(path, net);  // names both architectures when they differ
     return;
   }
   std::string left;
-  for (const std::string& name : LoadWeightsAcrossStride(path, net))
+  for (const std::string& name : nn::LoadWeightsAcrossStride(path, net))
     left += (left.empty() ? "" : ", ") + name;
   std::fprintf(stderr, "--init %s: another last trunk stride; not used: %s\n", path.c_str(),
                left.empty() ? "(none)" : left.c_str());
@@ -301,25 +302,26 @@ void InitFrom(const std::string& path, ModelKind model, const NetworkConfig& con
 
 // One forward pass of a batch on a cleared tape and its loss terms; `training`: batch
 // statistics (and running-statistics updates), else the running statistics.
-LossTerms ForwardLoss(Tape& tape, Network& net, const std::vector<Tensor>& inputs,
-                      const DetectionTargets& tg, const LossWeights& alpha, bool training) {
+nn::LossTerms ForwardLoss(nn::Tape& tape, nn::Network& net, const std::vector<nn::Tensor>& inputs,
+                          const nn::DetectionTargets& tg, const nn::LossWeights& alpha,
+                          bool training) {
   tape.Clear();
-  std::vector<Var> in;
-  for (const Tensor& x : inputs) in.push_back(tape.InputRef(x));
-  return DetectionLoss(tape, net.Forward(tape, in, training), tg, alpha);
+  std::vector<nn::Var> in;
+  for (const nn::Tensor& x : inputs) in.push_back(tape.InputRef(x));
+  return nn::DetectionLoss(tape, net.Forward(tape, in, training), tg, alpha);
 }
 
 // The batch buffers a training reuses from step to step.
 struct StepBuffers {
-  Tape tape;
-  std::vector<Tensor> inputs;
-  DetectionTargets tg;
+  nn::Tape tape;
+  std::vector<nn::Tensor> inputs;
+  nn::DetectionTargets tg;
 };
 
 // The validation pass after `epoch`: eval mode, no augmentation, every loss term summed per
 // frame (divide by the frame count); the target cells per class into `positives`.
-LossValues Validate(Sources& s, const TrainOptions& o, int epoch, Network& net, StepBuffers& buf,
-                    std::array<int64_t, 3>& positives, ProgressLine& progress) {
+LossValues Validate(Sources& s, const TrainOptions& o, int epoch, nn::Network& net,
+                    StepBuffers& buf, std::array<int64_t, 3>& positives, ProgressLine& progress) {
   const int grid = net.config().grid();
   const bool weighted = o.observable_targets || o.positive_weight != 1.0f;
   LossValues sum;
@@ -344,11 +346,11 @@ LossValues Validate(Sources& s, const TrainOptions& o, int epoch, Network& net, 
 }
 
 // log.csv and curves.png from the epochs so far.
-void WriteLogAndCurves(const std::string& out, const std::vector<EpochRecord>& log, ModelKind model,
-                       const NetworkConfig& config) {
+void WriteLogAndCurves(const std::string& out, const std::vector<EpochRecord>& log,
+                       nn::ModelKind model, const nn::NetworkConfig& config) {
   common::WriteFileAtomically(LogPath(out), FormatLogCsv(log));
   PlotCurves(CurvesPath(out), log,
-             std::string(ModelKindName(model)) + " model, " + config.Describe());
+             std::string(nn::ModelKindName(model)) + " model, " + config.Describe());
 }
 
 }  // namespace
@@ -361,9 +363,10 @@ std::string CheckpointPath(const std::string& out) {
 std::string LogPath(const std::string& out) { return (fs::path(out) / "log.csv").string(); }
 std::string CurvesPath(const std::string& out) { return (fs::path(out) / "curves.png").string(); }
 
-NetworkConfig ConfigFor(const TrainOptions& o) {
-  const int branches = BranchesOf(o.model);
-  NetworkConfig c = o.tiny ? NetworkConfig::Tiny(branches) : NetworkConfig::Reference(branches);
+nn::NetworkConfig ConfigFor(const TrainOptions& o) {
+  const int branches = nn::BranchesOf(o.model);
+  nn::NetworkConfig c =
+      o.tiny ? nn::NetworkConfig::Tiny(branches) : nn::NetworkConfig::Reference(branches);
   if (o.widths) {
     const auto& w = *o.widths;
     c.branch_widths = {w[0], w[1], w[2]};
@@ -376,8 +379,8 @@ NetworkConfig ConfigFor(const TrainOptions& o) {
 }
 
 void ValidateOptions(const TrainOptions& o) {
-  if (o.model == ModelKind::kUnknown) throw Error("--model: expected laser, map or combined");
-  const LossWeights& a = o.alpha;
+  if (o.model == nn::ModelKind::kUnknown) throw Error("--model: expected laser, map or combined");
+  const nn::LossWeights& a = o.alpha;
   const double sum = double{a.ce} + a.xy + a.conf;
   if (a.ce < 0 || a.xy < 0 || a.conf < 0 || std::abs(sum - 1.0) > 1e-5) {
     throw Error("--alpha: " + F(a.ce) + "," + F(a.xy) + "," + F(a.conf) +
@@ -397,7 +400,7 @@ void ValidateOptions(const TrainOptions& o) {
     throw Error("--last-stride: expected 1 or 2, got " + std::to_string(*o.last_stride));
   if (o.head_kernel && *o.head_kernel < 1)
     throw Error("--head-kernel: expected >= 1, got " + std::to_string(*o.head_kernel));
-  if (const NetworkConfig c = ConfigFor(o); c.grid() < 1)
+  if (const nn::NetworkConfig c = ConfigFor(o); c.grid() < 1)
     throw Error(
         "--input-size / --head-kernel: the head kernel is larger than the last feature "
         "map (" +
@@ -412,7 +415,7 @@ void ValidateOptions(const TrainOptions& o) {
   if (o.max_samples < 0) throw Error("--max-samples: expected >= 0 (0: no cap)");
 }
 
-std::string TrainingRecord(const TrainOptions& o, const NetworkConfig& config, int best_epoch,
+std::string TrainingRecord(const TrainOptions& o, const nn::NetworkConfig& config, int best_epoch,
                            int64_t best_steps, int64_t samples, int64_t steps,
                            std::optional<double> cpu_s, std::optional<double> wall_s) {
   char buf[64];
@@ -421,7 +424,7 @@ std::string TrainingRecord(const TrainOptions& o, const NetworkConfig& config, i
     return std::string(buf);
   };
   std::string r;
-  r += "model: " + std::string(ModelKindName(o.model)) + "\n";
+  r += "model: " + std::string(nn::ModelKindName(o.model)) + "\n";
   r += "architecture: " + config.Describe() + "\n";
   r += "data: " + fs::path(o.data).filename().string() + "\n";
   if (!o.val_data.empty()) r += "val_data: " + fs::path(o.val_data).filename().string() + "\n";
@@ -443,17 +446,17 @@ std::string TrainingRecord(const TrainOptions& o, const NetworkConfig& config, i
 TrainResult Train(const TrainOptions& o) {
   ValidateOptions(o);
   omp_set_num_threads(o.threads);
-  const NetworkConfig config = ConfigFor(o);
+  const nn::NetworkConfig config = ConfigFor(o);
   const int grid = config.grid();
   const bool weighted = o.observable_targets || o.positive_weight != 1.0f;
   Sources sources = OpenSources(o, TrainLoaderOptions(o, config));
   Source& train = sources.train;
   const Setup setup = SetupOf(o, config, sources);
 
-  Network net(config), best(config);
+  nn::Network net(config), best(config);
   net.Init(o.seed);
   if (!o.init.empty() && !o.resume) InitFrom(o.init, o.model, config, net);
-  Adadelta opt(net.Parameters(), o.adadelta);
+  nn::Adadelta opt(net.Parameters(), o.adadelta);
   CheckpointInfo info;
   info.setup = setup;
   const std::string ckpt = CheckpointPath(o.out);
@@ -514,7 +517,7 @@ TrainResult Train(const TrainOptions& o) {
       if (!batch) break;
       ToTensors(*batch, o.model, grid, weighted, o.positive_weight, buf.inputs, buf.tg);
       if (o.on_batch) o.on_batch(epoch, b, buf.inputs);
-      const LossTerms l = ForwardLoss(buf.tape, net, buf.inputs, buf.tg, o.alpha, true);
+      const nn::LossTerms l = ForwardLoss(buf.tape, net, buf.inputs, buf.tg, o.alpha, true);
       const LossValues v = Values(buf.tape, l);
       auto fail = [&](const std::string& what) {
         progress.Break();
@@ -527,7 +530,7 @@ TrainResult Train(const TrainOptions& o) {
       };
       if (!Finite(v)) throw fail("non-finite loss " + FormatLoss(v));
       opt.ZeroGrad();
-      ops::Backward(buf.tape, l.total);
+      nn::ops::Backward(buf.tape, l.total);
       opt.Step();
       if (o.after_step) o.after_step(epoch, b, net);
       for (const auto& [name, t] : net.StateTensors())
@@ -571,11 +574,11 @@ TrainResult Train(const TrainOptions& o) {
     }
     // best.nvw before the checkpoint: a crash in between repeats the epoch on resume and
     // rewrites the same bytes.
-    if (improved) SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
+    if (improved) nn::SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
     if (o.keep_epochs) {
       char name[32];
       std::snprintf(name, sizeof name, "epoch-%03d.nvw", epoch);
-      SaveWeights((fs::path(o.out) / name).string(), net, o.model);
+      nn::SaveWeights((fs::path(o.out) / name).string(), net, o.model);
     }
     SaveCheckpoint(ckpt, info, net, opt, best);
     WriteLogAndCurves(o.out, info.log, o.model, config);
@@ -585,13 +588,13 @@ TrainResult Train(const TrainOptions& o) {
   if (result.epochs_run == 0) {
     // Nothing left to train: make sure the outputs exist and match the checkpoint.
     if (info.best_epoch > 0)
-      SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
+      nn::SaveWeights(BestPath(o.out), best, o.model, std::nullopt, record(false));
     WriteLogAndCurves(o.out, info.log, o.model, config);
   }
   if (result.stopped.empty() && info.epochs_done >= o.epochs) result.stopped = stop_reason();
   if (!result.stopped.empty()) std::fprintf(stderr, "navfeat train: %s\n", result.stopped.c_str());
   if (info.best_epoch > 0)
-    SaveWeights(TrainedPath(o.out), best, o.model, std::nullopt, record(true));
+    nn::SaveWeights(TrainedPath(o.out), best, o.model, std::nullopt, record(true));
   result.samples = info.samples;
   result.cpu_s = info.cpu_s;
   result.log = info.log;

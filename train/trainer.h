@@ -8,7 +8,7 @@
 // input size over an 8 x 8 m robot-centred crop), targets [N,G,G,6] split into the loss's
 // conf / xy / cls tensors (G = the architecture's grid). Model kinds: laser = one branch
 // on the laser image, map = one branch on the GMap image, combined = branch 0 laser,
-// branch 1 GMap (train/weights_file.h records the kind in best.nvw).
+// branch 1 GMap (nn/weights_file.h records the kind in best.nvw).
 //
 // Output folder DIR: best.nvw, trained.nvw (the same weights, the record with times),
 // checkpoint.nvck (train/checkpoint.h, every epoch), log.csv
@@ -24,16 +24,16 @@
 #include <string>
 #include <vector>
 
-#include "train/adadelta.h"
+#include "nn/adadelta.h"
+#include "nn/loss.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 #include "train/curves.h"
-#include "train/loss.h"
-#include "train/network.h"
-#include "train/weights_file.h"
 
 namespace navfeat::train {
 
 struct TrainOptions {
-  ModelKind model = ModelKind::kCombined;
+  nn::ModelKind model = nn::ModelKind::kCombined;
   std::string data;      // dataset folder: split train for training, split val for validation
   std::string val_data;  // optional: every frame is validation too
   std::string out;       // output folder
@@ -48,9 +48,9 @@ struct TrainOptions {
   std::optional<int> input_size;             // input pixels per side (reference 244)
   std::optional<int> head_kernel;            // head convolution size (reference 4)
   std::optional<int> last_stride;            // the last trunk block's stride (reference 2)
-  LossWeights alpha;
+  nn::LossWeights alpha;
   int64_t max_steps = 0;  // training batches per epoch at most (0: all)
-  AdadeltaOptions adadelta;
+  nn::AdadeltaOptions adadelta;
   bool keep_epochs = false;  // also write DIR/epoch-NNN.nvw after every epoch
   // Targets: every label in the crop (false, the paper's), or only the labels observable in
   // the model's inputs (dataset/observability.h: laser, GMap, either for Combined); the
@@ -65,8 +65,8 @@ struct TrainOptions {
   bool progress = true;     // the progress line on stderr
   // Test hooks: every training batch's inputs before the forward pass, and the network
   // after every optimizer step.
-  std::function<void(int epoch, int batch, std::vector<Tensor>& inputs)> on_batch;
-  std::function<void(int epoch, int batch, Network& net)> after_step;
+  std::function<void(int epoch, int batch, std::vector<nn::Tensor>& inputs)> on_batch;
+  std::function<void(int epoch, int batch, nn::Network& net)> after_step;
 };
 
 struct TrainResult {
@@ -81,15 +81,15 @@ struct TrainResult {
   double cpu_s = 0.0;   // CPU seconds in all (every stretch)
 };
 
-// The training record of a weights file (train/weights_file.h): "key: value" lines: the
+// The training record of a weights file (nn/weights_file.h): "key: value" lines: the
 // options, the best epoch and the steps at it, samples and steps in all, and (trained.nvw
 // only, as they differ between runs) CPU and wall seconds in all.
-std::string TrainingRecord(const TrainOptions& options, const NetworkConfig& config, int best_epoch,
-                           int64_t best_steps, int64_t samples, int64_t steps,
+std::string TrainingRecord(const TrainOptions& options, const nn::NetworkConfig& config,
+                           int best_epoch, int64_t best_steps, int64_t samples, int64_t steps,
                            std::optional<double> cpu_s, std::optional<double> wall_s);
 
 // The architecture the options ask for (Reference or Tiny, widths, branches of the model).
-NetworkConfig ConfigFor(const TrainOptions& options);
+nn::NetworkConfig ConfigFor(const TrainOptions& options);
 
 // Checks the options that need no data (alpha sums to 1, positive sizes, ...); throws an
 // Error naming the option.

@@ -11,8 +11,8 @@
 #include "dataset/loader.h"
 #include "dataset/manifest.h"
 #include "dataset/synthetic.h"
+#include "nn/inference.h"
 #include "train/checkpoint.h"
-#include "train/inference.h"
 
 namespace navfeat::train {
 namespace {
@@ -56,7 +56,7 @@ const std::string& Data() {
 
 TrainOptions Tiny(const std::string& out, int epochs) {
   TrainOptions o;
-  o.model = ModelKind::kCombined;
+  o.model = nn::ModelKind::kCombined;
   o.data = Data();
   o.out = Dir(out);
   o.epochs = epochs;
@@ -96,8 +96,8 @@ std::string LossColumns(const std::string& csv) {
 
 // Every state tensor of a weights file, as bytes (the training record aside).
 std::string StateBytes(const std::string& path) {
-  Network net(ReadWeightsConfig(path));
-  LoadWeights(path, net);
+  nn::Network net(nn::ReadWeightsConfig(path));
+  nn::LoadWeights(path, net);
   std::string out;
   for (const auto& [name, t] : net.StateTensors())
     out.append(reinterpret_cast<const char*>(t->data()), 4 * t->size());
@@ -127,14 +127,14 @@ TEST(Trainer, SmokeLossFallsBestIsLowestValAndRuntimeReproducesIt) {
   EXPECT_EQ(r.best_epoch, best);
   EXPECT_EQ(StateBytes(BestPath(o.out)), StateBytes(EpochFile(o.out, best)));
   EXPECT_TRUE(
-      Has(ReadWeightsRecord(BestPath(o.out)), "best_epoch: " + std::to_string(best) + "\n"));
+      Has(nn::ReadWeightsRecord(BestPath(o.out)), "best_epoch: " + std::to_string(best) + "\n"));
   for (const EpochRecord& e : log) EXPECT_GE(e.val.total, log[best - 1].val.total);
 
-  // The runtime code (train/inference.h, BN folded) on best.nvw against the trainer's
+  // The runtime code (nn/inference.h, BN folded) on best.nvw against the trainer's
   // eval-mode forward pass of the same weights on validation inputs.
-  EXPECT_EQ(ReadWeightsModel(BestPath(o.out)), ModelKind::kCombined);
-  Network net(ReadWeightsConfig(BestPath(o.out)));
-  LoadWeights(BestPath(o.out), net);
+  EXPECT_EQ(nn::ReadWeightsModel(BestPath(o.out)), nn::ModelKind::kCombined);
+  nn::Network net(nn::ReadWeightsConfig(BestPath(o.out)));
+  nn::LoadWeights(BestPath(o.out), net);
   const dataset::Dataset data(o.data);
   dataset::LoaderOptions lo;
   lo.batch_size = 8;
@@ -144,13 +144,13 @@ TEST(Trainer, SmokeLossFallsBestIsLowestValAndRuntimeReproducesIt) {
   dataset::BatchLoader loader(data, dataset::FramesOfSplit(data, dataset::Split::kVal), lo);
   loader.StartEpoch(0);
   const dataset::Batch b = *loader.Next();
-  Tensor laser(8, 1, 40, 40), gmap(8, 1, 40, 40);
+  nn::Tensor laser(8, 1, 40, 40), gmap(8, 1, 40, 40);
   std::copy(b.laser.begin(), b.laser.end(), laser.data());
   std::copy(b.gmap.begin(), b.gmap.end(), gmap.data());
-  Tape t;
-  const Var y = net.Forward(t, {t.InputRef(laser), t.InputRef(gmap)}, false);
-  InferenceEngine engine(net, 8);
-  const Tensor& z = engine.Run({&laser, &gmap});
+  nn::Tape t;
+  const nn::Var y = net.Forward(t, {t.InputRef(laser), t.InputRef(gmap)}, false);
+  nn::InferenceEngine engine(net, 8);
+  const nn::Tensor& z = engine.Run({&laser, &gmap});
   ASSERT_EQ(z.shape(), t.value(y).shape());
   double max_diff = 0.0;
   for (int64_t i = 0; i < z.size(); ++i)
@@ -195,7 +195,7 @@ TEST(Trainer, ThreadCountDoesNotChangeTheBytes) {
 // into 0, so the loss may stay finite but the gradients and then the weights do not.
 TEST(Trainer, PoisonedInputStopsNamingTheBatchAndKeepsTheCheckpoint) {
   TrainOptions o = Tiny("nan", 3);
-  o.on_batch = [](int epoch, int batch, std::vector<Tensor>& in) {
+  o.on_batch = [](int epoch, int batch, std::vector<nn::Tensor>& in) {
     if (epoch == 2 && batch == 3) in[1][5] = std::nanf("");
   };
   const std::string e = ErrorOf(o);
@@ -212,7 +212,7 @@ TEST(Trainer, PoisonedInputStopsNamingTheBatchAndKeepsTheCheckpoint) {
 
 TEST(Trainer, NonFiniteWeightsStopTraining) {
   TrainOptions o = Tiny("naw", 2);
-  o.after_step = [](int epoch, int batch, Network& net) {
+  o.after_step = [](int epoch, int batch, nn::Network& net) {
     if (epoch == 1 && batch == 2) net.head_bias().value[1] = INFINITY;
   };
   const std::string e = ErrorOf(o);
@@ -265,7 +265,7 @@ TEST(Trainer, BadInputsNameTheFileAndWhatWasExpected) {
                   "trunk=8,16 "))
       << arch;
   o.widths.reset();
-  o.model = ModelKind::kLaser;
+  o.model = nn::ModelKind::kLaser;
   EXPECT_TRUE(Has(ErrorOf(o),
                   "checkpoint.nvck: model: the checkpoint was trained with "
                   "\"combined\", this command has \"laser\""))
@@ -273,14 +273,14 @@ TEST(Trainer, BadInputsNameTheFileAndWhatWasExpected) {
 
   // A map model on a dataset without GMap local maps.
   o = Tiny("bad2", 1);
-  o.model = ModelKind::kMap;
+  o.model = nn::ModelKind::kMap;
   o.data = MakeData("nogmap", 1, [](dataset::Frame& f) {
     f.gmap.cells.clear();
     f.gmap.height_px = f.gmap.width_px = 0;
   });
   EXPECT_TRUE(Has(ErrorOf(o), "w0.nvfd: frame 0: no GMap local map, which the map model needs"))
       << ErrorOf(o);
-  o.model = ModelKind::kLaser;  // the laser model does not need it
+  o.model = nn::ModelKind::kLaser;  // the laser model does not need it
   EXPECT_NO_THROW(Train(o));
 
   // No validation frames at all, then with --val-data.
@@ -299,31 +299,31 @@ TEST(Trainer, InitStartsFromGivenWeightsOfTheSameArchitecture) {
   Train(first);
   TrainOptions o = Tiny("init_b", 1);
   o.init = BestPath(first.out);
-  o.after_step = [&](int epoch, int batch, Network& net) {
+  o.after_step = [&](int epoch, int batch, nn::Network& net) {
     if (epoch != 1 || batch != 1) return;
     // After one step from the init weights the head differs from a seeded start's first step.
-    Network seeded(ConfigFor(o));
+    nn::Network seeded(ConfigFor(o));
     seeded.Init(o.seed);
     EXPECT_NE(net.head_bias().value[0], seeded.head_bias().value[0]);
   };
   Train(o);
-  EXPECT_TRUE(Has(ReadWeightsRecord(BestPath(o.out)), "init: best.nvw\n"));
+  EXPECT_TRUE(Has(nn::ReadWeightsRecord(BestPath(o.out)), "init: best.nvw\n"));
   TrainOptions other = Tiny("init_c", 1);
   other.init = BestPath(first.out);
-  other.model = ModelKind::kLaser;
+  other.model = nn::ModelKind::kLaser;
   EXPECT_TRUE(Has(ErrorOf(other), "best.nvw: model kind: --init: the file holds a combined model"))
       << ErrorOf(other);
-  other.model = ModelKind::kCombined;
+  other.model = nn::ModelKind::kCombined;
   other.widths = std::array<int, 5>{4, 8, 8, 8, 16};
   EXPECT_TRUE(Has(ErrorOf(other), "best.nvw: architecture: file holds")) << ErrorOf(other);
   // The stride-1 twin starts from the stride-2 file (the tensors it has, by name).
   other.widths.reset();
   other.last_stride = 1;
-  other.after_step = [&](int epoch, int batch, Network& net) {
+  other.after_step = [&](int epoch, int batch, nn::Network& net) {
     if (epoch != 1 || batch != 1) return;
-    Network from(ConfigFor(first));
-    LoadWeights(BestPath(first.out), from);
-    Network seeded(ConfigFor(other));
+    nn::Network from(ConfigFor(first));
+    nn::LoadWeights(BestPath(first.out), from);
+    nn::Network seeded(ConfigFor(other));
     seeded.Init(other.seed);
     // One step from the file's weights stays nearer them than a seeded start.
     const float moved = std::abs(net.head_weight().value[0] - from.head_weight().value[0]);
@@ -331,7 +331,7 @@ TEST(Trainer, InitStartsFromGivenWeightsOfTheSameArchitecture) {
     EXPECT_LT(moved, 0.01f);
   };
   EXPECT_NO_THROW(Train(other));
-  EXPECT_EQ(ReadWeightsConfig(BestPath(other.out)).trunk_last_stride, 1);
+  EXPECT_EQ(nn::ReadWeightsConfig(BestPath(other.out)).trunk_last_stride, 1);
   other.last_stride.reset();
   other.after_step = nullptr;
   other.init = Dir("nothing.nvw");
@@ -346,8 +346,8 @@ TEST(Trainer, PatienceStopsAndKeepsTheBestEpoch) {
   o.keep_epochs = false;
   o.max_steps = 1;
   o.patience = 2;
-  std::vector<Tensor> after_first;
-  o.after_step = [&](int, int, Network& net) {
+  std::vector<nn::Tensor> after_first;
+  o.after_step = [&](int, int, nn::Network& net) {
     const auto state = net.StateTensors();
     if (after_first.empty()) {
       for (const auto& [name, t] : state) after_first.push_back(*t);
@@ -381,8 +381,8 @@ TEST(Trainer, SampleBudgetAndTrainingRecord) {
   EXPECT_EQ(r.log.size(), 2u);
   EXPECT_EQ(r.log.back().steps, 9);
   EXPECT_TRUE(Has(r.stopped, "sample budget reached: 108 of --max-samples 108")) << r.stopped;
-  const std::string best = ReadWeightsRecord(BestPath(o.out));
-  const std::string trained = ReadWeightsRecord(TrainedPath(o.out));
+  const std::string best = nn::ReadWeightsRecord(BestPath(o.out));
+  const std::string trained = nn::ReadWeightsRecord(TrainedPath(o.out));
   EXPECT_TRUE(Has(trained, "samples: 108\nsteps: 9\ncpu_s: ")) << trained;
   EXPECT_TRUE(Has(trained, "wall_s: ")) << trained;
   EXPECT_FALSE(Has(best, "cpu_s")) << best;  // best.nvw stays the same bytes every run
@@ -399,7 +399,8 @@ TEST(Trainer, ObservableTargetsAndPositiveWeightArePartOfTheSetup) {
   const TrainResult ra = Train(a), rb = Train(b), rp = Train(plain);
   EXPECT_EQ(ReadFile(BestPath(a.out)), ReadFile(BestPath(b.out)));
   EXPECT_NE(ra.log[0].train.conf, rp.log[0].train.conf);
-  EXPECT_TRUE(Has(ReadWeightsRecord(BestPath(a.out)), "targets: observable\npositive_weight: 3\n"));
+  EXPECT_TRUE(
+      Has(nn::ReadWeightsRecord(BestPath(a.out)), "targets: observable\npositive_weight: 3\n"));
   a.resume = true;
   a.positive_weight = 2.0f;
   a.epochs = 2;

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
-#include "train/network.h"
+#include "nn/network.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -70,16 +70,15 @@ ChosenThresholds ChooseOnGrid(const std::vector<float>& grid,
 }
 
 void WriteWithThresholds(const std::string& weights, const std::string& out,
-                         const train::ClassThresholds& chosen, bool tracked,
-                         train::ModelKind model) {
-  train::Network net(train::ReadWeightsConfig(weights));
-  train::LoadWeights(weights, net);
-  train::ModelKind kind = train::ReadWeightsModel(weights);
-  if (kind == train::ModelKind::kUnknown) kind = model;
-  std::optional<train::ClassThresholds> tracked_set = train::ReadWeightsThresholds(weights);
-  std::optional<train::ClassThresholds> frame_set = train::ReadWeightsFrameThresholds(weights);
+                         const nn::ClassThresholds& chosen, bool tracked, nn::ModelKind model) {
+  nn::Network net(nn::ReadWeightsConfig(weights));
+  nn::LoadWeights(weights, net);
+  nn::ModelKind kind = nn::ReadWeightsModel(weights);
+  if (kind == nn::ModelKind::kUnknown) kind = model;
+  std::optional<nn::ClassThresholds> tracked_set = nn::ReadWeightsThresholds(weights);
+  std::optional<nn::ClassThresholds> frame_set = nn::ReadWeightsFrameThresholds(weights);
   (tracked ? tracked_set : frame_set) = chosen;
-  train::SaveWeights(out, net, kind, tracked_set, train::ReadWeightsRecord(weights), frame_set);
+  nn::SaveWeights(out, net, kind, tracked_set, nn::ReadWeightsRecord(weights), frame_set);
 }
 
 }  // namespace navfeat::infer::eval

@@ -13,7 +13,7 @@
 
 #include "infer/eval/experiment.h"
 #include "infer/eval/report.h"
-#include "train/weights_file.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer::eval {
 
@@ -22,7 +22,7 @@ namespace navfeat::infer::eval {
 std::vector<float> ParseThresholdGrid(const std::string& text);
 
 struct ChosenThresholds {
-  train::ClassThresholds thresholds{};
+  nn::ClassThresholds thresholds{};
   std::vector<FeatureClass> uncalibrated;  // classes that kept 0.5: no true positive anywhere
 };
 
@@ -38,8 +38,8 @@ ChosenThresholds ChooseOnGrid(const std::vector<float>& grid,
 // frame thresholds (tracked false); the other set, the tensors and the training record are
 // kept as `weights` has them. `model` is used when the file records no model kind.
 void WriteWithThresholds(const std::string& weights, const std::string& out,
-                         const train::ClassThresholds& chosen, bool tracked,
-                         train::ModelKind model = train::ModelKind::kUnknown);
+                         const nn::ClassThresholds& chosen, bool tracked,
+                         nn::ModelKind model = nn::ModelKind::kUnknown);
 
 }  // namespace navfeat::infer::eval
 

@@ -7,7 +7,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "infer/eval/test_points.h"
-#include "train/network.h"
+#include "nn/network.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -56,7 +56,7 @@ TEST(ChooseOnGrid, BestSummedF1OfTheGridPerClass) {
                                               Tracked({5, 1, 1}, {2, 2, 2}, {0, 1, 4}),
                                               Tracked({3, 0, 3}, {1, 0, 3}, {0, 0, 4})};
   const ChosenThresholds c = ChooseOnGrid({0.3f, 0.6f, 0.9f}, r);
-  EXPECT_EQ(c.thresholds, (train::ClassThresholds{0.6f, 0.6f, 0.5f}));
+  EXPECT_EQ(c.thresholds, (nn::ClassThresholds{0.6f, 0.6f, 0.5f}));
   EXPECT_EQ(c.uncalibrated, std::vector<FeatureClass>{FeatureClass::kCorridor});
   EXPECT_THROW(ChooseOnGrid({0.3f}, r), common::Error);
 }
@@ -72,30 +72,30 @@ class WriteWithThresholdsTest : public ::testing::Test {
     net_.Init(5);
   }
   std::string in_, out_, expected_;
-  train::Network net_{train::NetworkConfig::Tiny(1)};
-  const train::ClassThresholds tracked_{0.1f, 0.2f, 0.3f}, frame_{0.4f, 0.5f, 0.6f},
+  nn::Network net_{nn::NetworkConfig::Tiny(1)};
+  const nn::ClassThresholds tracked_{0.1f, 0.2f, 0.3f}, frame_{0.4f, 0.5f, 0.6f},
       chosen_{0.7f, 0.8f, 0.9f};
 };
 
 TEST_F(WriteWithThresholdsTest, ReplacesOneSetAndKeepsTheRest) {
-  train::SaveWeights(in_, net_, train::ModelKind::kMap, tracked_, "record line", frame_);
+  nn::SaveWeights(in_, net_, nn::ModelKind::kMap, tracked_, "record line", frame_);
   WriteWithThresholds(in_, out_, chosen_, /*tracked=*/true);
-  train::SaveWeights(expected_, net_, train::ModelKind::kMap, chosen_, "record line", frame_);
+  nn::SaveWeights(expected_, net_, nn::ModelKind::kMap, chosen_, "record line", frame_);
   EXPECT_EQ(common::ReadFile(out_), common::ReadFile(expected_));
   WriteWithThresholds(in_, out_, chosen_, /*tracked=*/false);
-  train::SaveWeights(expected_, net_, train::ModelKind::kMap, tracked_, "record line", chosen_);
+  nn::SaveWeights(expected_, net_, nn::ModelKind::kMap, tracked_, "record line", chosen_);
   EXPECT_EQ(common::ReadFile(out_), common::ReadFile(expected_));
 }
 
 TEST_F(WriteWithThresholdsTest, ModelKindOnlyWhereTheFileHasNone) {
-  train::SaveWeights(in_, net_);  // no kind, no thresholds
-  WriteWithThresholds(in_, out_, chosen_, /*tracked=*/false, train::ModelKind::kLaser);
-  EXPECT_EQ(train::ReadWeightsModel(out_), train::ModelKind::kLaser);
-  EXPECT_EQ(train::ReadWeightsFrameThresholds(out_), chosen_);
-  EXPECT_FALSE(train::ReadWeightsThresholds(out_).has_value());
-  train::SaveWeights(in_, net_, train::ModelKind::kMap);
-  WriteWithThresholds(in_, out_, chosen_, /*tracked=*/true, train::ModelKind::kLaser);
-  EXPECT_EQ(train::ReadWeightsModel(out_), train::ModelKind::kMap);
+  nn::SaveWeights(in_, net_);  // no kind, no thresholds
+  WriteWithThresholds(in_, out_, chosen_, /*tracked=*/false, nn::ModelKind::kLaser);
+  EXPECT_EQ(nn::ReadWeightsModel(out_), nn::ModelKind::kLaser);
+  EXPECT_EQ(nn::ReadWeightsFrameThresholds(out_), chosen_);
+  EXPECT_FALSE(nn::ReadWeightsThresholds(out_).has_value());
+  nn::SaveWeights(in_, net_, nn::ModelKind::kMap);
+  WriteWithThresholds(in_, out_, chosen_, /*tracked=*/true, nn::ModelKind::kLaser);
+  EXPECT_EQ(nn::ReadWeightsModel(out_), nn::ModelKind::kMap);
 }
 
 }  // namespace

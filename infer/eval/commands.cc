@@ -21,8 +21,8 @@
 #include "infer/eval/report.h"
 #include "infer/eval/tables.h"
 #include "infer/eval/threshold_views.h"
-#include "train/network.h"
-#include "train/weights_file.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -113,13 +113,13 @@ std::vector<NamedDetector> ParseDetectorList(const std::vector<std::string>& lis
 // The frame-level operating point per class: --threshold, else the file's frame
 // thresholds, else its tracked ones (what a detector made without --threshold uses), else
 // 0.5.
-train::ClassThresholds OperatingPoint(const DetectorArgs& a) {
-  train::ClassThresholds t;
+nn::ClassThresholds OperatingPoint(const DetectorArgs& a) {
+  nn::ClassThresholds t;
   t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
   if (!a.threshold && a.detector == "network") {
-    if (const auto frame = train::ReadWeightsFrameThresholds(a.weights)) {
+    if (const auto frame = nn::ReadWeightsFrameThresholds(a.weights)) {
       t = *frame;
-    } else if (const auto file = train::ReadWeightsThresholds(a.weights)) {
+    } else if (const auto file = nn::ReadWeightsThresholds(a.weights)) {
       t = *file;
     }
   }
@@ -128,11 +128,11 @@ train::ClassThresholds OperatingPoint(const DetectorArgs& a) {
 
 // The tracked operating point per class (what the runtime's detector uses): --threshold,
 // else the file's tracked thresholds, else 0.5.
-train::ClassThresholds TrackedOperatingPoint(const DetectorArgs& a) {
-  train::ClassThresholds t;
+nn::ClassThresholds TrackedOperatingPoint(const DetectorArgs& a) {
+  nn::ClassThresholds t;
   t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
   if (!a.threshold && a.detector == "network") {
-    if (const auto file = train::ReadWeightsThresholds(a.weights)) t = *file;
+    if (const auto file = nn::ReadWeightsThresholds(a.weights)) t = *file;
   }
   return t;
 }
@@ -201,7 +201,7 @@ FrameEvaluation EvaluateSplit(const std::string& data_dir, const std::string& sp
                         [](size_t done, size_t total) { Progress(done, total, "frames"); });
 }
 
-std::string ThresholdsText(const train::ClassThresholds& t) {
+std::string ThresholdsText(const nn::ClassThresholds& t) {
   std::string s;
   for (int k = 0; k < kNumClasses; ++k) {
     s += std::string(k ? ", " : "") + common::map::ToString(static_cast<FeatureClass>(k)) + " " +
@@ -215,7 +215,7 @@ void RunFrames(const FramesArgs& a) {
   FrameEvalOptions o;
   const FrameEvaluation e =
       EvaluateSplit(a.data, a.split, a.det, a.stride, a.max_frames, &o, &name);
-  const train::ClassThresholds op = OperatingPoint(a.det);
+  const nn::ClassThresholds op = OperatingPoint(a.det);
   ClassCounts at, at_observable;
   std::array<int64_t, kNumClasses> ignored{};
   nlohmann::json classes, curves, thresholds, observable_classes;
@@ -370,7 +370,7 @@ void WarnUncalibrated(const ChosenThresholds& c) {
 }
 
 // Frames mode: per class, the best-F1 threshold of the PR sweep on validation frames.
-train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
+nn::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
   std::string name;
   FrameEvalOptions o;
   const FrameEvaluation e = EvaluateSplit(a.data, a.split, a.det, 1, 0, &o, &name);
@@ -395,16 +395,16 @@ train::ClassThresholds ChooseOnFrames(const ThresholdsArgs& a) {
 // tracker mixes classes (a cluster takes its highest mean P(class)), so the chosen
 // combination is then run once more and reported as it is (unless --no-verify).
 std::vector<MapExperimentResult> RunThresholdViews(const ThresholdsArgs& a,
-                                                   const std::vector<train::ClassThresholds>& ts) {
+                                                   const std::vector<nn::ClassThresholds>& ts) {
   float floor = 1.0f;
-  for (const train::ClassThresholds& t : ts)
+  for (const nn::ClassThresholds& t : ts)
     floor = std::min(floor, *std::min_element(t.begin(), t.end()));
   std::vector<std::shared_ptr<SharedDetections>> shared;
   std::vector<std::vector<std::unique_ptr<ThresholdView>>> views(a.threads);
   DetectorSets sets(a.threads);
   for (int w = 0; w < a.threads; ++w) {
     shared.push_back(std::make_shared<SharedDetections>(MakeDetector(a.det, floor)));
-    for (const train::ClassThresholds& t : ts) {
+    for (const nn::ClassThresholds& t : ts) {
       views[w].push_back(std::make_unique<ThresholdView>(shared.back(), t));
       sets[w].push_back(views[w].back().get());
     }
@@ -438,10 +438,10 @@ std::string TrackedRow(const std::string& label, const MapExperimentResult& r) {
   return row + " |\n";
 }
 
-train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
+nn::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   if (a.threads < 1) throw Error("--threads must be >= 1");
   const std::vector<float> grid = ParseThresholdGrid(a.grid);
-  std::vector<train::ClassThresholds> uniform;
+  std::vector<nn::ClassThresholds> uniform;
   for (float t : grid) uniform.push_back({t, t, t});
   const std::vector<MapExperimentResult> results = RunThresholdViews(a, uniform);
   std::string table =
@@ -450,7 +450,7 @@ train::ClassThresholds ChooseOnRuns(const ThresholdsArgs& a) {
   for (size_t g = 0; g < grid.size(); ++g) table += TrackedRow(FormatMetric(grid[g]), results[g]);
   const ChosenThresholds c = ChooseOnGrid(grid, results);
   WarnUncalibrated(c);
-  const train::ClassThresholds& chosen = c.thresholds;
+  const nn::ClassThresholds& chosen = c.thresholds;
   if (a.verify) table += TrackedRow("chosen", RunThresholdViews(a, {chosen})[0]);
   std::cout << "network " << a.det.weights << ", tracked (unexplored), " << results[0].maps.size()
             << " maps x " << a.runs << " seeds, split " << a.split << ", track support "
@@ -471,7 +471,7 @@ void RunThresholds(const ThresholdsArgs& a) {
   if (a.data.empty() == a.labels.empty()) {
     throw Error("eval thresholds: give --data (validation frames) or --labels (validation maps)");
   }
-  const train::ClassThresholds chosen = a.data.empty() ? ChooseOnRuns(a) : ChooseOnFrames(a);
+  const nn::ClassThresholds chosen = a.data.empty() ? ChooseOnRuns(a) : ChooseOnFrames(a);
   WriteWithThresholds(a.det.weights, a.out, chosen, a.data.empty(),
                       a.det.model.empty() ? ModelKind::kUnknown : ParseKnownModelKind(a.det.model));
   std::cout << "\nchosen (" << (a.data.empty() ? "tracked" : "frame")
@@ -495,8 +495,7 @@ struct MapArgs {
 
 // `thresholds`: the network's per-class thresholds (none for the classical detector).
 void WriteMapResult(const MapExperimentResult& r, const MapExperimentOptions& o, const MapArgs& a,
-                    const std::string& name,
-                    const std::optional<train::ClassThresholds>& thresholds,
+                    const std::string& name, const std::optional<nn::ClassThresholds>& thresholds,
                     const std::string& dir) {
   nlohmann::json j = ExperimentJson(r, o, name);
   if (thresholds) {
@@ -588,7 +587,7 @@ void RunMap(const MapArgs& a) {
         if (w == 0) base_names.push_back(sets[0].back()->Name());
         continue;
       }
-      const train::ClassThresholds op = TrackedOperatingPoint(d.args);
+      const nn::ClassThresholds op = TrackedOperatingPoint(d.args);
       auto shared = std::make_shared<SharedDetections>(
           MakeDetector(d.args, *std::min_element(op.begin(), op.end())));
       if (w == 0) base_names.push_back(shared->Name());
@@ -616,7 +615,7 @@ void RunMap(const MapArgs& a) {
   for (size_t d = 0; d < list.size(); ++d) {
     const std::string name = list[d].name.empty() ? base_names[d] : list[d].name;
     const std::string dir = a.detectors.empty() ? a.out : a.out + "/" + list[d].name;
-    std::optional<train::ClassThresholds> thresholds;
+    std::optional<nn::ClassThresholds> thresholds;
     if (list[d].args.detector == "network") thresholds = TrackedOperatingPoint(list[d].args);
     for (size_t k = 0; k < num_rules; ++k) {
       MapExperimentOptions ok = o;

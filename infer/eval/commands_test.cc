@@ -11,8 +11,8 @@
 #include "common/map/map_io.h"
 #include "dataset/manifest.h"
 #include "dataset/shard.h"
-#include "train/network.h"
-#include "train/weights_file.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -55,9 +55,9 @@ class EvalCommandsTest : public testing::Test {
     }
     dataset::WriteShard((dir_ / "data/s.nvfd").string(), frames);
     dataset::WriteManifest((dir_ / "data").string(), {{"s.nvfd", 4}});
-    train::Network net(train::NetworkConfig::Tiny(1));
+    nn::Network net(nn::NetworkConfig::Tiny(1));
     net.Init(5);
-    train::SaveWeights(path("map.nvw"), net, train::ModelKind::kMap);
+    nn::SaveWeights(path("map.nvw"), net, nn::ModelKind::kMap);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
@@ -66,26 +66,26 @@ class EvalCommandsTest : public testing::Test {
 };
 
 TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
-  EXPECT_EQ(train::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
+  EXPECT_EQ(nn::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
   Eval({"thresholds", "--data", path("data"), "--weights", path("map.nvw"), "--out",
         path("calibrated.nvw")});
   // Frames mode writes the frame thresholds; the tracked ones stay as the file had them.
-  const auto t = train::ReadWeightsFrameThresholds(path("calibrated.nvw"));
+  const auto t = nn::ReadWeightsFrameThresholds(path("calibrated.nvw"));
   ASSERT_TRUE(t.has_value());
-  EXPECT_EQ(train::ReadWeightsThresholds(path("calibrated.nvw")), std::nullopt);
+  EXPECT_EQ(nn::ReadWeightsThresholds(path("calibrated.nvw")), std::nullopt);
   for (float v : *t) EXPECT_TRUE(v == 0.5f || (v >= 0.05f - 1e-6f && v <= 0.95f + 1e-6f)) << v;
   // The same network and kind, the input file untouched.
-  EXPECT_EQ(train::ReadWeightsModel(path("calibrated.nvw")), train::ModelKind::kMap);
-  EXPECT_EQ(train::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
-  train::Network a(train::NetworkConfig::Tiny(1)), b(train::NetworkConfig::Tiny(1));
-  train::LoadWeights(path("map.nvw"), a);
-  train::LoadWeights(path("calibrated.nvw"), b);
+  EXPECT_EQ(nn::ReadWeightsModel(path("calibrated.nvw")), nn::ModelKind::kMap);
+  EXPECT_EQ(nn::ReadWeightsThresholds(path("map.nvw")), std::nullopt);
+  nn::Network a(nn::NetworkConfig::Tiny(1)), b(nn::NetworkConfig::Tiny(1));
+  nn::LoadWeights(path("map.nvw"), a);
+  nn::LoadWeights(path("calibrated.nvw"), b);
   EXPECT_EQ(a.Parameters()[0]->value[3], b.Parameters()[0]->value[3]);
 
   // eval frames reports at the file's thresholds (known ones here, none of them 0.5), or
   // at --threshold for every class.
-  const train::ClassThresholds known = {0.25f, 0.375f, 0.625f};
-  train::SaveWeights(path("known.nvw"), a, train::ModelKind::kMap, known);
+  const nn::ClassThresholds known = {0.25f, 0.375f, 0.625f};
+  nn::SaveWeights(path("known.nvw"), a, nn::ModelKind::kMap, known);
   Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("known.nvw"), "--out",
         path("frames")});
   nlohmann::json j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
@@ -96,7 +96,7 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
   // The observable-labels score beside it: the Map model's GMap rule at the network's input
   // size; the free 8 x 8 m local map makes every label observable.
   EXPECT_EQ(j["observable"]["observed_in"], "gmap");
-  EXPECT_EQ(j["observable"]["input_size_px"], train::NetworkConfig::Tiny(1).input_size);
+  EXPECT_EQ(j["observable"]["input_size_px"], nn::NetworkConfig::Tiny(1).input_size);
   for (const char* c : {"closed_room", "open_room", "corridor"}) {
     EXPECT_EQ(j["observable"]["classes"][c]["unobservable_labels"], 0) << c;
     EXPECT_EQ(j["observable"]["classes"][c]["labels"], j["classes"][c]["labels"]) << c;
@@ -107,8 +107,8 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
   j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
   EXPECT_EQ(j["classes"]["corridor"]["threshold"].get<float>(), 0.25f);
   // Frame thresholds, where the file has them, come before the tracked ones.
-  const train::ClassThresholds frame = {0.125f, 0.25f, 0.375f};
-  train::SaveWeights(path("both.nvw"), a, train::ModelKind::kMap, known, "", frame);
+  const nn::ClassThresholds frame = {0.125f, 0.25f, 0.375f};
+  nn::SaveWeights(path("both.nvw"), a, nn::ModelKind::kMap, known, "", frame);
   Eval({"frames", "--data", path("data"), "--split", "all", "--weights", path("both.nvw"), "--out",
         path("frames")});
   j = nlohmann::json::parse(std::ifstream(path("frames/frames.json")));
@@ -118,15 +118,15 @@ TEST_F(EvalCommandsTest, ThresholdsAreChosenWrittenAndThenUsed) {
 
 // Tracked mode: a short simulated run of a shipped map, one tracker per grid threshold.
 TEST_F(EvalCommandsTest, TrackedThresholdsComeFromTheGrid) {
-  train::Network net(train::NetworkConfig::Tiny(2));
+  nn::Network net(nn::NetworkConfig::Tiny(2));
   net.Init(5);
-  train::SaveWeights(path("combined.nvw"), net, train::ModelKind::kCombined);
+  nn::SaveWeights(path("combined.nvw"), net, nn::ModelKind::kCombined);
   Eval({"thresholds", "--labels", std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_office_c.yaml",
         "--weights", path("combined.nvw"), "--runs", "1", "--max-time-s", "8", "--grid", "0.0,0.3",
         "--out", path("tracked.nvw")});
-  const auto t = train::ReadWeightsThresholds(path("tracked.nvw"));
+  const auto t = nn::ReadWeightsThresholds(path("tracked.nvw"));
   ASSERT_TRUE(t.has_value());
-  EXPECT_EQ(train::ReadWeightsFrameThresholds(path("tracked.nvw")), std::nullopt);
+  EXPECT_EQ(nn::ReadWeightsFrameThresholds(path("tracked.nvw")), std::nullopt);
   for (float v : *t) EXPECT_TRUE(v == 0.0f || v == 0.3f || v == 0.5f) << v;
   auto error_of = [](const std::vector<std::string>& args) {
     try {
@@ -189,11 +189,11 @@ TEST_F(EvalCommandsTest, MapRunsEveryTrackSupportRuleOnTheSameRuns) {
 // eval map runs at the file's tracked thresholds (the runtime's), not its frame thresholds:
 // alone and as lanes of several support rules, and says so in map.json.
 TEST_F(EvalCommandsTest, MapUsesTheTrackedThresholdsNotTheFrameOnes) {
-  train::Network net(train::NetworkConfig::Tiny(1));
-  train::LoadWeights(path("map.nvw"), net);
-  const train::ClassThresholds tracked = {0.0625f, 0.0625f, 0.0625f};
-  const train::ClassThresholds frame = {0.9375f, 0.9375f, 0.9375f};
-  train::SaveWeights(path("two.nvw"), net, train::ModelKind::kMap, tracked, "", frame);
+  nn::Network net(nn::NetworkConfig::Tiny(1));
+  nn::LoadWeights(path("map.nvw"), net);
+  const nn::ClassThresholds tracked = {0.0625f, 0.0625f, 0.0625f};
+  const nn::ClassThresholds frame = {0.9375f, 0.9375f, 0.9375f};
+  nn::SaveWeights(path("two.nvw"), net, nn::ModelKind::kMap, tracked, "", frame);
   const std::string labels = std::string(NAVFEAT_SOURCE_DIR) + "/labels/gen_office_c.yaml";
   auto run = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = {

@@ -44,7 +44,7 @@ std::string RelativeTo(const std::string& to, const std::string& dir) {
   return rel.empty() ? target.string() : rel.string();
 }
 
-std::string ThresholdsLine(const train::ClassThresholds& t) {
+std::string ThresholdsLine(const nn::ClassThresholds& t) {
   std::ostringstream s;
   for (int c = 0; c < kNumClasses; ++c) {
     s << (c ? ", " : "") << common::map::ToString(static_cast<FeatureClass>(c)) << " " << t[c];

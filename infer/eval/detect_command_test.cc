@@ -13,9 +13,9 @@
 #include "common/map/labels.h"
 #include "common/map/map_io.h"
 #include "infer/tracker.h"
+#include "nn/network.h"
+#include "nn/weights_file.h"
 #include "sim/run/test_building.h"
-#include "train/network.h"
-#include "train/weights_file.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -40,9 +40,9 @@ class DetectCommandTest : public testing::Test {
     // sim/run's test building: a 22 x 8 m corridor with a room (0.1 m cells), its labels.
     map_ = sim::run::WriteTestBuilding(dir_ / "maps");
     labels_ = (dir_ / "maps/labels.yaml").string();
-    train::Network net(train::NetworkConfig::Tiny(1));
+    nn::Network net(nn::NetworkConfig::Tiny(1));
     net.Init(5);
-    train::SaveWeights(path("map.nvw"), net, train::ModelKind::kMap);
+    nn::SaveWeights(path("map.nvw"), net, nn::ModelKind::kMap);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }

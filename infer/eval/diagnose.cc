@@ -235,7 +235,7 @@ const char* DistanceBinName(int bin) {
 namespace {
 
 std::vector<Detection> AtOperatingPoint(const std::vector<Detection>& detections,
-                                        const train::ClassThresholds& thresholds) {
+                                        const nn::ClassThresholds& thresholds) {
   std::vector<Detection> kept;
   for (const Detection& d : detections) {
     if (d.probability >= thresholds[static_cast<int>(d.cls)]) kept.push_back(d);

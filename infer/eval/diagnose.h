@@ -57,7 +57,7 @@
 #include "infer/detector.h"
 #include "infer/eval/frames.h"
 #include "infer/match.h"
-#include "train/weights_file.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer::eval {
 
@@ -130,7 +130,7 @@ struct DiagnosedCase {
 };
 
 struct DiagnoseOptions {
-  train::ClassThresholds thresholds{kDefaultThreshold, kDefaultThreshold, kDefaultThreshold};
+  nn::ClassThresholds thresholds{kDefaultThreshold, kDefaultThreshold, kDefaultThreshold};
   MatchOptions match;
   dataset::GridOptions grid;
   ObservabilityCheck observability;

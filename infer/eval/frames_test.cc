@@ -8,7 +8,7 @@
 #include "dataset/shard.h"
 #include "infer/eval/classical.h"
 #include "infer/eval/test_points.h"
-#include "train/network.h"
+#include "nn/network.h"
 
 namespace navfeat::infer::eval {
 namespace {
@@ -109,15 +109,15 @@ TEST(ObservabilityForTest, KindAndInputSize) {
   EXPECT_EQ(classical.input.crop_m, 8.0);
   NetworkDetectorOptions o;
   o.kind = ModelKind::kMap;
-  const NetworkDetector map(std::make_unique<train::Network>(train::NetworkConfig::Tiny(1)), o);
+  const NetworkDetector map(std::make_unique<nn::Network>(nn::NetworkConfig::Tiny(1)), o);
   const ObservabilityCheck m = ObservabilityFor(map);
   EXPECT_EQ(m.observed_in, dataset::ObservedIn::kGmap);
-  EXPECT_EQ(m.input.size_px, train::NetworkConfig::Tiny(1).input_size);
+  EXPECT_EQ(m.input.size_px, nn::NetworkConfig::Tiny(1).input_size);
   o.kind = ModelKind::kLaser;
-  const NetworkDetector laser(std::make_unique<train::Network>(train::NetworkConfig::Tiny(1)), o);
+  const NetworkDetector laser(std::make_unique<nn::Network>(nn::NetworkConfig::Tiny(1)), o);
   EXPECT_EQ(ObservabilityFor(laser).observed_in, dataset::ObservedIn::kLaser);
   o.kind = ModelKind::kCombined;
-  const NetworkDetector both(std::make_unique<train::Network>(train::NetworkConfig::Tiny(2)), o);
+  const NetworkDetector both(std::make_unique<nn::Network>(nn::NetworkConfig::Tiny(2)), o);
   EXPECT_EQ(ObservabilityFor(both).observed_in, dataset::ObservedIn::kLaserOrGmap);
 }
 

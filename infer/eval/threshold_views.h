@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "infer/detector.h"
-#include "train/weights_file.h"
+#include "nn/weights_file.h"
 
 namespace navfeat::infer::eval {
 
@@ -36,14 +36,14 @@ class SharedDetections {
 
 class ThresholdView : public FeatureDetector {
  public:
-  ThresholdView(std::shared_ptr<SharedDetections> shared, const train::ClassThresholds& t)
+  ThresholdView(std::shared_ptr<SharedDetections> shared, const nn::ClassThresholds& t)
       : shared_(std::move(shared)), thresholds_(t) {}
   std::vector<Detection> Detect(const DetectorInput& input) override;
   std::string Name() const override;
 
  private:
   std::shared_ptr<SharedDetections> shared_;
-  train::ClassThresholds thresholds_;
+  nn::ClassThresholds thresholds_;
 };
 
 }  // namespace navfeat::infer::eval
