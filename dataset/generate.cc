@@ -15,8 +15,7 @@
 #include "dataset/manifest.h"
 #include "dataset/presets.h"
 #include "dataset/shard.h"
-#include "sim/run/recorder.h"
-#include "sim/run/trajectory.h"
+#include "sim/run/drive.h"
 #include "sim/world/world.h"
 #include "slam/slam.h"
 
@@ -62,23 +61,23 @@ std::vector<RunJob> ListJobs(const GenerateOptions& o) {
 std::vector<Frame> GenerateRun(const RunJob& job, const GenerateOptions& o,
                                const std::function<void(double, size_t)>& on_frame) {
   const uint64_t seed = common::Rng::ForStream(o.seed, job.run_id).NextU64();
-  const common::map::OccupancyGrid grid = common::map::LoadMap(job.map_yaml);
-  const common::map::MapLabels map_labels = common::map::LoadLabels(job.labels_path);
-  sim::world::World world(grid, map_labels, sim::world::WorldConfig{}, seed);
   sim::run::RunOptions run_options;
+  run_options.map_path = job.map_yaml;
+  run_options.labels_path = job.labels_path;
+  run_options.trajectory = o.trajectory;
+  run_options.seed = seed;
   run_options.sim = o.sim;
-  const sim::plan::PlannedPath path = sim::run::PlanTrajectory(
-      world, o.trajectory, sim::run::EffectivePlanOptions(run_options), job.map_yaml);
+  sim::run::Drive drive = sim::run::StartDrive(run_options);
+  sim::run::Simulator& simulator = *drive.simulator;
   // The run's labels (door classes follow its doors) and panel angles per feature.
-  const common::map::MapLabels labels = world.labels();
+  const common::map::MapLabels& labels = simulator.world().labels();
   std::vector<float> panel_deg(labels.features.size(), 0.0f);
-  for (const sim::world::DoorState& d : world.doors()) {
+  for (const sim::world::DoorState& d : simulator.world().doors()) {
     for (size_t i = 0; i < labels.features.size(); ++i) {
       if (labels.features[i].id == d.feature_id) panel_deg[i] = static_cast<float>(d.angle_deg);
     }
   }
   const Eigen::Vector3d mount = o.sim.lidar.mount_offset;
-  sim::run::Simulator simulator(std::move(world), path.points_m, path.start_yaw_rad, o.sim, seed);
   slam::Slam slam;
   std::vector<Frame> frames;
   double last_record_s = -1e9;

@@ -7,8 +7,7 @@
 #include "common/error.h"
 #include "common/map/map_io.h"
 #include "dataset/frame_input.h"
-#include "sim/run/recorder.h"
-#include "sim/run/trajectory.h"
+#include "sim/run/drive.h"
 #include "slam/log/carmen.h"
 #include "slam/log_input.h"
 
@@ -237,20 +236,18 @@ std::vector<RunResult> RunSimulation(const SimSource& source,
                                      const FrameCallback& callback) {
   const auto start = Clock::now();
   const double cpu_start_s = ThreadCpuSeconds();
-  source.sim.Validate();
-  const common::map::OccupancyGrid grid = common::map::LoadMap(source.map_yaml);
-  common::map::MapLabels labels;
-  if (!source.labels_path.empty()) labels = common::map::LoadLabels(source.labels_path);
-  sim::world::World world(grid, labels, source.world, source.seed);
   sim::run::RunOptions run_options;
+  run_options.map_path = source.map_yaml;
+  run_options.labels_path = source.labels_path;
+  run_options.trajectory = source.trajectory;
+  run_options.seed = source.seed;
+  run_options.enter_rooms = source.enter_rooms;
   run_options.sim = source.sim;
-  const sim::plan::PlannedPath path = sim::run::PlanTrajectory(
-      world, source.trajectory, sim::run::EffectivePlanOptions(run_options), source.map_yaml,
-      source.enter_rooms);
-  const common::map::MapLabels run_labels = world.labels();
+  run_options.world = source.world;
+  sim::run::Drive drive = sim::run::StartDrive(run_options);
+  sim::run::Simulator& simulator = *drive.simulator;
+  const common::map::MapLabels& run_labels = simulator.world().labels();
   const Eigen::Vector3d mount = source.sim.lidar.mount_offset;
-  sim::run::Simulator simulator(std::move(world), path.points_m, path.start_yaw_rad, source.sim,
-                                source.seed);
   Pipeline pipeline(detectors, options);
   pipeline.set_callback(callback);
   std::vector<bool> label_in_view(run_labels.features.size(), false);

@@ -96,26 +96,14 @@ ordered_json CoverageJson(const LabelCoverage& c) {
 
 }  // namespace
 
-plan::PlanOptions EffectivePlanOptions(const RunOptions& options) {
-  plan::PlanOptions p = options.plan;
-  // The footprint's circumradius plus a margin: the box can turn on the spot anywhere.
-  if (p.footprint_radius_m <= 0.0) p.footprint_radius_m = options.sim.robot.circumradius_m() + 0.05;
-  if (p.passage_radius_m < 0.0) p.passage_radius_m = 0.5 * options.sim.robot.width_m + 0.1;
-  return p;
-}
-
 RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
-  options.sim.Validate();
-  const common::map::OccupancyGrid grid = common::map::LoadMap(options.map_path);
-  common::map::MapLabels labels;
-  if (!options.labels_path.empty()) labels = common::map::LoadLabels(options.labels_path);
-  world::World world(grid, labels, options.world, options.seed);
-  const plan::PlanOptions plan_options = EffectivePlanOptions(options);
-  const plan::PlannedPath path = PlanTrajectory(world, options.trajectory, plan_options,
-                                                options.map_path, options.enter_rooms);
+  Drive drive = StartDrive(options);
+  const plan::PlannedPath& path = drive.path;
+  Simulator& sim = *drive.simulator;
+  const world::World& world = sim.world();
   fs::create_directories(out_dir);
 
-  // What the world decided, before it moves into the simulator.
+  // What the world decided.
   common::map::MapLabels run_labels = world.labels();
   run_labels.map = RelativeTo(options.map_path, out_dir);
   ordered_json doors = ordered_json::array();
@@ -133,7 +121,6 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
     summary.open_doors += d.open;
   }
 
-  Simulator sim(std::move(world), path.points_m, path.start_yaw_rad, options.sim, options.seed);
   slam::log::CarmenWriter carmen;
   carmen.Comment("navfeat sim run: map " + run_labels.map + ", seed " +
                  std::to_string(options.seed) + ", trajectory " + options.trajectory);
@@ -191,7 +178,7 @@ RunSummary RecordRun(const RunOptions& options, const std::string& out_dir) {
   j["trajectory"] = options.trajectory;
   j["seed"] = options.seed;
   j["enter_rooms"] = options.enter_rooms;
-  j["config"] = ConfigJson(options, plan_options);
+  j["config"] = ConfigJson(options, EffectivePlanOptions(options));
   j["summary"] = {{"frames", summary.frames},
                   {"duration_s", summary.duration_s},
                   {"path_length_m", summary.path_length_m},

@@ -15,10 +15,8 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/plan/planner.h"
 #include "sim/run/coverage.h"
-#include "sim/run/simulator.h"
-#include "sim/world/world.h"
+#include "sim/run/drive.h"
 
 namespace navfeat::sim::run {
 
@@ -26,26 +24,6 @@ inline constexpr char kLogFile[] = "run.clf";
 inline constexpr char kSidecarFile[] = "run.json";
 inline constexpr char kRunLabelsFile[] = "labels.yaml";
 inline constexpr char kTrajectoryFile[] = "trajectory.yaml";
-
-// PlanOptions whose robot-dependent radii EffectivePlanOptions() fills in: footprint
-// radius 0 and passage radius -1 (see there).
-inline plan::PlanOptions AutoPlanOptions() {
-  plan::PlanOptions p;
-  p.footprint_radius_m = 0.0;
-  p.passage_radius_m = -1.0;
-  return p;
-}
-
-struct RunOptions {
-  std::string map_path;             // map_server YAML
-  std::string labels_path;          // "" = no labels, so no doors
-  std::string trajectory = "auto";  // auto | every-edge | coverage | waypoint file
-  uint64_t seed = 0;
-  bool enter_rooms = false;  // plan through labelled doorways too
-  SimConfig sim;
-  world::WorldConfig world;
-  plan::PlanOptions plan = AutoPlanOptions();
-};
 
 struct RunSummary {
   int frames = 0;
@@ -66,12 +44,6 @@ struct RunSummary {
 
 // Plans and records a whole run into `out_dir` (created if missing).
 RunSummary RecordRun(const RunOptions& options, const std::string& out_dir);
-
-// The planning options a run uses: footprint_radius_m <= 0 becomes the footprint's
-// circumradius + 0.05 m (the box turns on the spot anywhere on its path), a negative
-// passage_radius_m its half-width + 0.1 m (it drives a narrow passage lengthwise with
-// 0.1 m to spare on each side; 0.435 m for the Husky).
-plan::PlanOptions EffectivePlanOptions(const RunOptions& options);
 
 }  // namespace navfeat::sim::run
 
