@@ -215,47 +215,65 @@ void ForwardWithShortcut(ForwardKernel k, const ConvGeom& g, int batch, const fl
   }
 }
 
-void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w, float* dx,
-                  bool accumulate, Scratch& s) {
-  // Phase (py, px) of the input holds the pixels (s*u + py, s*v + px). Such a pixel
-  // only meets the taps ky = ry + s*j (ry = (py + p) mod s), at output row
-  // u + cy - j (cy = (py + p) / s): a stride-1 correlation of the output gradient with
-  // those taps, computed for exactly the phase's pixels (no padded margin).
-  const int st = g.stride, k = g.k, p = g.pad, ho = g.ho(), wo = g.wo();
-  const int nph1 = st;  // phases along one axis
-  struct Axis {
-    int count, r, c, taps;  // pixels of the phase, tap residue, output offset, tap count
-  };
+namespace {
+
+// The input gradient's stride phases. Phase (py, px) of the input holds the pixels
+// (s*u + py, s*v + px). Such a pixel only meets the taps ky = ry + s*j (ry = (py + p) mod s),
+// at output row u + cy - j (cy = (py + p) / s): a stride-1 correlation of the output
+// gradient with those taps, computed for exactly the phase's pixels (no padded margin).
+struct PhaseAxis {
+  int count, r, c, taps;  // pixels of the phase, tap residue, output offset, tap count
+};
+constexpr int kMaxStride = 8;
+struct Phases {
+  int st = 1, nph1 = 1, nph = 1;  // stride; phases along one axis; phases
+  PhaseAxis ay[kMaxStride], ax[kMaxStride];
+  int A = 0, need_h = 0, need_w = 0, umax = 0, vmax = 0;  // D's margin and extent
+  int dh = 0, dwid = 0;                                   // D's plane (ShiftGradient)
+  const PhaseAxis& y(int ph) const { return ay[ph / nph1]; }
+  const PhaseAxis& x(int ph) const { return ax[ph % nph1]; }
+};
+
+Phases PhasesOf(const ConvGeom& g) {
+  Phases P;
+  P.st = g.stride;
+  P.nph1 = g.stride;
+  P.nph = P.nph1 * P.nph1;
+  if (P.st > kMaxStride) throw common::Error("conv::BackwardData: stride > 8 not supported");
+  const int st = g.stride, k = g.k, p = g.pad;
   auto axis = [&](int ph, int size) {
-    Axis a;
+    PhaseAxis a;
     a.count = ph < size ? (size - ph + st - 1) / st : 0;
     a.r = (ph + p) % st;
     a.c = (ph + p) / st;
     a.taps = a.r < k ? (k - 1 - a.r) / st + 1 : 0;
     return a;
   };
-  constexpr int kMaxStride = 8;
-  if (st > kMaxStride) throw common::Error("conv::BackwardData: stride > 8 not supported");
-  Axis ay[kMaxStride], ax[kMaxStride];
-  int A = 0, need_h = 0, need_w = 0, umax = 0, vmax = 0;
-  for (int ph = 0; ph < nph1; ++ph) {
-    ay[ph] = axis(ph, g.h);
-    ax[ph] = axis(ph, g.w);
-    A = std::max({A, ay[ph].taps - 1 - ay[ph].c, ax[ph].taps - 1 - ax[ph].c});
-    need_h = std::max(need_h, ay[ph].count + ay[ph].c);
-    need_w = std::max(need_w, ax[ph].count + ax[ph].c);
-    umax = std::max(umax, ay[ph].count);
-    vmax = std::max(vmax, ax[ph].count);
+  for (int ph = 0; ph < P.nph1; ++ph) {
+    P.ay[ph] = axis(ph, g.h);
+    P.ax[ph] = axis(ph, g.w);
+    P.A = std::max({P.A, P.ay[ph].taps - 1 - P.ay[ph].c, P.ax[ph].taps - 1 - P.ax[ph].c});
+    P.need_h = std::max(P.need_h, P.ay[ph].count + P.ay[ph].c);
+    P.need_w = std::max(P.need_w, P.ax[ph].count + P.ax[ph].c);
+    P.umax = std::max(P.umax, P.ay[ph].count);
+    P.vmax = std::max(P.vmax, P.ax[ph].count);
   }
-  // D = dy shifted by A rows / columns, zero elsewhere up to dh x dwid; dy itself when
-  // no tap reads outside it (1x1 shortcuts).
-  const bool same = A == 0 && need_w == wo && need_h <= ho;
-  const int dh = same ? ho : need_h + A, dwid = same ? wo : need_w + A;
+  return P;
+}
+
+// D = dy shifted by A rows / columns, zero elsewhere up to dh x dwid (set in P); dy itself
+// when no tap reads outside it (1x1 shortcuts).
+const float* ShiftGradient(const ConvGeom& g, int batch, const float* dy, Phases& P, Scratch& s) {
+  const int ho = g.ho(), wo = g.wo(), A = P.A;
+  const bool same = A == 0 && P.need_w == wo && P.need_h <= ho;
+  const int dh = same ? ho : P.need_h + A, dwid = same ? wo : P.need_w + A;
+  P.dh = dh;
+  P.dwid = dwid;
   const int64_t dplane = int64_t{dh} * dwid;
-  const float* d = dy;
-  if (!same) s.d.Resize({batch, g.cout, dh, dwid});
-#pragma omp parallel for schedule(static) if (!same)
-  for (int64_t idx = 0; idx < (same ? 0 : int64_t{batch} * g.cout); ++idx) {
+  if (same) return dy;
+  s.d.Resize({batch, g.cout, dh, dwid});
+#pragma omp parallel for schedule(static)
+  for (int64_t idx = 0; idx < int64_t{batch} * g.cout; ++idx) {
     float* const d = s.d.data();
     const float* src = dy + idx * ho * wo;
     float* dst = d + idx * dplane;
@@ -273,17 +291,21 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
       std::fill(row + std::max(lo, hi), row + dwid, 0.0f);
     }
   }
-  if (!same) d = s.d.data();
-  // Per phase: its taps (offsets into D), its transposed weights and its pixel blocks.
-  const int nph = nph1 * nph1, ncib = (g.cin + 7) / 8;
+  return s.d.data();
+}
+
+// Per phase: its taps (offsets into D), its transposed weights (s.packed) and its pixel
+// blocks.
+void PackPhases(const ConvGeom& g, const float* w, const Phases& P, Scratch& s) {
+  const int st = P.st, k = g.k, nph = P.nph, ncib = (g.cin + 7) / 8, A = P.A, dwid = P.dwid;
+  const bool direct = st == 1;  // one phase: the kernel writes (or adds) dx itself
   s.phase_taps.resize(nph + 1);
   s.phase_woff.resize(nph + 1);
   s.phase_blocks.resize(nph);
   s.taps.clear();
   int64_t wtotal = 0;
-  const bool direct = st == 1;  // one phase: the kernel writes (or adds) dx itself
   for (int ph = 0; ph < nph; ++ph) {
-    const Axis &y = ay[ph / nph1], &x = ax[ph % nph1];
+    const PhaseAxis &y = P.y(ph), &x = P.x(ph);
     s.phase_taps[ph] = static_cast<int>(s.taps.size());
     s.phase_woff[ph] = wtotal;
     s.phase_blocks[ph].clear();
@@ -291,12 +313,12 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
     for (int j = 0; j < y.taps; ++j)
       for (int i = 0; i < x.taps; ++i) s.taps.push_back((y.c - j + A) * dwid + (x.c - i + A));
     wtotal += int64_t{ncib} * g.cout * y.taps * x.taps * 8;
-    BuildBlocks(y.count, x.count, direct ? g.w : vmax, dwid, s.phase_blocks[ph]);
+    BuildBlocks(y.count, x.count, direct ? g.w : P.vmax, dwid, s.phase_blocks[ph]);
   }
   s.phase_taps[nph] = static_cast<int>(s.taps.size());
   s.packed.Resize({1, 1, 1, static_cast<int>(std::max<int64_t>(wtotal, 1))});
   for (int ph = 0; ph < nph; ++ph) {
-    const Axis &y = ay[ph / nph1], &x = ax[ph % nph1];
+    const PhaseAxis &y = P.y(ph), &x = P.x(ph);
     if (s.phase_blocks[ph].empty()) continue;
     float* pk = s.packed.data() + s.phase_woff[ph];
     for (int cib = 0; cib < ncib; ++cib)
@@ -308,8 +330,16 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
               *pk++ = ci < g.cin ? w[((int64_t{co} * g.cin + ci) * k + ky) * k + kx] : 0.0f;
             }
   }
-  // Strided: dP[n][ci][phase][u][v] (umax x vmax planes), scattered into dx below.
-  const int64_t plane = int64_t{umax} * vmax + 16;  // padded: see MakeLayout
+}
+
+// Every phase's correlation of D with its taps: into dx directly at stride 1 (= or +=),
+// else into s.dp (dP[n][ci][phase][u][v], umax x vmax planes) for InterleavePhases.
+void CorrelatePhases(const ConvGeom& g, int batch, const float* d, const Phases& P, bool accumulate,
+                     float* dx, Scratch& s) {
+  const int nph = P.nph, ncib = (g.cin + 7) / 8;
+  const bool direct = P.st == 1;
+  const int64_t dplane = int64_t{P.dh} * P.dwid;
+  const int64_t plane = int64_t{P.umax} * P.vmax + 16;  // padded: see MakeLayout
   const int64_t out_cstride = direct ? int64_t{g.h} * g.w : nph * plane;
   float* out_base = dx;
   if (!direct) {
@@ -346,8 +376,14 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
       }
     }
   }
-  if (direct) return;
-  // Interleave the phases back into dx, row by row; phases without taps are zero.
+}
+
+// Strided layers: the phases of s.dp interleaved back into dx (= or +=), row by row; phases
+// without taps are zero.
+void InterleavePhases(const ConvGeom& g, int batch, const Phases& P, bool accumulate, float* dx,
+                      Scratch& s) {
+  const int st = P.st, nph1 = P.nph1, nph = P.nph, vmax = P.vmax;
+  const int64_t plane = int64_t{P.umax} * P.vmax + 16;
   const int h = g.h, wi = g.w;
   const float* dp = s.dp.data();
   s.zeros.Resize({1, 1, 1, vmax});
@@ -403,6 +439,17 @@ void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w,
       }
     }
   }
+}
+
+}  // namespace
+
+void BackwardData(const ConvGeom& g, int batch, const float* dy, const float* w, float* dx,
+                  bool accumulate, Scratch& s) {
+  Phases P = PhasesOf(g);
+  const float* d = ShiftGradient(g, batch, dy, P, s);
+  PackPhases(g, w, P, s);
+  CorrelatePhases(g, batch, d, P, accumulate, dx, s);
+  if (P.st != 1) InterleavePhases(g, batch, P, accumulate, dx, s);
 }
 
 void BackwardWeights(const ConvGeom& g, int batch, const float* x, const float* dy, float* dw,
