@@ -15,6 +15,7 @@
 #include "infer/eval/calibrate.h"
 #include "infer/eval/classical.h"
 #include "infer/eval/detect_command.h"
+#include "infer/eval/detector_args.h"
 #include "infer/eval/diagnose.h"
 #include "infer/eval/experiment.h"
 #include "infer/eval/frames.h"
@@ -28,14 +29,6 @@ namespace navfeat::infer::eval {
 namespace {
 
 using common::Error;
-
-struct DetectorArgs {
-  std::string weights;
-  std::string detector = "network";
-  std::string model;
-  std::optional<double> threshold;  // unset: the weights file's per-class thresholds, or 0.5
-  std::vector<std::string> set;     // classical key=value
-};
 
 void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
   c->add_option("--weights", a.weights, "network weights (.nvw) for --detector network");
@@ -51,90 +44,6 @@ void AddDetectorOptions(CLI::App* c, DetectorArgs& a) {
       ->check(CLI::Range(0.0, 1.0));
   c->add_option("--set", a.set,
                 "classical detector option KEY=VALUE (repeatable): " + ClassicalSettingsHelp());
-}
-
-// The detector at `threshold` for every class (a sweep's floor), or unset: a network at
-// its weights file's per-class thresholds, the classical detector at 0.5. Networks run on
-// one OpenMP thread: the experiments parallelise over runs instead (--threads).
-std::unique_ptr<FeatureDetector> MakeDetector(const DetectorArgs& a,
-                                              std::optional<float> threshold) {
-  if (a.detector == "classical") {
-    if (!a.weights.empty()) throw Error("--weights is for --detector network only");
-    ClassicalOptions o = ApplyClassicalSettings({}, a.set);
-    o.threshold = threshold.value_or(kDefaultThreshold);
-    return std::make_unique<ClassicalDetector>(o);
-  }
-  if (a.weights.empty()) throw Error("--detector network needs --weights FILE (.nvw)");
-  if (!a.set.empty()) throw Error("--set is for --detector classical only");
-  NetworkDetectorOptions o;
-  o.threshold = threshold;
-  o.threads = 1;
-  if (!a.model.empty()) o.kind = ParseKnownModelKind(a.model);
-  return std::make_unique<NetworkDetector>(a.weights, o);
-}
-
-// One entry of --detectors: "classical", or NAME=WEIGHTS (NAME laser / map / combined is
-// also the model kind the file must hold).
-struct NamedDetector {
-  std::string name;
-  DetectorArgs args;
-};
-
-std::vector<NamedDetector> ParseDetectorList(const std::vector<std::string>& list,
-                                             const DetectorArgs& common) {
-  std::vector<NamedDetector> out;
-  for (const std::string& e : list) {
-    NamedDetector d;
-    d.args = common;
-    if (e == "classical") {
-      d.name = "classical";
-      d.args.detector = "classical";
-      d.args.weights.clear();
-    } else {
-      const size_t eq = e.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == e.size()) {
-        throw Error("--detectors " + e + ": expected classical or NAME=WEIGHTS");
-      }
-      d.name = e.substr(0, eq);
-      d.args.detector = "network";
-      d.args.weights = e.substr(eq + 1);
-      d.args.set.clear();
-      const std::optional<ModelKind> k = ParseModelKind(d.name);
-      d.args.model = k && *k != ModelKind::kUnknown ? d.name : "";
-    }
-    for (const NamedDetector& x : out) {
-      if (x.name == d.name) throw Error("--detectors: " + d.name + " given twice");
-    }
-    out.push_back(std::move(d));
-  }
-  return out;
-}
-
-// The frame-level operating point per class: --threshold, else the file's frame
-// thresholds, else its tracked ones (what a detector made without --threshold uses), else
-// 0.5.
-nn::ClassThresholds OperatingPoint(const DetectorArgs& a) {
-  nn::ClassThresholds t;
-  t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
-  if (!a.threshold && a.detector == "network") {
-    if (const auto frame = nn::ReadWeightsFrameThresholds(a.weights)) {
-      t = *frame;
-    } else if (const auto file = nn::ReadWeightsThresholds(a.weights)) {
-      t = *file;
-    }
-  }
-  return t;
-}
-
-// The tracked operating point per class (what the runtime's detector uses): --threshold,
-// else the file's tracked thresholds, else 0.5.
-nn::ClassThresholds TrackedOperatingPoint(const DetectorArgs& a) {
-  nn::ClassThresholds t;
-  t.fill(static_cast<float>(a.threshold.value_or(kDefaultThreshold)));
-  if (!a.threshold && a.detector == "network") {
-    if (const auto file = nn::ReadWeightsThresholds(a.weights)) t = *file;
-  }
-  return t;
 }
 
 std::optional<float> AsFloat(const std::optional<double>& v) {
