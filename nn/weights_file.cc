@@ -85,17 +85,7 @@ Parsed Parse(const std::string& path) {
   if (version >= 4) p.frame_thresholds = ReadThresholds(r, path, "frame thresholds");
   if (version >= 4) p.record = r.Str("training record");
   const uint32_t count = r.U32("tensor count");
-  for (uint32_t i = 0; i < count; ++i) {
-    const std::string where = "tensor " + std::to_string(i);
-    std::string name = r.Str(where);
-    int32_t d[4];
-    r.Take(d, sizeof d, where + " (" + name + ")");
-    for (int32_t v : d)
-      if (v < 0 || v > (1 << 24)) throw FileError(path, where + " (" + name + ")", "corrupt shape");
-    Tensor t(Shape{d[0], d[1], d[2], d[3]});
-    r.Take(t.data(), 4 * t.size(), where + " (" + name + ")");
-    p.tensors.emplace_back(std::move(name), std::move(t));
-  }
+  for (uint32_t i = 0; i < count; ++i) p.tensors.push_back(ReadNamedTensor(r, i));
   const size_t body = r.pos;
   const uint32_t crc = r.U32("checksum");
   if (r.pos != bytes.size()) throw FileError(path, "checksum", "trailing bytes after the checksum");
@@ -160,14 +150,7 @@ void SaveWeights(const std::string& path, Network& net, ModelKind model,
   s += record;
   const auto state = net.StateTensors();
   PutU32(s, static_cast<uint32_t>(state.size()));
-  for (const auto& [name, t] : state) {
-    PutU32(s, static_cast<uint32_t>(name.size()));
-    s += name;
-    const Shape sh = t->shape();
-    const int32_t d[4] = {sh.n, sh.c, sh.h, sh.w};
-    s.append(reinterpret_cast<const char*>(d), sizeof d);
-    s.append(reinterpret_cast<const char*>(t->data()), 4 * t->size());
-  }
+  for (const auto& [name, t] : state) PutNamedTensor(s, name, *t);
   PutU32(s, common::Crc32(s.data(), s.size()));
   common::WriteFileAtomically(path, s);
 }

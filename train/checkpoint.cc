@@ -15,15 +15,6 @@ namespace {
 
 using common::FileError;
 
-void PutTensor(std::string& s, const std::string& name, const nn::Tensor& t) {
-  nn::PutU32(s, static_cast<uint32_t>(name.size()));
-  s += name;
-  const nn::Shape sh = t.shape();
-  const int32_t d[4] = {sh.n, sh.c, sh.h, sh.w};
-  s.append(reinterpret_cast<const char*>(d), sizeof d);
-  s.append(reinterpret_cast<const char*>(t.data()), 4 * t.size());
-}
-
 std::string Hex(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%a", v);
@@ -78,13 +69,13 @@ void SaveCheckpoint(const std::string& path, const CheckpointInfo& info, nn::Net
   s += meta;
   const size_t count = state.size() + 2 * opt.size() + (info.best_epoch > 0 ? state.size() : 0);
   nn::PutU32(s, static_cast<uint32_t>(count));
-  for (const auto& [name, t] : state) PutTensor(s, "net/" + name, *t);
+  for (const auto& [name, t] : state) nn::PutNamedTensor(s, "net/" + name, *t);
   for (int i = 0; i < opt.size(); ++i) {
-    PutTensor(s, "adadelta.v/" + opt.parameter(i).name, opt.square_avg(i));
-    PutTensor(s, "adadelta.u/" + opt.parameter(i).name, opt.acc_delta(i));
+    nn::PutNamedTensor(s, "adadelta.v/" + opt.parameter(i).name, opt.square_avg(i));
+    nn::PutNamedTensor(s, "adadelta.u/" + opt.parameter(i).name, opt.acc_delta(i));
   }
   if (info.best_epoch > 0)
-    for (const auto& [name, t] : best.StateTensors()) PutTensor(s, "best/" + name, *t);
+    for (const auto& [name, t] : best.StateTensors()) nn::PutNamedTensor(s, "best/" + name, *t);
   nn::PutU32(s, common::Crc32(s.data(), s.size()));
   common::WriteFileAtomically(path, s);
 }
@@ -146,17 +137,7 @@ CheckpointInfo LoadCheckpoint(const std::string& path, const Setup& setup, nn::N
 
   std::map<std::string, nn::Tensor> tensors;
   const uint32_t count = r.U32("tensor count");
-  for (uint32_t i = 0; i < count; ++i) {
-    const std::string where = "tensor " + std::to_string(i);
-    std::string name = r.Str(where);
-    int32_t d[4];
-    r.Take(d, sizeof d, where + " (" + name + ")");
-    for (int32_t v : d)
-      if (v < 0 || v > (1 << 24)) throw FileError(path, where + " (" + name + ")", "corrupt shape");
-    nn::Tensor t(nn::Shape{d[0], d[1], d[2], d[3]});
-    r.Take(t.data(), 4 * t.size(), where + " (" + name + ")");
-    tensors.emplace(std::move(name), std::move(t));
-  }
+  for (uint32_t i = 0; i < count; ++i) tensors.insert(nn::ReadNamedTensor(r, i));
   auto take = [&](const std::string& name, nn::Tensor& dst) {
     auto it = tensors.find(name);
     if (it == tensors.end()) throw FileError(path, name, "tensor missing");
